@@ -1,0 +1,158 @@
+//! The brick library: which sizes exist, how many the user owns, how eagerly
+//! each splits, and what LDraw part each one is.
+
+use glam::UVec3;
+use serde::{Deserialize, Serialize};
+
+/// The library file as written in RON.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LibraryFile {
+    pub name: String,
+    pub bricks: Vec<LibraryEntry>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LibraryEntry {
+    /// width × height × length in studs and brick heights; 1x2 and 2x1 are
+    /// the same type.
+    pub size: (u32, u32, u32),
+    pub quantity: u32,
+    pub split_probability: f64,
+    /// LDraw part number, e.g. "3005".
+    pub part: String,
+    pub name: String,
+}
+
+/// Index of a type in its library.
+pub type BrickTypeId = u8;
+
+/// One brick type, its footprint normalised so that `width <= length`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BrickType {
+    pub width: u32,
+    pub height: u32,
+    pub length: u32,
+    pub quantity: u32,
+    pub split_probability: f64,
+    pub part: String,
+    pub name: String,
+}
+
+impl BrickType {
+    /// The seed's notation: `1x2`, or `1x2x3` for a brick 3 heights tall.
+    pub fn label(&self) -> String {
+        if self.height == 1 {
+            format!("{}x{}", self.width, self.length)
+        } else {
+            format!("{}x{}x{}", self.width, self.length, self.height)
+        }
+    }
+
+    pub fn area(&self) -> u32 {
+        self.width * self.length
+    }
+}
+
+/// A validated library with a constant-time lookup from brick dimensions
+/// (in either orientation) to type, which the automaton asks millions of
+/// times per run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BrickLibrary {
+    pub name: String,
+    pub types: Vec<BrickType>,
+    #[serde(skip)]
+    lookup: Vec<Option<BrickTypeId>>,
+    #[serde(skip)]
+    extent: UVec3,
+}
+
+impl BrickLibrary {
+    /// Builds the lookup table; the caller has validated the entries
+    /// (non-zero sizes, no duplicates, at most 255 types).
+    pub fn from_types(name: String, types: Vec<BrickType>) -> Self {
+        let max_side = types.iter().map(|t| t.length).max().unwrap_or(1);
+        let max_height = types.iter().map(|t| t.height).max().unwrap_or(1);
+        let extent = UVec3::new(max_side + 1, max_height + 1, max_side + 1);
+        let mut lookup = vec![None; (extent.x * extent.y * extent.z) as usize];
+        for (id, t) in types.iter().enumerate() {
+            for (x, z) in [(t.width, t.length), (t.length, t.width)] {
+                let idx = ((x * extent.y + t.height) * extent.z + z) as usize;
+                lookup[idx] = Some(id as BrickTypeId);
+            }
+        }
+        Self {
+            name,
+            types,
+            lookup,
+            extent,
+        }
+    }
+
+    /// The type of a brick with extent `dims` (x, y, z), if the library has it.
+    #[inline]
+    pub fn find(&self, dims: UVec3) -> Option<BrickTypeId> {
+        if dims.x >= self.extent.x || dims.y >= self.extent.y || dims.z >= self.extent.z {
+            return None;
+        }
+        self.lookup[((dims.x * self.extent.y + dims.y) * self.extent.z + dims.z) as usize]
+    }
+
+    pub fn get(&self, id: BrickTypeId) -> &BrickType {
+        &self.types[id as usize]
+    }
+
+    /// The tallest brick, which bounds how far a vertical merge can reach.
+    pub fn max_height(&self) -> u32 {
+        self.types.iter().map(|t| t.height).max().unwrap_or(1)
+    }
+
+    /// The largest footprint area in the library.
+    pub fn max_area(&self) -> u32 {
+        self.types.iter().map(BrickType::area).max().unwrap_or(1)
+    }
+
+    /// Keeps only the named types (labels such as `1x2`); the caller checks
+    /// the names exist.
+    pub fn restricted_to(&self, labels: &[String]) -> Self {
+        let types = self
+            .types
+            .iter()
+            .filter(|t| labels.contains(&t.label()))
+            .cloned()
+            .collect();
+        Self::from_types(self.name.clone(), types)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn t(width: u32, height: u32, length: u32) -> BrickType {
+        BrickType {
+            width,
+            height,
+            length,
+            quantity: 1,
+            split_probability: 0.5,
+            part: String::new(),
+            name: String::new(),
+        }
+    }
+
+    #[test]
+    fn lookup_accepts_both_orientations_and_nothing_else() {
+        let lib = BrickLibrary::from_types("t".into(), vec![t(1, 1, 1), t(1, 1, 2), t(2, 1, 4)]);
+        assert_eq!(lib.find(UVec3::new(1, 1, 1)), Some(0));
+        assert_eq!(lib.find(UVec3::new(1, 1, 2)), Some(1));
+        assert_eq!(lib.find(UVec3::new(2, 1, 1)), Some(1));
+        assert_eq!(lib.find(UVec3::new(4, 1, 2)), Some(2));
+        assert_eq!(lib.find(UVec3::new(2, 1, 4)), Some(2));
+        assert_eq!(lib.find(UVec3::new(2, 1, 2)), None);
+        assert_eq!(lib.find(UVec3::new(1, 2, 1)), None);
+        assert_eq!(lib.find(UVec3::new(9, 1, 1)), None);
+        assert_eq!(lib.max_area(), 8);
+    }
+}

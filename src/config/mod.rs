@@ -1,0 +1,18 @@
+//! The RON configuration of the whole pipeline and the brick library it names.
+//!
+//! Everything a researcher may want to tweak lives here, so that a run is
+//! fully described by one config file, one library file and a seed.
+
+mod error;
+mod library;
+mod load;
+mod schema;
+mod validate;
+
+pub use error::ConfigError;
+pub use library::{BrickLibrary, BrickType, BrickTypeId, LibraryEntry, LibraryFile};
+pub use load::{DEFAULT_CONFIG_NAME, Settings};
+pub use schema::{
+    EnergyWeights, GridConfig, OptimizerConfig, PipelineConfig, PreprocessConfig, ShellThickness,
+    UpAxis, VoxelAspect, VoxelMethod, VoxelizeConfig,
+};

@@ -1,0 +1,155 @@
+//! The shape of `config/default.ron`. Unknown fields are rejected so a typo
+//! never silently falls back to a default.
+
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PipelineConfig {
+    pub grid: GridConfig,
+    pub voxelize: VoxelizeConfig,
+    pub preprocess: PreprocessConfig,
+    pub optimizer: OptimizerConfig,
+    /// The brick library file, relative to the config file.
+    pub bricks: PathBuf,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GridConfig {
+    /// Voxels along the longest axis of the model (measured in voxels, so a
+    /// tall model at `Brick` aspect gets fewer layers than columns).
+    pub resolution: u32,
+    /// Which axis of the input points up.
+    pub up: UpAxis,
+    pub voxel_aspect: VoxelAspect,
+    /// Refuse grids with more cells than this (memory guard).
+    pub max_cells: u64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+pub enum UpAxis {
+    X,
+    Y,
+    Z,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum VoxelAspect {
+    /// Voxel height = 1.2 × width: a LEGO brick is 9.6 mm tall and 8 mm wide.
+    Brick,
+    /// Cubic voxels, as the seed thesis used.
+    Cube,
+}
+
+impl VoxelAspect {
+    /// Height of a voxel divided by its width.
+    pub fn height_ratio(self) -> f64 {
+        match self {
+            VoxelAspect::Brick => 1.2,
+            VoxelAspect::Cube => 1.0,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VoxelizeConfig {
+    pub method: VoxelMethod,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+pub enum VoxelMethod {
+    /// Ray parity along X, Y and Z with a 2-of-3 vote.
+    Ray,
+    /// Box–triangle overlap (separating axes) of the surface, then solidified.
+    Box,
+    /// Ray result repaired from the solid box result.
+    Hybrid,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PreprocessConfig {
+    /// Keep only the largest 6-connected voxel component.
+    pub remove_isolated: bool,
+    /// Hollow the model to a shell of `shell` thickness.
+    pub hollow: bool,
+    pub shell: ShellThickness,
+}
+
+/// Shell thickness in voxels, seen from each of the six axis directions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShellThickness {
+    pub neg_x: i32,
+    pub pos_x: i32,
+    pub bottom: i32,
+    pub top: i32,
+    pub neg_z: i32,
+    pub pos_z: i32,
+}
+
+impl ShellThickness {
+    pub fn uniform(t: i32) -> Self {
+        Self {
+            neg_x: t,
+            pos_x: t,
+            bottom: t,
+            top: t,
+            neg_z: t,
+            pos_z: t,
+        }
+    }
+
+    /// Thickness seen by a ray travelling along `axis` in the positive
+    /// (`positive = true`) or negative direction: a ray travelling +x enters
+    /// through the −x side.
+    pub fn for_ray(&self, axis: usize, positive: bool) -> i32 {
+        match (axis, positive) {
+            (0, true) => self.neg_x,
+            (0, false) => self.pos_x,
+            (1, true) => self.bottom,
+            (1, false) => self.top,
+            (2, true) => self.neg_z,
+            _ => self.pos_z,
+        }
+    }
+
+    pub fn named(&self) -> [(&'static str, i32); 6] {
+        [
+            ("neg_x", self.neg_x),
+            ("pos_x", self.pos_x),
+            ("bottom", self.bottom),
+            ("top", self.top),
+            ("neg_z", self.neg_z),
+            ("pos_z", self.pos_z),
+        ]
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OptimizerConfig {
+    /// Time steps per layer (the seed's MAX_ITERATION).
+    pub max_iterations: u32,
+    /// Failed merges before a brick may split (MERGE_FAIL_LIMIT).
+    pub merge_fail_limit: u32,
+    pub seed: u64,
+    /// Probe cells in parallel; the result is the same either way.
+    pub parallel_probe: bool,
+    pub weights: EnergyWeights,
+}
+
+/// The weights of Definition 6 of the seed thesis.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EnergyWeights {
+    pub num_bricks: f64,
+    pub dir_altern: f64,
+    pub same_vedge: f64,
+    pub num_conn_bricks: f64,
+    pub area_conn_bricks: f64,
+    pub num_distinct_color: f64,
+}

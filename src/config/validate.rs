@@ -1,0 +1,189 @@
+//! Semantic checks that RON's type checking cannot make, each pointing at
+//! the field it rejects.
+
+use super::error::{ConfigError, locate};
+use super::library::{BrickLibrary, BrickType, LibraryFile};
+use super::schema::PipelineConfig;
+use std::path::Path;
+
+/// The largest resolution accepted; beyond this the automaton alone would
+/// run for hours, whatever the memory guard says.
+pub const MAX_RESOLUTION: u32 = 2048;
+
+pub fn check_pipeline(
+    config: &PipelineConfig,
+    file: &Path,
+    source: &str,
+) -> Result<(), ConfigError> {
+    let at = |key: &str| locate(source, key, 0);
+    let grid = &config.grid;
+    if grid.resolution == 0 {
+        return Err(ConfigError::new(
+            file,
+            at("resolution"),
+            "resolution is 0: the grid needs at least one voxel",
+            "set grid.resolution to the number of voxels along the longest axis, e.g. 32",
+        ));
+    }
+    if grid.resolution > MAX_RESOLUTION {
+        return Err(ConfigError::new(
+            file,
+            at("resolution"),
+            format!(
+                "resolution {} is absurd (the limit is {MAX_RESOLUTION})",
+                grid.resolution
+            ),
+            "use at most 256 for a sculpture a person can build",
+        ));
+    }
+    if grid.max_cells == 0 {
+        return Err(ConfigError::new(
+            file,
+            at("max_cells"),
+            "max_cells is 0: no grid would fit",
+            "set grid.max_cells to a cell budget such as 134217728 (512³)",
+        ));
+    }
+    for (name, thickness) in config.preprocess.shell.named() {
+        if thickness < 0 {
+            return Err(ConfigError::new(
+                file,
+                at(name),
+                format!(
+                    "shell thickness {name} is {thickness}, but a thickness cannot be negative"
+                ),
+                "use 0 or more voxels; the seed uses 2 on every side",
+            ));
+        }
+    }
+    let opt = &config.optimizer;
+    if opt.max_iterations == 0 {
+        return Err(ConfigError::new(
+            file,
+            at("max_iterations"),
+            "max_iterations is 0: no layer would be optimized",
+            "use the seed's 98",
+        ));
+    }
+    let weights = [
+        ("num_bricks", opt.weights.num_bricks),
+        ("dir_altern", opt.weights.dir_altern),
+        ("same_vedge", opt.weights.same_vedge),
+        ("num_conn_bricks", opt.weights.num_conn_bricks),
+        ("area_conn_bricks", opt.weights.area_conn_bricks),
+        ("num_distinct_color", opt.weights.num_distinct_color),
+    ];
+    for (name, w) in weights {
+        if !w.is_finite() {
+            return Err(ConfigError::new(
+                file,
+                at(name),
+                format!("weight {name} is {w}, not a finite number"),
+                "use a finite weight such as the seed's",
+            ));
+        }
+    }
+    Ok(())
+}
+
+pub fn check_library(
+    lib: LibraryFile,
+    file: &Path,
+    source: &str,
+) -> Result<BrickLibrary, ConfigError> {
+    let at = |key: &str, nth: usize| locate(source, key, nth);
+    if lib.bricks.is_empty() {
+        return Err(ConfigError::new(
+            file,
+            at("bricks", 0),
+            "the library has no bricks",
+            "list at least a 1x1x1 brick",
+        ));
+    }
+    if lib.bricks.len() > usize::from(u8::MAX) {
+        return Err(ConfigError::new(
+            file,
+            at("bricks", 0),
+            format!(
+                "the library has {} types; at most 255 are supported",
+                lib.bricks.len()
+            ),
+            "remove the types you do not own",
+        ));
+    }
+    let mut types: Vec<BrickType> = Vec::with_capacity(lib.bricks.len());
+    for (i, entry) in lib.bricks.into_iter().enumerate() {
+        let (w, h, l) = entry.size;
+        if w == 0 || h == 0 || l == 0 {
+            return Err(ConfigError::new(
+                file,
+                at("size", i),
+                format!(
+                    "brick {} has size ({w}, {h}, {l}), but no side can be 0",
+                    i + 1
+                ),
+                "give width, height and length of at least 1",
+            ));
+        }
+        if w > 64 || h > 64 || l > 64 {
+            return Err(ConfigError::new(
+                file,
+                at("size", i),
+                format!(
+                    "brick {} has size ({w}, {h}, {l}); sides over 64 are not supported",
+                    i + 1
+                ),
+                "use real LEGO sizes",
+            ));
+        }
+        if !(0.0..=1.0).contains(&entry.split_probability) {
+            return Err(ConfigError::new(
+                file,
+                at("split_probability", i),
+                format!(
+                    "brick {} has split_probability {}, outside [0, 1]",
+                    i + 1,
+                    entry.split_probability
+                ),
+                "use a probability between 0 and 1",
+            ));
+        }
+        let (width, length) = (w.min(l), w.max(l));
+        if let Some(prev) = types
+            .iter()
+            .position(|t| t.width == width && t.length == length && t.height == h)
+        {
+            return Err(ConfigError::new(
+                file,
+                at("size", i),
+                format!(
+                    "brick {} ({w}x{h}x{l}) duplicates brick {} (1x2 and 2x1 are the same type)",
+                    i + 1,
+                    prev + 1
+                ),
+                "merge the two entries and add their quantities",
+            ));
+        }
+        types.push(BrickType {
+            width,
+            height: h,
+            length,
+            quantity: entry.quantity,
+            split_probability: entry.split_probability,
+            part: entry.part,
+            name: entry.name,
+        });
+    }
+    if !types
+        .iter()
+        .any(|t| t.width == 1 && t.height == 1 && t.length == 1)
+    {
+        return Err(ConfigError::new(
+            file,
+            at("bricks", 0),
+            "the library has no 1x1x1 brick, so not every voxel can be filled",
+            "add (size: (1, 1, 1), ...) to the library",
+        ));
+    }
+    Ok(BrickLibrary::from_types(lib.name, types))
+}

@@ -1,0 +1,15 @@
+//! Legolizer turns a triangle mesh or a voxel model into a LEGO sculpture a
+//! person can build: voxelize, preprocess, optimize the brick layout with a
+//! cellular automaton, refine, and write building instructions.
+//!
+//! Each stage is a plain function over plain data; the ECS plugins schedule
+//! them (see `docs/architecture.md`).
+
+pub mod atomic_write;
+pub mod cli;
+pub mod config;
+pub mod input;
+pub mod mesh;
+pub mod prepare;
+pub mod stage_times;
+pub mod voxel;

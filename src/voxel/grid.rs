@@ -1,0 +1,250 @@
+//! The dense voxel grid and its placement in model space.
+
+use crate::config::VoxelAspect;
+use glam::{DVec3, IVec3, UVec3};
+use serde::Serialize;
+
+/// Where a grid sits in model space: voxel (i, j, k) spans
+/// `origin + (i, j, k) * voxel_size` to `origin + (i+1, j+1, k+1) * voxel_size`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct GridSpec {
+    pub dims: UVec3,
+    pub origin: DVec3,
+    pub voxel_size: DVec3,
+}
+
+/// Why a grid could not be placed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GridError {
+    #[error(
+        "a {nx}x{ny}x{nz} grid has {cells} cells, over the budget of {budget} (about {mib} MiB per grid)\n  fix: lower --resolution or raise grid.max_cells in the config"
+    )]
+    TooLarge {
+        nx: u64,
+        ny: u64,
+        nz: u64,
+        cells: u64,
+        budget: u64,
+        mib: u64,
+    },
+    #[error("the model has no extent (all its vertices coincide)\n  fix: check the input file")]
+    NoExtent,
+}
+
+impl GridSpec {
+    /// Fits a grid around `lo..hi` with `resolution` voxels along the longest
+    /// axis (counted in voxels), centred on the model.
+    pub fn fit(
+        lo: DVec3,
+        hi: DVec3,
+        resolution: u32,
+        aspect: VoxelAspect,
+        max_cells: u64,
+    ) -> Result<Self, GridError> {
+        let extent = hi - lo;
+        let ratio = aspect.height_ratio();
+        let longest = extent.x.max(extent.y / ratio).max(extent.z);
+        if longest.is_nan() || longest <= 0.0 || !longest.is_finite() {
+            return Err(GridError::NoExtent);
+        }
+        let width = longest / resolution as f64;
+        let voxel_size = DVec3::new(width, width * ratio, width);
+        // Tolerate rounding so an extent of exactly n voxels gives n, not n+1.
+        let count = |e: f64, s: f64| ((e / s) - 1e-9).ceil().max(1.0) as u64;
+        let (nx, ny, nz) = (
+            count(extent.x, voxel_size.x),
+            count(extent.y, voxel_size.y),
+            count(extent.z, voxel_size.z),
+        );
+        let cells = nx * ny * nz;
+        if cells > max_cells {
+            return Err(GridError::TooLarge {
+                nx,
+                ny,
+                nz,
+                cells,
+                budget: max_cells,
+                mib: cells * 6 / (1 << 20),
+            });
+        }
+        let dims = UVec3::new(nx as u32, ny as u32, nz as u32);
+        let origin = (lo + hi) * 0.5 - dims.as_dvec3() * voxel_size * 0.5;
+        Ok(Self {
+            dims,
+            origin,
+            voxel_size,
+        })
+    }
+
+    /// A grid of unit voxels at the origin, for voxel input.
+    pub fn unit(dims: UVec3) -> Self {
+        Self {
+            dims,
+            origin: DVec3::ZERO,
+            voxel_size: DVec3::ONE,
+        }
+    }
+
+    /// Model-space point in grid units (voxel (i, j, k) spans i..i+1, ...).
+    pub fn to_grid(&self, p: DVec3) -> DVec3 {
+        (p - self.origin) / self.voxel_size
+    }
+}
+
+/// A dense occupancy grid, layer-major (y slowest) so that one layer of the
+/// automaton is one contiguous slice.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct VoxelGrid {
+    dims: UVec3,
+    cells: Vec<bool>,
+}
+
+impl VoxelGrid {
+    pub fn new(dims: UVec3) -> Self {
+        Self {
+            dims,
+            cells: vec![false; (dims.x as usize) * (dims.y as usize) * (dims.z as usize)],
+        }
+    }
+
+    pub fn from_cells(dims: UVec3, cells: impl IntoIterator<Item = UVec3>) -> Self {
+        let mut grid = Self::new(dims);
+        for c in cells {
+            grid.set(c, true);
+        }
+        grid
+    }
+
+    pub fn dims(&self) -> UVec3 {
+        self.dims
+    }
+
+    pub fn len(&self) -> usize {
+        self.cells.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.cells.is_empty()
+    }
+
+    #[inline]
+    pub fn index(&self, c: UVec3) -> usize {
+        ((c.y as usize * self.dims.z as usize) + c.z as usize) * self.dims.x as usize + c.x as usize
+    }
+
+    #[inline]
+    pub fn coord(&self, index: usize) -> UVec3 {
+        let nx = self.dims.x as usize;
+        let nz = self.dims.z as usize;
+        UVec3::new(
+            (index % nx) as u32,
+            (index / (nx * nz)) as u32,
+            ((index / nx) % nz) as u32,
+        )
+    }
+
+    #[inline]
+    pub fn contains(&self, c: IVec3) -> bool {
+        c.cmpge(IVec3::ZERO).all() && c.cmplt(self.dims.as_ivec3()).all()
+    }
+
+    #[inline]
+    pub fn get(&self, c: UVec3) -> bool {
+        self.cells[self.index(c)]
+    }
+
+    /// Occupancy at a signed coordinate; outside the grid is empty.
+    #[inline]
+    pub fn get_signed(&self, c: IVec3) -> bool {
+        self.contains(c) && self.cells[self.index(c.as_uvec3())]
+    }
+
+    #[inline]
+    pub fn set(&mut self, c: UVec3, value: bool) {
+        let i = self.index(c);
+        self.cells[i] = value;
+    }
+
+    #[inline]
+    pub fn get_index(&self, i: usize) -> bool {
+        self.cells[i]
+    }
+
+    #[inline]
+    pub fn set_index(&mut self, i: usize, value: bool) {
+        self.cells[i] = value;
+    }
+
+    pub fn count(&self) -> usize {
+        self.cells.iter().filter(|&&c| c).count()
+    }
+
+    /// Occupied cells in index order (layer by layer).
+    pub fn occupied(&self) -> impl Iterator<Item = UVec3> + '_ {
+        self.cells
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| **c)
+            .map(|(i, _)| self.coord(i))
+    }
+
+    /// Cells set in either grid.
+    pub fn union(&self, other: &VoxelGrid) -> VoxelGrid {
+        assert_eq!(self.dims, other.dims);
+        VoxelGrid {
+            dims: self.dims,
+            cells: self
+                .cells
+                .iter()
+                .zip(&other.cells)
+                .map(|(a, b)| *a || *b)
+                .collect(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn index_and_coord_are_inverse() {
+        let g = VoxelGrid::new(UVec3::new(3, 4, 5));
+        for i in 0..g.len() {
+            assert_eq!(g.index(g.coord(i)), i);
+        }
+        assert_eq!(g.index(UVec3::new(1, 0, 0)), 1);
+        assert_eq!(g.index(UVec3::new(0, 1, 0)), 15);
+    }
+
+    #[test]
+    fn fit_counts_voxels_along_the_longest_axis() {
+        let spec = GridSpec::fit(
+            DVec3::ZERO,
+            DVec3::new(12.0, 12.0, 6.0),
+            12,
+            VoxelAspect::Brick,
+            1 << 20,
+        )
+        .unwrap();
+        assert_eq!(spec.dims, UVec3::new(12, 10, 6));
+        assert!((spec.voxel_size.y - 1.2).abs() < 1e-12);
+        assert!(spec.origin.abs_diff_eq(DVec3::ZERO, 1e-9));
+        let tall = GridSpec::fit(
+            DVec3::ZERO,
+            DVec3::new(1.0, 12.0, 1.0),
+            10,
+            VoxelAspect::Cube,
+            1 << 20,
+        )
+        .unwrap();
+        assert_eq!(tall.dims.y, 10);
+    }
+
+    #[test]
+    fn fit_refuses_grids_over_budget() {
+        let err = GridSpec::fit(DVec3::ZERO, DVec3::ONE, 100, VoxelAspect::Cube, 1000).unwrap_err();
+        assert!(err.to_string().contains("1000000 cells"), "{err}");
+        assert!(err.to_string().contains("--resolution"), "{err}");
+    }
+}

@@ -1,0 +1,66 @@
+//! The project's voxel JSON: dims, placement in model units (y up) and the
+//! occupied cells.
+
+use super::VoxelModel;
+use crate::voxel::grid::{GridSpec, VoxelGrid};
+use glam::{DVec3, UVec3};
+use serde::{Deserialize, Serialize};
+
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct VoxelJson {
+    dims: [u32; 3],
+    origin: [f64; 3],
+    voxel_size: [f64; 3],
+    cells: Vec<[u32; 3]>,
+}
+
+pub fn encode(model: &VoxelModel) -> Vec<u8> {
+    let doc = VoxelJson {
+        dims: model.spec.dims.to_array(),
+        origin: model.spec.origin.to_array(),
+        voxel_size: model.spec.voxel_size.to_array(),
+        cells: model.grid.occupied().map(|c| c.to_array()).collect(),
+    };
+    serde_json::to_vec(&doc).expect("voxel JSON serializes")
+}
+
+pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
+    let doc: VoxelJson = serde_json::from_slice(bytes).map_err(|e| e.to_string())?;
+    let dims = UVec3::from_array(doc.dims);
+    if dims.cmpeq(UVec3::ZERO).any() {
+        return Err(format!("dims {:?} has a zero side", doc.dims));
+    }
+    let cells = dims.x as u64 * dims.y as u64 * dims.z as u64;
+    if cells > 1 << 30 {
+        return Err(format!(
+            "dims {:?} is absurdly large ({cells} cells)",
+            doc.dims
+        ));
+    }
+    let voxel_size = DVec3::from_array(doc.voxel_size);
+    if !voxel_size.is_finite()
+        || voxel_size.min_element() <= 0.0
+        || !DVec3::from_array(doc.origin).is_finite()
+    {
+        return Err("origin and voxel_size must be finite, voxel_size positive".into());
+    }
+    let mut grid = VoxelGrid::new(dims);
+    for (n, c) in doc.cells.iter().enumerate() {
+        let c = UVec3::from_array(*c);
+        if c.cmpge(dims).any() {
+            return Err(format!(
+                "cell {n} at {:?} is outside dims {:?}",
+                c.to_array(),
+                doc.dims
+            ));
+        }
+        grid.set(c, true);
+    }
+    let spec = GridSpec {
+        dims,
+        origin: DVec3::from_array(doc.origin),
+        voxel_size,
+    };
+    Ok(VoxelModel { spec, grid })
+}

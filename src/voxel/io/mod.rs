@@ -1,0 +1,112 @@
+//! Voxel files: the project's JSON, MagicaVoxel `.vox` and `.binvox`, read
+//! and written by extension.
+
+mod binvox;
+mod json;
+mod magica;
+
+use super::grid::{GridSpec, VoxelGrid};
+use std::path::{Path, PathBuf};
+
+/// A grid with its placement, as read from or written to a voxel file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VoxelModel {
+    pub spec: GridSpec,
+    pub grid: VoxelGrid,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VoxelFormat {
+    Json,
+    MagicaVoxel,
+    Binvox,
+}
+
+impl VoxelFormat {
+    pub fn from_path(path: &Path) -> Option<Self> {
+        let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+        match ext.as_str() {
+            "json" => Some(Self::Json),
+            "vox" => Some(Self::MagicaVoxel),
+            "binvox" => Some(Self::Binvox),
+            _ => None,
+        }
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum VoxelIoError {
+    #[error("{path}: cannot read: {reason}\n  fix: check the path")]
+    Read { path: PathBuf, reason: String },
+    #[error("{path}: not a valid {format} file: {reason}\n  fix: {fix}")]
+    Parse {
+        path: PathBuf,
+        format: &'static str,
+        reason: String,
+        fix: &'static str,
+    },
+    #[error("{path}: {reason}\n  fix: {fix}")]
+    Unwritable {
+        path: PathBuf,
+        reason: String,
+        fix: &'static str,
+    },
+}
+
+pub fn read(path: &Path, format: VoxelFormat) -> Result<VoxelModel, VoxelIoError> {
+    let bytes = std::fs::read(path).map_err(|e| VoxelIoError::Read {
+        path: path.into(),
+        reason: e.to_string(),
+    })?;
+    let parsed = match format {
+        VoxelFormat::Json => json::parse(&bytes),
+        VoxelFormat::MagicaVoxel => magica::parse(&bytes),
+        VoxelFormat::Binvox => binvox::parse(&bytes),
+    };
+    parsed.map_err(|reason| VoxelIoError::Parse {
+        path: path.into(),
+        format: format.name(),
+        reason,
+        fix: format.fix(),
+    })
+}
+
+/// Encodes a model; the caller writes the bytes atomically.
+pub fn encode(
+    model: &VoxelModel,
+    format: VoxelFormat,
+    path: &Path,
+) -> Result<Vec<u8>, VoxelIoError> {
+    let encoded = match format {
+        VoxelFormat::Json => Ok(json::encode(model)),
+        VoxelFormat::MagicaVoxel => magica::encode(model),
+        VoxelFormat::Binvox => Ok(binvox::encode(model)),
+    };
+    encoded.map_err(|reason| VoxelIoError::Unwritable {
+        path: path.into(),
+        reason,
+        fix: "MagicaVoxel models are at most 256 voxels per side: lower --resolution or write .json/.binvox",
+    })
+}
+
+impl VoxelFormat {
+    fn name(self) -> &'static str {
+        match self {
+            Self::Json => "voxel JSON",
+            Self::MagicaVoxel => "MagicaVoxel .vox",
+            Self::Binvox => "binvox",
+        }
+    }
+
+    fn fix(self) -> &'static str {
+        match self {
+            Self::Json => {
+                "the file must be {\"dims\": [nx, ny, nz], \"origin\": [..], \"voxel_size\": [..], \"cells\": [[i, j, k], ...]}"
+            }
+            Self::MagicaVoxel => "save the model again from MagicaVoxel",
+            Self::Binvox => {
+                "the file must start with `#binvox 1` and a `dim`, `translate`, `scale` and `data` header"
+            }
+        }
+    }
+}

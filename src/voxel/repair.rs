@@ -1,0 +1,144 @@
+//! The hybrid repairs of the ray result from a thicker, solid reference
+//! (the seed's Algorithms 3 and 4).
+
+use super::components::NEIGHBOURS_6;
+use super::grid::VoxelGrid;
+use glam::IVec3;
+
+/// Algorithm 3: add a reference voxel to `ray` wherever doing so lowers the
+/// number of 6-connected components in its 3×3×3 neighbourhood, i.e. where
+/// it bridges pieces the ray method broke apart. Returns voxels added.
+pub fn repair_connectivity(ray: &mut VoxelGrid, reference: &VoxelGrid) -> usize {
+    let mut added = 0;
+    for i in 0..ray.len() {
+        if ray.get_index(i) || !reference.get_index(i) {
+            continue;
+        }
+        let c = ray.coord(i).as_ivec3();
+        let mut mask = 0u32;
+        for (bit, offset) in CUBE_OFFSETS.iter().enumerate() {
+            if ray.get_signed(c + *offset) {
+                mask |= 1 << bit;
+            }
+        }
+        let before = count_components_27(mask);
+        let after = count_components_27(mask | 1 << CENTRE);
+        if after < before {
+            ray.set_index(i, true);
+            added += 1;
+        }
+    }
+    added
+}
+
+/// Algorithm 4: fill an empty voxel whose six neighbours are all occupied in
+/// the reference or in the grid itself (the seed checks both, for references
+/// that did not solidify). Returns voxels added.
+pub fn fill_holes(ray: &mut VoxelGrid, reference: &VoxelGrid) -> usize {
+    let mut added = 0;
+    for i in 0..ray.len() {
+        if ray.get_index(i) {
+            continue;
+        }
+        let c = ray.coord(i).as_ivec3();
+        let surrounded = NEIGHBOURS_6.iter().all(|d| {
+            let n = c + *d;
+            reference.get_signed(n) || ray.get_signed(n)
+        });
+        if surrounded {
+            ray.set_index(i, true);
+            added += 1;
+        }
+    }
+    added
+}
+
+const CENTRE: usize = 13;
+
+/// Offsets of the 3×3×3 neighbourhood; bit `b` of a mask is offset `b`.
+const CUBE_OFFSETS: [IVec3; 27] = {
+    let mut out = [IVec3::ZERO; 27];
+    let mut b = 0;
+    while b < 27 {
+        out[b] = IVec3::new(
+            (b % 3) as i32 - 1,
+            ((b / 3) % 3) as i32 - 1,
+            (b / 9) as i32 - 1,
+        );
+        b += 1;
+    }
+    out
+};
+
+/// For each bit, the bits of its 6-neighbours inside the 3×3×3 cube.
+const CUBE_NEIGHBOURS: [u32; 27] = {
+    let mut out = [0u32; 27];
+    let mut b = 0;
+    while b < 27 {
+        let (x, y, z) = (b % 3, (b / 3) % 3, b / 9);
+        let mut m = 0;
+        if x > 0 {
+            m |= 1 << (b - 1);
+        }
+        if x < 2 {
+            m |= 1 << (b + 1);
+        }
+        if y > 0 {
+            m |= 1 << (b - 3);
+        }
+        if y < 2 {
+            m |= 1 << (b + 3);
+        }
+        if z > 0 {
+            m |= 1 << (b - 9);
+        }
+        if z < 2 {
+            m |= 1 << (b + 9);
+        }
+        out[b] = m;
+        b += 1;
+    }
+    out
+};
+
+/// 6-connected components among the set bits of a 3×3×3 mask.
+fn count_components_27(mut remaining: u32) -> u32 {
+    let mut count = 0;
+    while remaining != 0 {
+        let mut component = remaining & remaining.wrapping_neg();
+        loop {
+            let mut grown = component;
+            let mut bits = component;
+            while bits != 0 {
+                let b = bits.trailing_zeros() as usize;
+                grown |= CUBE_NEIGHBOURS[b];
+                bits &= bits - 1;
+            }
+            grown &= remaining;
+            if grown == component {
+                break;
+            }
+            component = grown;
+        }
+        remaining &= !component;
+        count += 1;
+    }
+    count
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn components_of_small_masks() {
+        assert_eq!(count_components_27(0), 0);
+        assert_eq!(count_components_27(1), 1);
+        // Two opposite corners: not 6-connected.
+        assert_eq!(count_components_27(1 | 1 << 26), 2);
+        // A straight line through the centre along x.
+        assert_eq!(count_components_27(1 << 12 | 1 << 13 | 1 << 14), 1);
+        // Ends of that line without the centre.
+        assert_eq!(count_components_27(1 << 12 | 1 << 14), 2);
+    }
+}

@@ -1,0 +1,150 @@
+//! Every config error names the file, the line and column, and a fix.
+
+use legolizer::config::{ConfigError, Settings};
+use std::path::{Path, PathBuf};
+
+const DEFAULT: &str = include_str!("../config/default.ron");
+const LIBRARY: &str = include_str!("../config/bricks/lego-5623x2.ron");
+
+/// Loads `config` text with `library` text standing in for the brick file.
+fn load(config: &str, library: &str) -> Result<Settings, ConfigError> {
+    let lib = library.to_string();
+    Settings::from_source(Path::new("test.ron"), config, move |_| {
+        Ok((PathBuf::from("lib.ron"), lib))
+    })
+}
+
+fn config_error(config: &str) -> ConfigError {
+    load(config, LIBRARY).expect_err("config should be rejected")
+}
+
+fn library_error(library: &str) -> ConfigError {
+    load(DEFAULT, library).expect_err("library should be rejected")
+}
+
+fn line_of(text: &str, needle: &str) -> usize {
+    text.lines()
+        .position(|l| l.contains(needle))
+        .expect("needle in text")
+        + 1
+}
+
+#[test]
+fn the_shipped_config_and_library_are_valid() {
+    let settings = load(DEFAULT, LIBRARY).unwrap();
+    assert_eq!(settings.config.optimizer.max_iterations, 98);
+    assert_eq!(settings.config.optimizer.merge_fail_limit, 11);
+    assert_eq!(settings.config.optimizer.weights.num_conn_bricks, -4.0);
+    assert_eq!(settings.library.types.len(), 11);
+    let quantities: Vec<u32> = settings.library.types.iter().map(|t| t.quantity).collect();
+    assert_eq!(quantities, [128, 280, 40, 32, 20, 14, 212, 76, 76, 14, 8]);
+    assert_eq!(Settings::embedded_default().config, settings.config);
+}
+
+#[test]
+fn syntax_errors_carry_ron_positions() {
+    let broken = DEFAULT.replace("resolution: 32,", "resolution: 32,,");
+    let e = config_error(&broken);
+    assert_eq!(e.file, PathBuf::from("test.ron"));
+    assert_eq!(e.line, line_of(&broken, "resolution: 32,,"));
+    assert!(
+        e.to_string().starts_with(&format!("test.ron:{}:", e.line)),
+        "{e}"
+    );
+}
+
+#[test]
+fn unknown_fields_are_rejected_with_the_allowed_names() {
+    let typo = DEFAULT.replace("resolution: 32,", "resolutoin: 32,");
+    let e = config_error(&typo);
+    assert_eq!(e.line, line_of(&typo, "resolutoin"));
+    assert!(e.message.contains("resolutoin"), "{e}");
+    assert!(e.fix.contains("resolution"), "{e}");
+}
+
+#[test]
+fn a_wrong_type_is_positioned() {
+    let bad = DEFAULT.replace("resolution: 32,", "resolution: -3,");
+    let e = config_error(&bad);
+    assert_eq!(e.line, line_of(&bad, "resolution: -3"));
+}
+
+#[test]
+fn zero_and_absurd_resolutions_are_rejected() {
+    let zero = DEFAULT.replace("resolution: 32,", "resolution: 0,");
+    let e = config_error(&zero);
+    assert_eq!((e.line, e.col), (line_of(&zero, "resolution: 0"), 9));
+    assert!(e.message.contains("resolution is 0"), "{e}");
+    let huge = DEFAULT.replace("resolution: 32,", "resolution: 100000,");
+    let e = config_error(&huge);
+    assert!(e.message.contains("absurd"), "{e}");
+    assert_eq!(e.line, line_of(&huge, "resolution: 100000"));
+}
+
+#[test]
+fn negative_thickness_is_rejected() {
+    let bad = DEFAULT.replace("top: 2,", "top: -1,");
+    let e = config_error(&bad);
+    assert!(e.message.contains("top is -1"), "{e}");
+    assert_eq!(e.line, line_of(&bad, "top: -1"));
+}
+
+#[test]
+fn unknown_enum_variants_list_the_choices() {
+    let bad = DEFAULT.replace("method: Hybrid", "method: Magic");
+    let e = config_error(&bad);
+    assert!(e.fix.contains("Hybrid"), "{e}");
+}
+
+#[test]
+fn zero_size_bricks_are_rejected() {
+    let bad = LIBRARY.replace("size: (1, 1, 3)", "size: (1, 0, 3)");
+    let e = library_error(&bad);
+    assert_eq!(e.file, PathBuf::from("lib.ron"));
+    assert_eq!(e.line, line_of(&bad, "size: (1, 0, 3)"));
+    assert!(e.message.contains("no side can be 0"), "{e}");
+}
+
+#[test]
+fn duplicate_types_are_rejected_even_when_rotated() {
+    let bad = LIBRARY.replace("size: (1, 1, 3)", "size: (2, 1, 1)");
+    let e = library_error(&bad);
+    assert_eq!(e.line, line_of(&bad, "size: (2, 1, 1)"));
+    assert!(e.message.contains("duplicates brick 2"), "{e}");
+}
+
+#[test]
+fn a_library_without_1x1_is_rejected() {
+    let bad = LIBRARY.replace("size: (1, 1, 1)", "size: (1, 1, 10)");
+    let e = library_error(&bad);
+    assert!(e.message.contains("no 1x1x1 brick"), "{e}");
+}
+
+#[test]
+fn probabilities_outside_the_unit_interval_are_rejected() {
+    let bad = LIBRARY.replace(
+        "split_probability: 0.6, part: \"3010\"",
+        "split_probability: 1.5, part: \"3010\"",
+    );
+    let e = library_error(&bad);
+    assert_eq!(e.line, line_of(&bad, "1.5"));
+    assert!(e.message.contains("outside [0, 1]"), "{e}");
+}
+
+#[test]
+fn missing_files_name_the_path() {
+    let e = Settings::load(Path::new("no/such/config.ron")).unwrap_err();
+    assert!(
+        e.to_string().starts_with("no/such/config.ron: cannot read"),
+        "{e}"
+    );
+    let dir = std::env::temp_dir().join("legolizer-config-test");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("c.ron"),
+        DEFAULT.replace("bricks/lego-5623x2.ron", "bricks/none.ron"),
+    )
+    .unwrap();
+    let e = Settings::load(&dir.join("c.ron")).unwrap_err();
+    assert!(e.to_string().contains("none.ron: cannot read"), "{e}");
+}

@@ -1,10 +1,16 @@
 //! The command line: `voxelize`, `build` and `check-config`.
 
 use crate::atomic_write::write_atomic;
+use crate::automaton::CaClock;
+use crate::brick::{BrickColor, Layout};
 use crate::config::{Settings, UpAxis, VoxelMethod};
+use crate::layout_stats::{LayoutStats, layout_stats};
+use crate::pipeline::{PipelineRequest, RunTimes, VoxelData, headless_app, layout_of, run_to_end};
 use crate::prepare::{Prepared, prepare};
+use crate::voxel::GridSpec;
 use crate::voxel::io::{self, VoxelFormat, VoxelModel};
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use indicatif::{ProgressBar, ProgressStyle};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -31,6 +37,16 @@ pub enum Command {
         /// Which grid to write.
         #[arg(long, value_enum, default_value_t = VoxelStage::Hollow)]
         stage: VoxelStage,
+        #[command(flatten)]
+        overrides: Overrides,
+    },
+    /// Voxelize, then optimize the brick layout, and write it as JSON.
+    Build {
+        /// A mesh (.obj) or voxel model (.vox, .binvox, .json).
+        input: PathBuf,
+        /// The layout as JSON.
+        #[arg(short, long)]
+        output: PathBuf,
         #[command(flatten)]
         overrides: Overrides,
     },
@@ -137,6 +153,11 @@ fn execute(command: Command) -> Result<(), String> {
             stage,
             overrides,
         } => voxelize(&input, &output, stage, &overrides),
+        Command::Build {
+            input,
+            output,
+            overrides,
+        } => build(&input, &output, &overrides),
         Command::CheckConfig { file } => {
             let settings = Settings::load(&file).map_err(|e| e.to_string())?;
             say_raw!("{}", settings.to_ron());
@@ -191,15 +212,119 @@ fn voxelize(
     Ok(())
 }
 
+fn build(input: &Path, output: &Path, overrides: &Overrides) -> Result<(), String> {
+    let is_json = output
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+    if !is_json {
+        return Err(format!(
+            "{}: unsupported output type\n  fix: name the layout output .json",
+            output.display()
+        ));
+    }
+    let settings = overrides.settings()?;
+    let request = PipelineRequest {
+        input: input.to_path_buf(),
+        settings: settings.clone(),
+    };
+    let mut app = headless_app(request);
+    let bar = ProgressBar::new(0).with_style(
+        ProgressStyle::with_template("{msg:>10} [{bar:30}] layer {pos}/{len} {elapsed}")
+            .expect("valid template"),
+    );
+    run_to_end(&mut app, |world| {
+        if let Some(clock) = world.get_resource::<CaClock>() {
+            bar.set_length(clock.layers.max(0) as u64);
+            bar.set_position(clock.layer.clamp(0, clock.layers) as u64);
+            bar.set_message("optimize");
+        }
+    })?;
+    bar.finish_and_clear();
+    let world = app.world_mut();
+    let layout = layout_of(world);
+    let data = world.resource::<VoxelData>().clone();
+    let mut times = world.resource::<RunTimes>().0.clone();
+    let weights = settings.config.optimizer.weights;
+    let stats = layout_stats(&layout, &settings.library, &weights);
+    let voxelized = data.voxelized.expect("voxelized");
+    let spec = voxelized.spec;
+    let prepared = Prepared {
+        voxelized,
+        preprocessed: data.preprocessed.expect("preprocessed"),
+        stats: data.stats,
+        times: times.clone(),
+    };
+    let doc = layout_json(&layout, &spec, &settings, &stats);
+    times
+        .time("write", || write_atomic(output, doc.as_bytes()))
+        .map_err(|e| e.to_string())?;
+    say!("{}", summary(input, &prepared));
+    say!("{}", stats.table(&weights));
+    say!(
+        "{} bricks for {} voxels ({:.2} voxels per brick), {} connected component{}",
+        stats.bricks,
+        stats.voxels,
+        stats.voxels as f64 / stats.bricks.max(1) as f64,
+        stats.components.count(),
+        if stats.components.count() == 1 {
+            ""
+        } else {
+            "s"
+        }
+    );
+    say!("time: {} (total {:.1} ms)", times, times.total() * 1e3);
+    say!("wrote {}", output.display());
+    Ok(())
+}
+
+/// The layout document `build -o OUT.json` writes.
+fn layout_json(
+    layout: &Layout,
+    spec: &GridSpec,
+    settings: &Settings,
+    stats: &LayoutStats,
+) -> String {
+    let bricks: Vec<serde_json::Value> = layout
+        .bricks
+        .iter()
+        .map(|b| {
+            let ty = settings
+                .library
+                .get(settings.library.find(b.dims).expect("library size"));
+            serde_json::json!({
+                "type": ty.label(),
+                "part": ty.part,
+                "pos": b.pos.to_array(),
+                "dims": b.dims.to_array(),
+                "color": match b.color {
+                    BrickColor::Wildcard => serde_json::Value::from("wildcard"),
+                    BrickColor::Ldraw(code) => serde_json::Value::from(code),
+                },
+            })
+        })
+        .collect();
+    let doc = serde_json::json!({
+        "grid": { "dims": spec.dims.to_array(), "origin": spec.origin.to_array(), "voxel_size": spec.voxel_size.to_array() },
+        "library": settings.library.name,
+        "seed": settings.config.optimizer.seed,
+        "components": stats.components.count(),
+        "energy": stats.energy,
+        "total_energy": stats.total_energy,
+        "bricks": bricks,
+    });
+    serde_json::to_string_pretty(&doc).expect("layout serializes")
+}
+
 /// The one-line account of the voxel stages.
 pub fn summary(input: &Path, p: &Prepared) -> String {
     let d = p.voxelized.spec.dims;
-    let source = if p.from_voxels {
+    let source = if p.stats.from_voxels {
         "voxel input".to_string()
     } else {
         format!(
             "{} triangles ({} skipped)",
-            p.triangles, p.skipped_triangles
+            p.stats.triangles, p.stats.skipped_triangles
         )
     };
     let pre = &p.preprocessed;

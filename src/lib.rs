@@ -6,10 +6,18 @@
 //! them (see `docs/architecture.md`).
 
 pub mod atomic_write;
+pub mod automaton;
+pub mod brick;
 pub mod cli;
 pub mod config;
+pub mod connectivity;
 pub mod input;
+pub mod layout_stats;
 pub mod mesh;
+pub mod pipeline;
 pub mod prepare;
 pub mod stage_times;
+pub mod union_find;
 pub mod voxel;
+
+pub use pipeline::LegolizerPlugin;

@@ -1,5 +1,6 @@
 //! From an input file to the hollow voxel model the optimizer fills: load,
-//! voxelize, preprocess, each step timed.
+//! voxelize, preprocess. Each step is a plain function, so the CLI can chain
+//! them directly and the pipeline states can run one per stage.
 
 use crate::config::Settings;
 use crate::input::{self, InputError, ModelInput};
@@ -8,15 +9,21 @@ use crate::stage_times::StageTimes;
 use crate::voxel::{self, GridError, GridSpec, Preprocessed, Voxelized};
 use std::path::Path;
 
+/// What the input held.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct InputStats {
+    /// Triangles used and skipped (zero for voxel input).
+    pub triangles: usize,
+    pub skipped_triangles: usize,
+    pub from_voxels: bool,
+}
+
 /// Every grid from input to hollow shell, with what each step did.
 #[derive(Debug, Clone)]
 pub struct Prepared {
     pub voxelized: Voxelized,
     pub preprocessed: Preprocessed,
-    /// Triangles used and skipped (zero for voxel input).
-    pub triangles: usize,
-    pub skipped_triangles: usize,
-    pub from_voxels: bool,
+    pub stats: InputStats,
     pub times: StageTimes,
 }
 
@@ -28,53 +35,65 @@ pub enum PrepareError {
     Grid { path: String, source: GridError },
 }
 
-pub fn prepare(path: &Path, settings: &Settings) -> Result<Prepared, PrepareError> {
-    let mut times = StageTimes::default();
-    let input = times.time("load", || input::load(path))?;
+/// Places the input on the grid and voxelizes it (or repairs voxel input).
+pub fn voxelize_input(
+    path: &Path,
+    input: ModelInput,
+    settings: &Settings,
+) -> Result<(Voxelized, InputStats), PrepareError> {
     let grid_err = |source| PrepareError::Grid {
         path: path.display().to_string(),
         source,
     };
-    let (voxelized, triangles, skipped, from_voxels) = match input {
+    let grid = &settings.config.grid;
+    match input {
         ModelInput::Mesh(mut mesh) => {
-            let grid = &settings.config.grid;
             mesh::to_y_up(&mut mesh, grid.up);
             let (lo, hi) = mesh.bounds().ok_or(GridError::NoExtent).map_err(grid_err)?;
             let spec = GridSpec::fit(lo, hi, grid.resolution, grid.voxel_aspect, grid.max_cells)
                 .map_err(grid_err)?;
-            let method = settings.config.voxelize.method;
-            let v = times.time("voxelize", || voxel::voxelize_mesh(&mesh, spec, method));
-            (v, mesh.triangles.len(), mesh.skipped, false)
+            let v = voxel::voxelize_mesh(&mesh, spec, settings.config.voxelize.method);
+            let stats = InputStats {
+                triangles: mesh.triangles.len(),
+                skipped_triangles: mesh.skipped,
+                from_voxels: false,
+            };
+            Ok((v, stats))
         }
         ModelInput::Voxels(model) => {
             let d = model.grid.dims().as_u64vec3();
             let cells = d.x * d.y * d.z;
-            let budget = settings.config.grid.max_cells;
-            if cells > budget {
+            if cells > grid.max_cells {
                 return Err(grid_err(GridError::TooLarge {
                     nx: d.x,
                     ny: d.y,
                     nz: d.z,
                     cells,
-                    budget,
+                    budget: grid.max_cells,
                     mib: cells * 6 / (1 << 20),
                 }));
             }
-            let v = times.time("voxelize", || {
-                voxel::repair_voxel_input(model.spec, model.grid)
-            });
-            (v, 0, 0, true)
+            let stats = InputStats {
+                from_voxels: true,
+                ..Default::default()
+            };
+            Ok((voxel::repair_voxel_input(model.spec, model.grid), stats))
         }
-    };
+    }
+}
+
+/// All three steps, timed.
+pub fn prepare(path: &Path, settings: &Settings) -> Result<Prepared, PrepareError> {
+    let mut times = StageTimes::default();
+    let input = times.time("load", || input::load(path))?;
+    let (voxelized, stats) = times.time("voxelize", || voxelize_input(path, input, settings))?;
     let preprocessed = times.time("preprocess", || {
         voxel::preprocess(&voxelized.solid, &settings.config.preprocess)
     });
     Ok(Prepared {
         voxelized,
         preprocessed,
-        triangles,
-        skipped_triangles: skipped,
-        from_voxels,
+        stats,
         times,
     })
 }

@@ -1,0 +1,26 @@
+//! Phase 2 as a system: gathers the cells' choices and computes clusters.
+
+use super::rules::cluster::{CellChoice, clusters};
+use super::{CaPhase, CaStep, Clusters};
+use crate::brick::{ActiveLayer, BestMerge, GridPos, Occupancy};
+use bevy::prelude::*;
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_systems(CaStep, cluster.in_set(CaPhase::Cluster));
+}
+
+fn cluster(
+    cells: Query<(Entity, &GridPos, &BestMerge), With<ActiveLayer>>,
+    occupancy: Res<Occupancy>,
+    mut out: ResMut<Clusters>,
+) {
+    let choices: Vec<CellChoice<Entity>> = cells
+        .iter()
+        .map(|(key, pos, best)| CellChoice {
+            key,
+            pivot: pos.0,
+            target: best.0.and_then(|v| occupancy.get(v).map(|t| (t, v))),
+        })
+        .collect();
+    out.0 = clusters(&choices);
+}

@@ -1,0 +1,169 @@
+//! The world seen through the rules' traits: the pointer matrix gives the
+//! entity at a voxel, the query gives its brick.
+
+use crate::brick::{
+    ActiveLayer, Brick, BrickBundle, BrickColor, BrickDims, BrickGrid, BrickStore, GridPos,
+    MergeFails, Occupancy,
+};
+use bevy::ecs::system::SystemParam;
+use bevy::platform::collections::HashMap;
+use bevy::prelude::*;
+
+/// The read-only view of every brick that the probe and score phases use.
+pub type BrickQuery<'w, 's> =
+    Query<'w, 's, (&'static GridPos, &'static BrickDims, &'static BrickColor)>;
+
+pub fn brick_of(pos: &GridPos, dims: &BrickDims, color: &BrickColor) -> Brick {
+    Brick {
+        pos: pos.0,
+        dims: dims.0,
+        color: *color,
+    }
+}
+
+/// Read access for the rules.
+pub struct EcsGrid<'a, 'w, 's> {
+    pub occupancy: &'a Occupancy,
+    pub bricks: &'a BrickQuery<'w, 's>,
+}
+
+impl BrickGrid for EcsGrid<'_, '_, '_> {
+    type Key = Entity;
+
+    fn key_at(&self, c: IVec3) -> Option<Entity> {
+        self.occupancy.get(c)
+    }
+
+    fn brick(&self, key: Entity) -> Brick {
+        let (p, d, c) = self
+            .bricks
+            .get(key)
+            .expect("the pointer matrix points at live bricks");
+        brick_of(p, d, c)
+    }
+}
+
+/// What phase 3 needs to change the world.
+#[derive(SystemParam)]
+pub struct BrickEdits<'w, 's> {
+    pub commands: Commands<'w, 's>,
+    pub occupancy: ResMut<'w, Occupancy>,
+    pub bricks: Query<
+        'w,
+        's,
+        (
+            &'static GridPos,
+            &'static BrickDims,
+            &'static BrickColor,
+            &'static MergeFails,
+        ),
+    >,
+}
+
+/// Write access for the rules. Spawns and despawns are deferred commands,
+/// so bricks made during this phase live in `fresh` until the commands
+/// apply; the pointer matrix is updated at once, so later merges of the
+/// same phase see them.
+pub struct EcsStore<'a, 'w, 's> {
+    edits: &'a mut BrickEdits<'w, 's>,
+    fresh: HashMap<Entity, (Brick, u32)>,
+    fails: HashMap<Entity, u32>,
+}
+
+impl<'a, 'w, 's> EcsStore<'a, 'w, 's> {
+    pub fn new(edits: &'a mut BrickEdits<'w, 's>) -> Self {
+        Self {
+            edits,
+            fresh: HashMap::default(),
+            fails: HashMap::default(),
+        }
+    }
+
+    /// Writes the changed failure counts as components.
+    pub fn finish(self) {
+        for (entity, fails) in self.fails {
+            self.edits.commands.entity(entity).insert(MergeFails(fails));
+        }
+        for (entity, (_, fails)) in self.fresh {
+            if fails > 0 {
+                self.edits.commands.entity(entity).insert(MergeFails(fails));
+            }
+        }
+    }
+
+    fn spawn(&mut self, brick: Brick) -> Entity {
+        let entity = self
+            .edits
+            .commands
+            .spawn((BrickBundle::new(brick), ActiveLayer))
+            .id();
+        self.edits.occupancy.fill(brick.cells(), Some(entity));
+        self.fresh.insert(entity, (brick, 0));
+        entity
+    }
+
+    fn despawn(&mut self, entity: Entity) {
+        let brick = self.brick(entity);
+        self.edits.occupancy.fill(brick.cells(), None);
+        self.fresh.remove(&entity);
+        self.fails.remove(&entity);
+        self.edits.commands.entity(entity).despawn();
+    }
+}
+
+impl BrickGrid for EcsStore<'_, '_, '_> {
+    type Key = Entity;
+
+    fn key_at(&self, c: IVec3) -> Option<Entity> {
+        self.edits.occupancy.get(c)
+    }
+
+    fn brick(&self, key: Entity) -> Brick {
+        if let Some((b, _)) = self.fresh.get(&key) {
+            return *b;
+        }
+        let (p, d, c, _) = self.edits.bricks.get(key).expect("live brick");
+        brick_of(p, d, c)
+    }
+}
+
+impl BrickStore for EcsStore<'_, '_, '_> {
+    fn fails(&self, key: Entity) -> u32 {
+        if let Some((_, f)) = self.fresh.get(&key) {
+            return *f;
+        }
+        if let Some(f) = self.fails.get(&key) {
+            return *f;
+        }
+        self.edits.bricks.get(key).map_or(0, |(_, _, _, f)| f.0)
+    }
+
+    fn set_fails(&mut self, key: Entity, fails: u32) {
+        if let Some((_, f)) = self.fresh.get_mut(&key) {
+            *f = fails;
+        } else {
+            self.fails.insert(key, fails);
+        }
+    }
+
+    fn merge(&mut self, a: Entity, b: Entity, merged: Brick) -> Entity {
+        self.despawn(a);
+        self.despawn(b);
+        self.spawn(merged)
+    }
+
+    fn split(&mut self, key: Entity) {
+        let brick = self.brick(key);
+        self.despawn(key);
+        for c in brick.cells() {
+            self.spawn(Brick::unit(c, brick.color));
+        }
+    }
+}
+
+/// Spawns a brick outside phase 3 (initial layout, restoring a snapshot).
+pub fn spawn_brick(commands: &mut Commands, occupancy: &mut Occupancy, brick: Brick) -> Entity {
+    let entity = commands.spawn(BrickBundle::new(brick)).id();
+    occupancy.fill(brick.cells(), Some(entity));
+    entity
+}

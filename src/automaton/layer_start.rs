@@ -1,0 +1,59 @@
+//! The first step of a layer marks its bricks active and records the layer
+//! as it starts as the best one so far (the seed's initial bestLayerCost).
+
+use super::ecs_grid::{BrickQuery, EcsGrid, brick_of};
+use super::rules::energy::brick_energy;
+use super::{CaClock, CaConfig, CaPhase, CaStep, LayerBest};
+use crate::brick::{ActiveLayer, Occupancy};
+use bevy::prelude::*;
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_systems(
+        CaStep,
+        start_layer.in_set(CaPhase::LayerStart).run_if(first_step),
+    );
+}
+
+fn first_step(clock: Res<CaClock>) -> bool {
+    clock.step == 0 && !clock.finished
+}
+
+fn start_layer(
+    mut commands: Commands,
+    clock: Res<CaClock>,
+    config: Res<CaConfig>,
+    occupancy: Res<Occupancy>,
+    bricks: BrickQuery,
+    mut best: ResMut<LayerBest>,
+) {
+    let grid = EcsGrid {
+        occupancy: &occupancy,
+        bricks: &bricks,
+    };
+    let layer = occupancy.bricks_in_layer(clock.layer);
+    let weights = &config.optimizer.weights;
+    let cost = layer
+        .iter()
+        .map(|&e| brick_energy(&grid, &grid_brick(&bricks, e), weights))
+        .sum();
+    for &e in &layer {
+        commands.entity(e).insert(ActiveLayer);
+    }
+    let window_start = clock.layer - (config.library.max_height() as i32 - 1);
+    let mut window = Vec::new();
+    for y in window_start.max(0)..=clock.layer {
+        window.extend(occupancy.bricks_in_layer(y));
+    }
+    window.sort_unstable();
+    window.dedup();
+    *best = LayerBest {
+        cost,
+        bricks: window.iter().map(|&e| grid_brick(&bricks, e)).collect(),
+        window_start,
+    };
+}
+
+fn grid_brick(bricks: &BrickQuery, e: Entity) -> crate::brick::Brick {
+    let (p, d, c) = bricks.get(e).expect("live brick");
+    brick_of(p, d, c)
+}

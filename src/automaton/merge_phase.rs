@@ -1,0 +1,38 @@
+//! Phase 3 as a system: merges and splits, cluster by cluster.
+
+use super::ecs_grid::{BrickEdits, EcsStore};
+use super::rules::cell_rng::{Purpose, cell_rng};
+use super::rules::merge_split::{MergeOutcome, merge_cluster};
+use super::{CaClock, CaConfig, CaPhase, CaStep, Clusters, StepStats};
+use bevy::prelude::*;
+use rand::RngExt;
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_systems(CaStep, merge_split.in_set(CaPhase::MergeSplit));
+}
+
+fn merge_split(
+    mut edits: BrickEdits,
+    clusters: Res<Clusters>,
+    config: Res<CaConfig>,
+    clock: Res<CaClock>,
+    mut stats: ResMut<StepStats>,
+) {
+    let opt = &config.optimizer;
+    let mut store = EcsStore::new(&mut edits);
+    let mut outcome = MergeOutcome::default();
+    for cluster in &clusters.0 {
+        let roll = |pivot| {
+            cell_rng(opt.seed, clock.layer, clock.step, pivot, Purpose::Split).random::<f64>()
+        };
+        outcome.add(merge_cluster(
+            &mut store,
+            cluster,
+            &config.library,
+            opt.merge_fail_limit,
+            roll,
+        ));
+    }
+    store.finish();
+    stats.outcome = outcome;
+}

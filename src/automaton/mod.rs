@@ -1,0 +1,120 @@
+//! The cellular-automaton brick optimizer (the seed's section 3.4,
+//! Algorithm 6) as Bevy systems.
+//!
+//! One time step of the active layer is its own schedule, [`CaStep`], whose
+//! phases are chained system sets. The headless runner runs it in a tight
+//! loop; a viewer runs it a few times per frame. Either way the layout is
+//! the same for the same config and seed.
+
+mod advance_phase;
+mod cluster_phase;
+pub mod ecs_grid;
+mod layer_start;
+mod merge_phase;
+mod probe_phase;
+pub mod rules;
+mod score_phase;
+
+pub use advance_phase::next_layer;
+
+use crate::brick::Brick;
+use crate::config::{BrickLibrary, OptimizerConfig};
+use bevy::ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
+use bevy::prelude::*;
+use rules::cluster::Cluster;
+use rules::merge_split::MergeOutcome;
+
+/// One time step of the automaton on the active layer.
+#[derive(ScheduleLabel, Debug, Clone, PartialEq, Eq, Hash)]
+pub struct CaStep;
+
+/// The phases of a time step, in order.
+#[derive(SystemSet, Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum CaPhase {
+    /// First step of a layer: mark its bricks active and snapshot it.
+    LayerStart,
+    /// Phase 1: each cell picks its lowest-energy merge.
+    Probe,
+    /// Phase 2: clusters of cells joined by their best merges.
+    Cluster,
+    /// Phase 3: merge along the clusters; split bricks that keep failing.
+    MergeSplit,
+    /// The layer's cost; keep the best layer seen.
+    Score,
+    /// Next step, or restore the best layer and move up.
+    Advance,
+}
+
+/// The library and parameters the automaton runs with.
+#[derive(Resource, Debug, Clone)]
+pub struct CaConfig {
+    pub library: BrickLibrary,
+    pub optimizer: OptimizerConfig,
+}
+
+/// Where the automaton is: the active layer, the time step within it.
+#[derive(Resource, Debug, Clone, Default)]
+pub struct CaClock {
+    pub layer: i32,
+    pub step: u32,
+    /// Number of layers in the grid.
+    pub layers: i32,
+    /// Steps run so far over all layers.
+    pub total_steps: u64,
+    pub finished: bool,
+}
+
+/// The best state of the active layer seen so far (LM_bestLayer), over the
+/// bricks reaching into the layers a merge of this layer can touch.
+#[derive(Resource, Debug, Clone, Default)]
+pub struct LayerBest {
+    pub cost: f64,
+    pub bricks: Vec<Brick>,
+    /// Lowest layer of the snapshot window.
+    pub window_start: i32,
+}
+
+/// Phase 2's result, consumed by phase 3.
+#[derive(Resource, Debug, Clone, Default)]
+pub struct Clusters(pub Vec<Cluster<Entity>>);
+
+/// What the last time step did, for progress displays and the viewer.
+#[derive(Resource, Debug, Clone, Default)]
+pub struct StepStats {
+    pub outcome: MergeOutcome,
+    pub layer_cost: f64,
+    pub bricks_in_layer: usize,
+}
+
+pub(crate) fn plugin(app: &mut App) {
+    // The phases are a strict chain, so a multi-threaded executor would only
+    // add hand-offs between threads; parallelism lives inside the probe.
+    app.init_schedule(CaStep)
+        .edit_schedule(CaStep, |s| {
+            s.set_executor(SingleThreadedExecutor::new());
+        })
+        .init_resource::<CaClock>()
+        .init_resource::<LayerBest>()
+        .init_resource::<Clusters>()
+        .init_resource::<StepStats>()
+        .configure_sets(
+            CaStep,
+            (
+                CaPhase::LayerStart,
+                CaPhase::Probe,
+                CaPhase::Cluster,
+                CaPhase::MergeSplit,
+                CaPhase::Score,
+                CaPhase::Advance,
+            )
+                .chain(),
+        );
+    app.add_plugins((
+        layer_start::plugin,
+        probe_phase::plugin,
+        cluster_phase::plugin,
+        merge_phase::plugin,
+        score_phase::plugin,
+        advance_phase::plugin,
+    ));
+}

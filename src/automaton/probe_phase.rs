@@ -1,0 +1,71 @@
+//! Phase 1 as a system: every active cell stores its best merge. Cells are
+//! independent here, so the probe runs in parallel when configured to;
+//! each cell draws its tie-breaks from its own random stream, so the result
+//! is the same either way.
+
+use super::ecs_grid::{BrickQuery, EcsGrid, brick_of};
+use super::rules::cell_rng::{Purpose, cell_rng};
+use super::rules::probe::best_merge;
+use super::{CaClock, CaConfig, CaPhase, CaStep};
+use crate::brick::{ActiveLayer, BestMerge, BrickColor, BrickDims, GridPos, Occupancy};
+use bevy::prelude::*;
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_systems(CaStep, probe.in_set(CaPhase::Probe));
+}
+
+type Cells<'w, 's> = Query<
+    'w,
+    's,
+    (
+        Entity,
+        &'static GridPos,
+        &'static BrickDims,
+        &'static BrickColor,
+        &'static mut BestMerge,
+    ),
+    With<ActiveLayer>,
+>;
+
+fn probe(
+    mut cells: Cells,
+    bricks: BrickQuery,
+    occupancy: Res<Occupancy>,
+    config: Res<CaConfig>,
+    clock: Res<CaClock>,
+) {
+    let grid = EcsGrid {
+        occupancy: &occupancy,
+        bricks: &bricks,
+    };
+    let opt = &config.optimizer;
+    let choose = |(entity, pos, dims, color, mut best): (
+        Entity,
+        &GridPos,
+        &BrickDims,
+        &BrickColor,
+        Mut<BestMerge>,
+    )| {
+        let cell = brick_of(pos, dims, color);
+        let mut rng = cell_rng(
+            opt.seed,
+            clock.layer,
+            clock.step,
+            cell.pos,
+            Purpose::TieBreak,
+        );
+        best.0 = best_merge(
+            &grid,
+            entity,
+            &cell,
+            &config.library,
+            &opt.weights,
+            &mut rng,
+        );
+    };
+    if opt.parallel_probe {
+        cells.par_iter_mut().for_each(choose);
+    } else {
+        cells.iter_mut().for_each(choose);
+    }
+}

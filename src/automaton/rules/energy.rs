@@ -1,0 +1,112 @@
+//! The local heuristic energy of a brick (the seed's Definition 6).
+//!
+//! Every term looks at the distinct bricks directly above and below (the
+//! connectivity of Definition 2): a neighbour covering several of the
+//! brick's cells counts once.
+
+use crate::brick::{Brick, BrickColor, BrickGrid};
+use crate::config::EnergyWeights;
+use glam::IVec3;
+use serde::Serialize;
+
+/// The six energy terms of one brick (or, summed, of a layout).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct EnergyTerms {
+    /// 1 per brick.
+    pub num_bricks: u32,
+    /// Vertical neighbours whose long axis differs from this brick's
+    /// (0 for square bricks, and square neighbours never count).
+    pub dir_altern: u32,
+    /// Unit edges of this brick's outline that a vertical neighbour's
+    /// outline also has (a vertical cut running through both).
+    pub same_vedge: u32,
+    /// Distinct vertical neighbours.
+    pub num_conn_bricks: u32,
+    /// Their footprint areas, summed.
+    pub area_conn_bricks: u32,
+    /// Distinct colours among them (the wildcard is a colour too).
+    pub num_distinct_color: u32,
+}
+
+impl EnergyTerms {
+    pub fn total(&self, w: &EnergyWeights) -> f64 {
+        w.num_bricks * self.num_bricks as f64
+            + w.dir_altern * self.dir_altern as f64
+            + w.same_vedge * self.same_vedge as f64
+            + w.num_conn_bricks * self.num_conn_bricks as f64
+            + w.area_conn_bricks * self.area_conn_bricks as f64
+            + w.num_distinct_color * self.num_distinct_color as f64
+    }
+
+    pub fn add(&mut self, o: &EnergyTerms) {
+        self.num_bricks += o.num_bricks;
+        self.dir_altern += o.dir_altern;
+        self.same_vedge += o.same_vedge;
+        self.num_conn_bricks += o.num_conn_bricks;
+        self.area_conn_bricks += o.area_conn_bricks;
+        self.num_distinct_color += o.num_distinct_color;
+    }
+}
+
+/// The terms of `brick` placed in `grid` (which need not contain it: phase
+/// 1 evaluates merges before making them).
+pub fn brick_terms<G: BrickGrid>(grid: &G, brick: &Brick) -> EnergyTerms {
+    let mut neighbours: Vec<(G::Key, Brick)> = Vec::with_capacity(8);
+    let below = brick.pos.y - 1;
+    let above = brick.end().y;
+    for y in [below, above] {
+        for c in brick.footprint_at(y) {
+            if let Some((k, b)) = grid.brick_at(c)
+                && !neighbours.iter().any(|(n, _)| *n == k)
+            {
+                neighbours.push((k, b));
+            }
+        }
+    }
+    let own_axis = brick.long_axis();
+    let dir_altern = match own_axis {
+        None => 0,
+        Some(axis) => neighbours
+            .iter()
+            .filter(|(_, n)| n.long_axis().is_some_and(|a| a != axis))
+            .count() as u32,
+    };
+    let mut colors: Vec<BrickColor> = neighbours.iter().map(|(_, n)| n.color).collect();
+    colors.sort_unstable();
+    colors.dedup();
+    EnergyTerms {
+        num_bricks: 1,
+        dir_altern,
+        same_vedge: same_vedges(grid, brick, below) + same_vedges(grid, brick, above),
+        num_conn_bricks: neighbours.len() as u32,
+        area_conn_bricks: neighbours.iter().map(|(_, n)| n.area()).sum(),
+        num_distinct_color: colors.len() as u32,
+    }
+}
+
+/// Unit edges of the brick's outline at layer `y` where the brick covering
+/// the inside cell stops too (the outside cell is not the same brick).
+fn same_vedges<G: BrickGrid>(grid: &G, brick: &Brick, y: i32) -> u32 {
+    let (p, e) = (brick.pos, brick.end());
+    let mut count = 0;
+    let mut check = |inside: IVec3, outside: IVec3| {
+        if let Some(k) = grid.key_at(inside)
+            && grid.key_at(outside) != Some(k)
+        {
+            count += 1;
+        }
+    };
+    for x in p.x..e.x {
+        check(IVec3::new(x, y, p.z), IVec3::new(x, y, p.z - 1));
+        check(IVec3::new(x, y, e.z - 1), IVec3::new(x, y, e.z));
+    }
+    for z in p.z..e.z {
+        check(IVec3::new(p.x, y, z), IVec3::new(p.x - 1, y, z));
+        check(IVec3::new(e.x - 1, y, z), IVec3::new(e.x, y, z));
+    }
+    count
+}
+
+pub fn brick_energy<G: BrickGrid>(grid: &G, brick: &Brick, weights: &EnergyWeights) -> f64 {
+    brick_terms(grid, brick).total(weights)
+}

@@ -1,0 +1,35 @@
+//! When two cells may merge (the seed's Definition 4 and Figure 3.18).
+
+use crate::brick::Brick;
+use crate::config::BrickLibrary;
+
+/// Why a merge attempt fails, for the tests and the viewer's inspector.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MergeFailure {
+    /// The two do not share a whole face (Figure 3.18b).
+    PositionMismatch,
+    /// The merged size is not in the library (Figure 3.18c).
+    NotInLibrary,
+    /// Two different non-wildcard colours.
+    ColorClash,
+}
+
+/// The brick `a` and `b` merge into: they must share a whole face along x,
+/// y or z, the union must be a library size, and their colours must agree
+/// (or one be the wildcard, which the other colour overrides).
+pub fn try_merge(a: &Brick, b: &Brick, library: &BrickLibrary) -> Result<Brick, MergeFailure> {
+    let (ae, be) = (a.end(), b.end());
+    let same = |axis: usize| a.pos[axis] == b.pos[axis] && a.dims[axis] == b.dims[axis];
+    let touch = |axis: usize| ae[axis] == b.pos[axis] || be[axis] == a.pos[axis];
+    let face = (0..3).any(|axis| touch(axis) && (0..3).filter(|&o| o != axis).all(same));
+    if !face {
+        return Err(MergeFailure::PositionMismatch);
+    }
+    let pos = a.pos.min(b.pos);
+    let dims = (ae.max(be) - pos).as_uvec3();
+    if library.find(dims).is_none() {
+        return Err(MergeFailure::NotInLibrary);
+    }
+    let color = a.color.merged(b.color).ok_or(MergeFailure::ColorClash)?;
+    Ok(Brick { pos, dims, color })
+}

@@ -1,0 +1,91 @@
+//! Phase 3: merge along each cluster's best-merge edges, deferring a merge
+//! until its neighbour's merge makes the sizes fit (the seed's Figure
+//! 3.19b); count failed merges; split a brick that failed too often, with
+//! its type's split probability (Definition 5).
+
+use super::cluster::Cluster;
+use super::merge_rule::try_merge;
+use crate::brick::BrickStore;
+use crate::config::BrickLibrary;
+use glam::IVec3;
+
+/// What phase 3 did in one cluster.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct MergeOutcome {
+    pub merges: u32,
+    pub failures: u32,
+    pub splits: u32,
+}
+
+impl MergeOutcome {
+    pub fn add(&mut self, o: MergeOutcome) {
+        self.merges += o.merges;
+        self.failures += o.failures;
+        self.splits += o.splits;
+    }
+}
+
+/// Merges one cluster. `roll(pivot)` draws the split test of the brick with
+/// that pivot, in [0, 1).
+pub fn merge_cluster<S: BrickStore>(
+    store: &mut S,
+    cluster: &Cluster<S::Key>,
+    library: &BrickLibrary,
+    merge_fail_limit: u32,
+    mut roll: impl FnMut(IVec3) -> f64,
+) -> MergeOutcome {
+    let mut outcome = MergeOutcome::default();
+    // Edges are retried while any merge succeeds: a merge that does not fit
+    // yet may fit once the brick it points at has merged with another.
+    let mut pending: Vec<(IVec3, IVec3)> = cluster.edges.clone();
+    loop {
+        let before = pending.len();
+        pending.retain(|&(source, target)| {
+            let (Some(a), Some(b)) = (store.key_at(source), store.key_at(target)) else {
+                return false;
+            };
+            if a == b {
+                return false; // already one brick
+            }
+            match try_merge(&store.brick(a), &store.brick(b), library) {
+                Ok(merged) => {
+                    store.merge(a, b, merged);
+                    outcome.merges += 1;
+                    false
+                }
+                Err(_) => true,
+            }
+        });
+        if pending.len() == before {
+            break;
+        }
+    }
+    // Cells whose merge failed, and cells that had no merge to try and
+    // were not merged into by a neighbour (their key is unchanged).
+    let mut failed: Vec<S::Key> = pending
+        .iter()
+        .filter_map(|&(s, _)| store.key_at(s))
+        .collect();
+    failed.extend(
+        cluster
+            .loners
+            .iter()
+            .filter(|&&(key, pivot)| store.key_at(pivot) == Some(key))
+            .map(|&(key, _)| key),
+    );
+    failed.sort_unstable();
+    failed.dedup();
+    for key in failed {
+        let brick = store.brick(key);
+        let fails = store.fails(key) + 1;
+        outcome.failures += 1;
+        let ty = library.find(brick.dims).expect("bricks have library sizes");
+        if fails > merge_fail_limit && roll(brick.pos) < library.get(ty).split_probability {
+            store.split(key);
+            outcome.splits += 1;
+        } else {
+            store.set_fails(key, fails);
+        }
+    }
+    outcome
+}

@@ -1,0 +1,69 @@
+//! Phase 1: every cell probes its horizontal neighbours through four pivot
+//! probes and picks the merge of lowest energy.
+//!
+//! Why four voxels suffice (the seed's Figure 3.19a): a brick that can
+//! merge with cell C shares a whole face with it, so it covers the voxel just
+//! beyond C's pivot along −x or −z, or just beyond C's extent along +x or
+//! +z from the pivot row. With bricks taller than one layer in the library a
+//! fifth probe looks straight down, for the vertical merge of Definition 4.
+
+use super::energy::brick_energy;
+use super::merge_rule::try_merge;
+use crate::brick::{Brick, BrickGrid};
+use crate::config::{BrickLibrary, EnergyWeights};
+use glam::IVec3;
+use rand::{Rng, RngExt};
+
+/// The voxels cell `c` probes.
+pub fn probe_voxels(c: &Brick, vertical: bool) -> impl Iterator<Item = IVec3> {
+    let (p, d) = (c.pos, c.dims.as_ivec3());
+    let mut probes = vec![
+        p - IVec3::X,
+        p - IVec3::Z,
+        p + IVec3::new(d.x, 0, 0),
+        p + IVec3::new(0, 0, d.z),
+    ];
+    if vertical {
+        probes.push(p - IVec3::Y);
+    }
+    probes.into_iter()
+}
+
+/// The probe voxel of the best merge for `cell`, or `None` when it cannot
+/// merge with anything. Equal energies are broken at random.
+pub fn best_merge<G: BrickGrid>(
+    grid: &G,
+    key: G::Key,
+    cell: &Brick,
+    library: &BrickLibrary,
+    weights: &EnergyWeights,
+    rng: &mut impl Rng,
+) -> Option<IVec3> {
+    let vertical = library.max_height() > 1;
+    let mut best: Vec<IVec3> = Vec::with_capacity(4);
+    let mut best_energy = f64::INFINITY;
+    for probe in probe_voxels(cell, vertical) {
+        let Some((k, other)) = grid.brick_at(probe) else {
+            continue;
+        };
+        if k == key {
+            continue;
+        }
+        let Ok(merged) = try_merge(cell, &other, library) else {
+            continue;
+        };
+        let e = brick_energy(grid, &merged, weights);
+        if e < best_energy {
+            best_energy = e;
+            best.clear();
+            best.push(probe);
+        } else if e == best_energy {
+            best.push(probe);
+        }
+    }
+    match best.len() {
+        0 => None,
+        1 => Some(best[0]),
+        n => Some(best[rng.random_range(0..n)]),
+    }
+}

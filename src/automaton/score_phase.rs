@@ -1,0 +1,47 @@
+//! The layer's cost after the step; a lower one becomes the best layer.
+
+use super::ecs_grid::{BrickQuery, EcsGrid, brick_of};
+use super::rules::energy::brick_energy;
+use super::{CaClock, CaConfig, CaPhase, CaStep, LayerBest, StepStats};
+use crate::brick::{ActiveLayer, Occupancy};
+use bevy::prelude::*;
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_systems(CaStep, score.in_set(CaPhase::Score));
+}
+
+fn score(
+    active: Query<Entity, With<ActiveLayer>>,
+    bricks: BrickQuery,
+    occupancy: Res<Occupancy>,
+    config: Res<CaConfig>,
+    clock: Res<CaClock>,
+    mut best: ResMut<LayerBest>,
+    mut stats: ResMut<StepStats>,
+) {
+    let grid = EcsGrid {
+        occupancy: &occupancy,
+        bricks: &bricks,
+    };
+    let weights = &config.optimizer.weights;
+    let brick = |e: Entity| {
+        let (p, d, c) = bricks.get(e).expect("live brick");
+        brick_of(p, d, c)
+    };
+    let cost: f64 = active
+        .iter()
+        .map(|e| brick_energy(&grid, &brick(e), weights))
+        .sum();
+    stats.layer_cost = cost;
+    stats.bricks_in_layer = active.iter().len();
+    if cost < best.cost {
+        let mut window = Vec::new();
+        for y in best.window_start.max(0)..=clock.layer {
+            window.extend(occupancy.bricks_in_layer(y));
+        }
+        window.sort_unstable();
+        window.dedup();
+        best.cost = cost;
+        best.bricks = window.into_iter().map(brick).collect();
+    }
+}

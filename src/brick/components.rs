@@ -1,0 +1,47 @@
+//! The components that make a brick an entity.
+
+use super::{Brick, BrickColor};
+use bevy::prelude::*;
+
+/// The brick's pivot: its lowest-corner voxel.
+#[derive(Component, Debug, Clone, Copy, PartialEq, Eq)]
+pub struct GridPos(pub IVec3);
+
+/// Extent along x, y, z in voxels (width, height, length).
+#[derive(Component, Debug, Clone, Copy, PartialEq, Eq)]
+pub struct BrickDims(pub UVec3);
+
+/// How often this brick's merges have failed (the seed's mergeFailCount).
+#[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct MergeFails(pub u32);
+
+/// Phase 1's choice: the voxel probed in the best merge direction, whose
+/// brick this one wants to merge with; `None` when no merge is possible.
+#[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct BestMerge(pub Option<IVec3>);
+
+/// Marks the bricks of the layer the automaton is working on.
+#[derive(Component, Debug, Clone, Copy, Default)]
+pub struct ActiveLayer;
+
+/// Everything a freshly placed brick carries.
+#[derive(Bundle, Debug, Clone)]
+pub struct BrickBundle {
+    pub pos: GridPos,
+    pub dims: BrickDims,
+    pub color: BrickColor,
+    pub fails: MergeFails,
+    pub best: BestMerge,
+}
+
+impl BrickBundle {
+    pub fn new(brick: Brick) -> Self {
+        Self {
+            pos: GridPos(brick.pos),
+            dims: BrickDims(brick.dims),
+            color: brick.color,
+            fails: MergeFails(0),
+            best: BestMerge(None),
+        }
+    }
+}

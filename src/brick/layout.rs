@@ -1,0 +1,145 @@
+//! A layout as plain data: what the build command writes, what refinement
+//! and the tests work on, and a voxel index over it.
+
+use super::grid_view::{BrickGrid, BrickStore};
+use super::{Brick, BrickColor};
+use glam::{IVec3, UVec3};
+use serde::Serialize;
+
+/// Bricks in a grid of `dims` voxels.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct Layout {
+    pub dims: UVec3,
+    pub bricks: Vec<Brick>,
+}
+
+impl Layout {
+    /// Bricks in a canonical order (by layer, then z, then x of the pivot),
+    /// so equal layouts compare equal however they were built.
+    pub fn sorted(mut self) -> Self {
+        self.bricks
+            .sort_by_key(|b| (b.pos.y, b.pos.z, b.pos.x, b.dims.to_array()));
+        self
+    }
+
+    pub fn index(&self) -> LayoutIndex {
+        LayoutIndex::new(self.clone())
+    }
+}
+
+/// A layout with a voxel → brick index, implementing the automaton's grid
+/// traits. Removed bricks leave `None` slots so keys stay stable.
+#[derive(Debug, Clone)]
+pub struct LayoutIndex {
+    dims: UVec3,
+    slots: Vec<Option<(Brick, u32)>>,
+    cells: Vec<Option<u32>>,
+}
+
+impl LayoutIndex {
+    pub fn new(layout: Layout) -> Self {
+        let d = layout.dims;
+        let mut index = Self {
+            dims: d,
+            slots: Vec::with_capacity(layout.bricks.len()),
+            cells: vec![None; (d.x * d.y * d.z) as usize],
+        };
+        for b in layout.bricks {
+            index.insert(b);
+        }
+        index
+    }
+
+    fn cell(&self, c: IVec3) -> Option<usize> {
+        let d = self.dims.as_ivec3();
+        (c.cmpge(IVec3::ZERO).all() && c.cmplt(d).all())
+            .then(|| ((c.y * d.z + c.z) * d.x + c.x) as usize)
+    }
+
+    /// Adds a brick; panics if it leaves the grid or overlaps another one,
+    /// which is always a bug in the caller.
+    pub fn insert(&mut self, brick: Brick) -> u32 {
+        let key = self.slots.len() as u32;
+        for c in brick.cells() {
+            let i = self.cell(c).expect("brick inside the grid");
+            assert!(self.cells[i].is_none(), "bricks overlap at {c}");
+            self.cells[i] = Some(key);
+        }
+        self.slots.push(Some((brick, 0)));
+        key
+    }
+
+    pub fn remove(&mut self, key: u32) -> Brick {
+        let (brick, _) = self.slots[key as usize].take().expect("live brick");
+        for c in brick.cells() {
+            let i = self.cell(c).expect("inside");
+            self.cells[i] = None;
+        }
+        brick
+    }
+
+    pub fn keys(&self) -> impl Iterator<Item = u32> + '_ {
+        self.slots
+            .iter()
+            .enumerate()
+            .filter(|(_, s)| s.is_some())
+            .map(|(i, _)| i as u32)
+    }
+
+    pub fn layout(&self) -> Layout {
+        Layout {
+            dims: self.dims,
+            bricks: self.slots.iter().flatten().map(|(b, _)| *b).collect(),
+        }
+        .sorted()
+    }
+
+    pub fn dims(&self) -> UVec3 {
+        self.dims
+    }
+}
+
+impl BrickGrid for LayoutIndex {
+    type Key = u32;
+
+    fn key_at(&self, c: IVec3) -> Option<u32> {
+        self.cell(c).and_then(|i| self.cells[i])
+    }
+
+    fn brick(&self, key: u32) -> Brick {
+        self.slots[key as usize].expect("live brick").0
+    }
+}
+
+impl BrickStore for LayoutIndex {
+    fn fails(&self, key: u32) -> u32 {
+        self.slots[key as usize].expect("live brick").1
+    }
+
+    fn set_fails(&mut self, key: u32, fails: u32) {
+        if let Some((_, f)) = &mut self.slots[key as usize] {
+            *f = fails;
+        }
+    }
+
+    fn merge(&mut self, a: u32, b: u32, merged: Brick) -> u32 {
+        self.remove(a);
+        self.remove(b);
+        self.insert(merged)
+    }
+
+    fn split(&mut self, key: u32) {
+        let brick = self.remove(key);
+        for c in brick.cells() {
+            self.insert(Brick::unit(c, brick.color));
+        }
+    }
+}
+
+/// A layout of 1x1x1 bricks, one per occupied voxel.
+pub fn unit_layout(dims: UVec3, cells: impl Iterator<Item = UVec3>, color: BrickColor) -> Layout {
+    Layout {
+        dims,
+        bricks: cells.map(|c| Brick::unit(c.as_ivec3(), color)).collect(),
+    }
+}

@@ -1,0 +1,16 @@
+//! Bricks: the plain brick value, its colour, the ECS components that make a
+//! brick an entity, the voxel → brick pointer matrix, and plain layouts.
+
+mod color;
+mod components;
+mod cuboid;
+mod grid_view;
+mod layout;
+mod occupancy;
+
+pub use color::BrickColor;
+pub use components::{ActiveLayer, BestMerge, BrickBundle, BrickDims, GridPos, MergeFails};
+pub use cuboid::{Axis, Brick};
+pub use grid_view::{BrickGrid, BrickStore};
+pub use layout::{Layout, LayoutIndex, unit_layout};
+pub use occupancy::Occupancy;

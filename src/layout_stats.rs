@@ -1,0 +1,103 @@
+//! What a layout is made of: bricks per type, the energy terms summed over
+//! all bricks (the seed's Tables 4.2–4.4), and its connected components.
+
+use crate::automaton::rules::energy::{EnergyTerms, brick_terms};
+use crate::brick::Layout;
+use crate::config::{BrickLibrary, EnergyWeights};
+use crate::connectivity::{BrickComponents, brick_components};
+use serde::Serialize;
+
+#[derive(Debug, Clone, Serialize)]
+pub struct TypeCount {
+    pub label: String,
+    pub part: String,
+    pub used: u32,
+    pub owned: u32,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct LayoutStats {
+    pub bricks: usize,
+    pub voxels: u32,
+    pub per_type: Vec<TypeCount>,
+    pub energy: EnergyTerms,
+    pub total_energy: f64,
+    pub components: BrickComponents,
+}
+
+pub fn layout_stats(
+    layout: &Layout,
+    library: &BrickLibrary,
+    weights: &EnergyWeights,
+) -> LayoutStats {
+    let mut used = vec![0u32; library.types.len()];
+    for b in &layout.bricks {
+        let ty = library
+            .find(b.dims)
+            .expect("layout uses library sizes only");
+        used[ty as usize] += 1;
+    }
+    let index = layout.index();
+    let mut energy = EnergyTerms::default();
+    for b in &layout.bricks {
+        energy.add(&brick_terms(&index, b));
+    }
+    LayoutStats {
+        bricks: layout.bricks.len(),
+        voxels: layout.bricks.iter().map(|b| b.volume()).sum(),
+        per_type: library
+            .types
+            .iter()
+            .zip(used)
+            .map(|(t, used)| TypeCount {
+                label: t.label(),
+                part: t.part.clone(),
+                used,
+                owned: t.quantity,
+            })
+            .collect(),
+        total_energy: energy.total(weights),
+        energy,
+        components: brick_components(layout),
+    }
+}
+
+impl LayoutStats {
+    /// The seed's table layout: types with counts, then each weighted term.
+    pub fn table(&self, weights: &EnergyWeights) -> String {
+        let mut out = String::from("type     used  owned\n");
+        for t in &self.per_type {
+            out.push_str(&format!("{:<7} {:>5} {:>6}\n", t.label, t.used, t.owned));
+        }
+        let e = &self.energy;
+        let rows = [
+            ("E_numBricks", e.num_bricks, weights.num_bricks),
+            ("E_dirAltern", e.dir_altern, weights.dir_altern),
+            ("E_sameVedge", e.same_vedge, weights.same_vedge),
+            (
+                "E_numConnBricks",
+                e.num_conn_bricks,
+                weights.num_conn_bricks,
+            ),
+            (
+                "E_areaConnBricks",
+                e.area_conn_bricks,
+                weights.area_conn_bricks,
+            ),
+            (
+                "E_numDistinctColor",
+                e.num_distinct_color,
+                weights.num_distinct_color,
+            ),
+        ];
+        out.push_str("energy term          count      cost\n");
+        for (name, count, w) in rows {
+            out.push_str(&format!("{name:<19} {count:>6} {:>9}\n", count as f64 * w));
+        }
+        out.push_str(&format!(
+            "total energy                {:>9}\n",
+            self.total_energy
+        ));
+        out
+    }
+}

@@ -1,0 +1,52 @@
+//! Running the pipeline without a window: the CLI, the tests and the
+//! benchmarks all use this.
+
+use super::{LegolizerPlugin, PipelineFailure, PipelineRequest, PipelineState};
+use crate::brick::{BrickColor, BrickDims, GridPos, Layout, Occupancy};
+use bevy::prelude::*;
+use bevy::state::app::StatesPlugin;
+
+/// An app with every headless plugin, ready to run `request`.
+pub fn headless_app(request: PipelineRequest) -> App {
+    let mut app = App::new();
+    app.add_plugins((MinimalPlugins, StatesPlugin, LegolizerPlugin));
+    app.insert_resource(request);
+    app
+}
+
+/// Updates the app until the pipeline is done or has failed, calling
+/// `progress` after every frame (for progress bars).
+pub fn run_to_end(app: &mut App, mut progress: impl FnMut(&World)) -> Result<(), String> {
+    loop {
+        app.update();
+        progress(app.world());
+        match app.world().resource::<State<PipelineState>>().get() {
+            PipelineState::Done => return Ok(()),
+            PipelineState::Failed => {
+                let failure = app.world().resource::<PipelineFailure>();
+                return Err(failure
+                    .0
+                    .clone()
+                    .unwrap_or_else(|| "the pipeline failed".into()));
+            }
+            _ => {}
+        }
+    }
+}
+
+/// The current brick layout of the world as plain data.
+pub fn layout_of(world: &mut World) -> Layout {
+    let dims = world
+        .get_resource::<Occupancy>()
+        .map_or(UVec3::ZERO, Occupancy::dims);
+    let mut query = world.query::<(&GridPos, &BrickDims, &BrickColor)>();
+    let bricks = query
+        .iter(world)
+        .map(|(p, d, c)| crate::brick::Brick {
+            pos: p.0,
+            dims: d.0,
+            color: *c,
+        })
+        .collect();
+    Layout { dims, bricks }.sorted()
+}

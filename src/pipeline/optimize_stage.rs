@@ -1,0 +1,72 @@
+//! The optimize stage: one 1x1 brick per voxel, then the automaton's time
+//! step schedule, run as far as the step budget allows each frame.
+
+use super::{PipelineRequest, PipelineState, RunTimes, StepBudget, VoxelData};
+use crate::automaton::ecs_grid::spawn_brick;
+use crate::automaton::{CaClock, CaConfig, CaStep};
+use crate::brick::{Brick, BrickColor, Occupancy};
+use bevy::prelude::*;
+use std::time::Instant;
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_systems(OnEnter(PipelineState::Optimize), spawn_unit_bricks)
+        .add_systems(Update, drive.run_if(in_state(PipelineState::Optimize)));
+}
+
+/// The seed's initial state: every occupied voxel a 1x1 cell. Interior
+/// voxels carry the wildcard colour.
+fn spawn_unit_bricks(mut commands: Commands, request: Res<PipelineRequest>, data: Res<VoxelData>) {
+    let hollow = &data
+        .preprocessed
+        .as_ref()
+        .expect("preprocessed before optimizing")
+        .hollow;
+    let mut occupancy = Occupancy::new(hollow.dims());
+    for c in hollow.occupied() {
+        spawn_brick(
+            &mut commands,
+            &mut occupancy,
+            Brick::unit(c.as_ivec3(), BrickColor::Wildcard),
+        );
+    }
+    let mut clock = CaClock {
+        layer: -1,
+        layers: hollow.dims().y as i32,
+        ..Default::default()
+    };
+    crate::automaton::next_layer(&mut clock, &occupancy);
+    commands.insert_resource(occupancy);
+    commands.insert_resource(clock);
+    commands.insert_resource(CaConfig {
+        library: request.settings.library.clone(),
+        optimizer: request.settings.config.optimizer,
+    });
+}
+
+/// Runs time steps: to the end of the active layer headless, or the
+/// budget's number of steps.
+fn drive(world: &mut World) {
+    let start = Instant::now();
+    let budget = world.resource::<StepBudget>().0;
+    let layer = world.resource::<CaClock>().layer;
+    let mut steps = 0;
+    loop {
+        let clock = world.resource::<CaClock>();
+        if clock.finished || clock.layer != layer || budget.is_some_and(|b| steps >= b) {
+            break;
+        }
+        world.run_schedule(CaStep);
+        steps += 1;
+    }
+    let elapsed = start.elapsed();
+    let mut times = world.resource_mut::<RunTimes>();
+    match times.0.stages.iter_mut().find(|(n, _)| n == "optimize") {
+        Some((_, t)) => *t += elapsed.as_secs_f64(),
+        None => times.0.record("optimize", elapsed),
+    }
+    if world.resource::<CaClock>().finished {
+        world
+            .resource_mut::<NextState<PipelineState>>()
+            .set(PipelineState::Done);
+    }
+}

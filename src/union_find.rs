@@ -1,0 +1,73 @@
+//! Disjoint sets with path halving and union by size.
+
+#[derive(Debug, Clone)]
+pub struct UnionFind {
+    parent: Vec<u32>,
+    size: Vec<u32>,
+}
+
+impl UnionFind {
+    pub fn new(n: usize) -> Self {
+        Self {
+            parent: (0..n as u32).collect(),
+            size: vec![1; n],
+        }
+    }
+
+    pub fn find(&mut self, mut x: u32) -> u32 {
+        while self.parent[x as usize] != x {
+            let grand = self.parent[self.parent[x as usize] as usize];
+            self.parent[x as usize] = grand;
+            x = grand;
+        }
+        x
+    }
+
+    /// Joins the sets of `a` and `b`; true when they were apart.
+    pub fn union(&mut self, a: u32, b: u32) -> bool {
+        let (mut ra, mut rb) = (self.find(a), self.find(b));
+        if ra == rb {
+            return false;
+        }
+        if self.size[ra as usize] < self.size[rb as usize] {
+            std::mem::swap(&mut ra, &mut rb);
+        }
+        self.parent[rb as usize] = ra;
+        self.size[ra as usize] += self.size[rb as usize];
+        true
+    }
+
+    /// A dense set id per element, numbered in order of first appearance.
+    pub fn labels(&mut self) -> (Vec<u32>, usize) {
+        let n = self.parent.len();
+        let mut id_of_root = vec![u32::MAX; n];
+        let mut labels = Vec::with_capacity(n);
+        let mut next = 0;
+        for x in 0..n as u32 {
+            let r = self.find(x) as usize;
+            if id_of_root[r] == u32::MAX {
+                id_of_root[r] = next;
+                next += 1;
+            }
+            labels.push(id_of_root[r]);
+        }
+        (labels, next as usize)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unions_and_labels() {
+        let mut uf = UnionFind::new(6);
+        assert!(uf.union(0, 3));
+        assert!(uf.union(3, 5));
+        assert!(!uf.union(5, 0));
+        assert!(uf.union(1, 2));
+        let (labels, n) = uf.labels();
+        assert_eq!(n, 3);
+        assert_eq!(labels, vec![0, 1, 1, 0, 2, 0]);
+    }
+}

@@ -61,6 +61,8 @@ pub struct CaClock {
     pub layers: i32,
     /// Steps run so far over all layers.
     pub total_steps: u64,
+    /// Cells probed so far over all steps (for cell-updates per second).
+    pub cell_updates: u64,
     pub finished: bool,
 }
 

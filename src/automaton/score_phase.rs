@@ -15,7 +15,7 @@ fn score(
     bricks: BrickQuery,
     occupancy: Res<Occupancy>,
     config: Res<CaConfig>,
-    clock: Res<CaClock>,
+    mut clock: ResMut<CaClock>,
     mut best: ResMut<LayerBest>,
     mut stats: ResMut<StepStats>,
 ) {
@@ -34,6 +34,7 @@ fn score(
         .sum();
     stats.layer_cost = cost;
     stats.bricks_in_layer = active.iter().len();
+    clock.cell_updates += stats.bricks_in_layer as u64;
     if cost < best.cost {
         let mut window = Vec::new();
         for y in best.window_start.max(0)..=clock.layer {

@@ -1,0 +1,305 @@
+//! The automaton's rules on small hand-built layouts whose answers are
+//! worked out by hand.
+
+use glam::{IVec3, UVec3};
+use legolizer::automaton::rules::cluster::Cluster;
+use legolizer::automaton::rules::energy::{EnergyTerms, brick_terms};
+use legolizer::automaton::rules::merge_rule::{MergeFailure, try_merge};
+use legolizer::automaton::rules::merge_split::merge_cluster;
+use legolizer::automaton::rules::probe::best_merge;
+use legolizer::brick::{Brick, BrickColor, BrickGrid, Layout, LayoutIndex};
+use legolizer::config::{BrickLibrary, Settings};
+use rand::SeedableRng;
+use rand::rngs::Xoshiro256PlusPlus;
+
+const W: BrickColor = BrickColor::Wildcard;
+const RED: BrickColor = BrickColor::Ldraw(4);
+const BLUE: BrickColor = BrickColor::Ldraw(1);
+
+fn b(pos: [i32; 3], dims: [u32; 3], color: BrickColor) -> Brick {
+    Brick {
+        pos: IVec3::from_array(pos),
+        dims: UVec3::from_array(dims),
+        color,
+    }
+}
+
+fn grid(bricks: Vec<Brick>) -> LayoutIndex {
+    Layout {
+        dims: UVec3::new(10, 4, 10),
+        bricks,
+    }
+    .index()
+}
+
+fn library() -> BrickLibrary {
+    Settings::embedded_default().library
+}
+
+#[test]
+fn dir_altern_counts_crossing_neighbours() {
+    // A 1x4 along x on three 1x2 along z: all three cross it.
+    let cell = b([0, 1, 0], [4, 1, 1], W);
+    let crossing = grid(vec![
+        b([0, 0, 0], [1, 1, 2], W),
+        b([1, 0, 0], [1, 1, 2], W),
+        b([3, 0, 0], [1, 1, 2], W),
+    ]);
+    assert_eq!(brick_terms(&crossing, &cell).dir_altern, 3);
+    // The same cell on two 1x2 along x: none crosses it.
+    let parallel = grid(vec![b([0, 0, 0], [2, 1, 1], W), b([2, 0, 0], [2, 1, 1], W)]);
+    assert_eq!(brick_terms(&parallel, &cell).dir_altern, 0);
+    // A square cell has no direction.
+    let square = b([0, 1, 0], [2, 1, 2], W);
+    assert_eq!(brick_terms(&crossing, &square).dir_altern, 0);
+}
+
+#[test]
+fn connection_terms_count_distinct_bricks_and_their_areas() {
+    // A 2x4 cell between a 2x3 and a 1x2 below and a 1x6 and a 2x4 above:
+    // 4 bricks, areas 6 + 2 + 6 + 8 = 22 (the seed's Figure 3.22a).
+    let cell = b([0, 1, 0], [4, 1, 2], W);
+    let g = grid(vec![
+        b([0, 0, 0], [3, 1, 2], W),
+        b([3, 0, 0], [1, 1, 2], W),
+        b([0, 2, 0], [6, 1, 1], W),
+        b([0, 2, 1], [4, 1, 2], W),
+    ]);
+    let t = brick_terms(&g, &cell);
+    assert_eq!((t.num_conn_bricks, t.area_conn_bricks), (4, 22));
+    // Three 1x1 neighbours: 3 bricks of area 1 (Figure 3.22b).
+    let cell = b([0, 1, 0], [1, 1, 3], W);
+    let g = grid(vec![
+        b([0, 0, 0], [1, 1, 1], W),
+        b([0, 0, 2], [1, 1, 1], W),
+        b([0, 2, 1], [1, 1, 1], W),
+    ]);
+    let t = brick_terms(&g, &cell);
+    assert_eq!((t.num_conn_bricks, t.area_conn_bricks), (3, 3));
+}
+
+#[test]
+fn distinct_colours_and_the_full_term_set() {
+    let cell = b([0, 1, 0], [2, 1, 1], W);
+    let g = grid(vec![
+        b([0, 0, 0], [1, 1, 1], RED),
+        b([1, 0, 0], [1, 1, 1], RED),
+        b([0, 2, 0], [1, 1, 1], W),
+    ]);
+    let t = brick_terms(&g, &cell);
+    assert_eq!(
+        t,
+        EnergyTerms {
+            num_bricks: 1,
+            dir_altern: 0,
+            // Below: two 1x1 share the cell's outer edges (3 + 3, the middle
+            // cut is inside the cell); above: the 1x1 shares 3 edges.
+            same_vedge: 9,
+            num_conn_bricks: 3,
+            area_conn_bricks: 3,
+            num_distinct_color: 2,
+        }
+    );
+    let w = Settings::embedded_default().config.optimizer.weights;
+    assert_eq!(t.total(&w), 7.0 - 4.0 * 3.0 - 3.0 - 2.0 * 2.0);
+}
+
+#[test]
+fn same_vedge_counts_shared_outline() {
+    // The same 1x2 directly below: the whole outline (6 unit edges) is shared.
+    let cell = b([0, 1, 0], [2, 1, 1], W);
+    assert_eq!(
+        brick_terms(&grid(vec![b([0, 0, 0], [2, 1, 1], W)]), &cell).same_vedge,
+        6
+    );
+    // Shifted by one: only the two long edges over the overlap are shared.
+    assert_eq!(
+        brick_terms(&grid(vec![b([1, 0, 0], [2, 1, 1], W)]), &cell).same_vedge,
+        2
+    );
+}
+
+#[test]
+fn merges_follow_definition_4() {
+    let lib = library();
+    // Case 1: along x, sharing the whole face.
+    assert_eq!(
+        try_merge(
+            &b([0, 0, 0], [1, 1, 2], W),
+            &b([1, 0, 0], [1, 1, 2], W),
+            &lib
+        ),
+        Ok(b([0, 0, 0], [2, 1, 2], W))
+    );
+    // Case 2: along z, and the order does not matter.
+    assert_eq!(
+        try_merge(
+            &b([0, 0, 2], [1, 1, 2], W),
+            &b([0, 0, 0], [1, 1, 2], W),
+            &lib
+        ),
+        Ok(b([0, 0, 0], [1, 1, 4], W))
+    );
+    // Case 3: along y, with a library that has a 1x1x2.
+    let mut s = Settings::embedded_default();
+    let mut types = s.library.types.clone();
+    let mut tall = types[0].clone();
+    tall.height = 2;
+    types.push(tall);
+    s.library = BrickLibrary::from_types("tall".into(), types);
+    assert_eq!(
+        try_merge(
+            &b([0, 1, 0], [1, 1, 1], W),
+            &b([0, 0, 0], [1, 1, 1], W),
+            &s.library
+        ),
+        Ok(b([0, 0, 0], [1, 2, 1], W))
+    );
+    assert_eq!(
+        try_merge(
+            &b([0, 1, 0], [1, 1, 1], W),
+            &b([0, 0, 0], [1, 1, 1], W),
+            &lib
+        ),
+        Err(MergeFailure::NotInLibrary)
+    );
+}
+
+#[test]
+fn merge_failures_of_figure_3_18() {
+    let lib = library();
+    // Position mismatch: side by side but shifted along z.
+    assert_eq!(
+        try_merge(
+            &b([0, 0, 0], [1, 1, 2], W),
+            &b([1, 0, 1], [1, 1, 2], W),
+            &lib
+        ),
+        Err(MergeFailure::PositionMismatch)
+    );
+    // Not touching at all.
+    assert_eq!(
+        try_merge(
+            &b([0, 0, 0], [1, 1, 1], W),
+            &b([2, 0, 0], [1, 1, 1], W),
+            &lib
+        ),
+        Err(MergeFailure::PositionMismatch)
+    );
+    // 1x4 + 1x1 = 1x5, not in the library.
+    assert_eq!(
+        try_merge(
+            &b([0, 0, 0], [4, 1, 1], W),
+            &b([4, 0, 0], [1, 1, 1], W),
+            &lib
+        ),
+        Err(MergeFailure::NotInLibrary)
+    );
+    // Colour clash; the wildcard takes the other colour.
+    assert_eq!(
+        try_merge(
+            &b([0, 0, 0], [1, 1, 1], RED),
+            &b([1, 0, 0], [1, 1, 1], BLUE),
+            &lib
+        ),
+        Err(MergeFailure::ColorClash)
+    );
+    assert_eq!(
+        try_merge(
+            &b([0, 0, 0], [1, 1, 1], W),
+            &b([1, 0, 0], [1, 1, 1], RED),
+            &lib
+        ),
+        Ok(b([0, 0, 0], [2, 1, 1], RED))
+    );
+}
+
+#[test]
+fn probe_picks_the_lowest_energy_merge() {
+    let lib = library();
+    let w = Settings::embedded_default().config.optimizer.weights;
+    // A 1x1 at (1, 1, 0) between two 1x1s; below lie a 1x1 under the left
+    // pair's first cell and a 1x2 under the right pair.
+    let mut g = grid(vec![
+        b([0, 1, 0], [1, 1, 1], W),
+        b([1, 1, 0], [1, 1, 1], W),
+        b([2, 1, 0], [1, 1, 1], W),
+        b([0, 0, 0], [1, 1, 1], W),
+        b([1, 0, 0], [2, 1, 1], W),
+    ]);
+    let key = g.key_at(IVec3::new(1, 1, 0)).unwrap();
+    let cell = g.brick(key);
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(1);
+    // Left merge: 1x2 over {1x1, 1x2}: 2 bricks, area 3, dirAltern 0.
+    // Right merge: 1x2 over the 1x2 only: 1 brick, area 2.
+    assert_eq!(
+        best_merge(&g, key, &cell, &lib, &w, &mut rng),
+        Some(IVec3::new(0, 1, 0))
+    );
+    // With the left neighbour red and the cell blue, only the right is possible.
+    g.remove(g.key_at(IVec3::new(0, 1, 0)).unwrap());
+    g.insert(b([0, 1, 0], [1, 1, 1], RED));
+    g.remove(key);
+    let key = g.insert(b([1, 1, 0], [1, 1, 1], BLUE));
+    let cell = g.brick(key);
+    assert_eq!(
+        best_merge(&g, key, &cell, &lib, &w, &mut rng),
+        Some(IVec3::new(2, 1, 0))
+    );
+    // Red on both sides: nothing is possible.
+    g.remove(g.key_at(IVec3::new(2, 1, 0)).unwrap());
+    g.insert(b([2, 1, 0], [1, 1, 1], RED));
+    assert_eq!(best_merge(&g, key, &cell, &lib, &w, &mut rng), None);
+}
+
+#[test]
+fn deferred_merges_complete_a_cluster() {
+    // Figure 3.19b: A → B where A is 1x2 (along z) and B a 1x1 beside it;
+    // B → C, C a 1x1 next to B along z. A+B does not fit (1x2 + 1x1 side by
+    // side), but once B+C is a 1x2 along z, A merges with it into a 2x2.
+    let lib = library();
+    let mut g = grid(vec![
+        b([0, 0, 0], [1, 1, 2], W),
+        b([1, 0, 0], [1, 1, 1], W),
+        b([1, 0, 1], [1, 1, 1], W),
+    ]);
+    let keys: Vec<u32> = g.keys().collect();
+    let cluster = Cluster {
+        cells: keys,
+        // A's edge comes first so it must be deferred.
+        edges: vec![
+            (IVec3::new(0, 0, 0), IVec3::new(1, 0, 0)),
+            (IVec3::new(1, 0, 0), IVec3::new(1, 0, 1)),
+        ],
+        loners: vec![],
+    };
+    let out = merge_cluster(&mut g, &cluster, &lib, 11, |_| 0.0);
+    assert_eq!(out.merges, 2);
+    assert_eq!(out.failures, 0);
+    assert_eq!(g.layout().bricks, vec![b([0, 0, 0], [2, 1, 2], W)]);
+}
+
+#[test]
+fn bricks_split_only_past_the_fail_limit_and_with_their_probability() {
+    let lib = library();
+    let mut g = grid(vec![b([0, 0, 0], [4, 1, 1], W)]);
+    let key = g.keys().next().unwrap();
+    let cluster = Cluster {
+        cells: vec![key],
+        edges: vec![],
+        loners: vec![(key, IVec3::ZERO)],
+    };
+    // Eleven failures are allowed; the twelfth may split (1x4: p = 0.6).
+    for n in 1..=11 {
+        let out = merge_cluster(&mut g, &cluster, &lib, 11, |_| 0.0);
+        assert_eq!((out.failures, out.splits), (1, 0), "failure {n}");
+    }
+    // A roll of 0.7 does not pass p = 0.6.
+    let out = merge_cluster(&mut g, &cluster, &lib, 11, |_| 0.7);
+    assert_eq!(out.splits, 0);
+    let out = merge_cluster(&mut g, &cluster, &lib, 11, |_| 0.5);
+    assert_eq!(out.splits, 1);
+    let bricks = g.layout().bricks;
+    assert_eq!(bricks.len(), 4);
+    assert!(bricks.iter().all(|b| b.dims == UVec3::ONE));
+}

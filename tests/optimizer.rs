@@ -1,0 +1,91 @@
+//! The optimizer as it runs in the ECS: invariants after every time step,
+//! reproducibility, and the seed's pressure test.
+
+mod common;
+
+use bevy::prelude::*;
+use common::*;
+use legolizer::automaton::CaClock;
+use legolizer::connectivity::brick_components;
+use legolizer::pipeline::{PipelineRequest, PipelineState, StepBudget, headless_app};
+
+#[test]
+fn every_time_step_keeps_an_exact_cover_and_a_true_pointer_matrix() {
+    let settings = settings(10, 7, &[]);
+    let library = settings.library.clone();
+    let mut app = headless_app(PipelineRequest {
+        input: asset("heart.obj"),
+        settings,
+    });
+    app.insert_resource(StepBudget(Some(1)));
+    let mut steps = 0;
+    let mut layers_seen = std::collections::BTreeSet::new();
+    loop {
+        app.update();
+        let state = *app.world().resource::<State<PipelineState>>().get();
+        assert_ne!(state, PipelineState::Failed);
+        if matches!(state, PipelineState::Optimize | PipelineState::Done)
+            && app.world().contains_resource::<CaClock>()
+        {
+            let voxels = target_voxels(app.world());
+            let layout = layout(&mut app);
+            assert_exact_cover(&layout, &voxels, &library);
+            assert_occupancy_agrees(app.world_mut());
+            layers_seen.insert(app.world().resource::<CaClock>().layer);
+            steps += 1;
+        }
+        if state == PipelineState::Done {
+            break;
+        }
+    }
+    let clock = app.world().resource::<CaClock>();
+    assert!(clock.finished);
+    assert_eq!(
+        clock.total_steps as usize,
+        (layers_seen.len() - 1) * 98,
+        "98 steps per layer with voxels"
+    );
+    assert!(steps > 98 * 5);
+    // It did optimize: far fewer bricks than voxels.
+    let layout = layout(&mut app);
+    let voxels: u32 = layout.bricks.iter().map(|b| b.volume()).sum();
+    assert!((layout.bricks.len() as f64) < voxels as f64 / 2.0);
+}
+
+#[test]
+fn the_same_seed_gives_the_same_layout_with_or_without_parallel_probing() {
+    let run_with = |seed: u64, parallel: bool| {
+        let mut s = settings(16, seed, &[]);
+        s.config.optimizer.parallel_probe = parallel;
+        layout(&mut run(asset("sphere.obj"), s))
+    };
+    let a = run_with(3, true);
+    assert_eq!(a, run_with(3, true), "same seed, same layout");
+    assert_eq!(a, run_with(3, false), "parallel and serial probing agree");
+    assert_ne!(a, run_with(4, true), "another seed, another layout");
+}
+
+#[test]
+fn pressure_test_blocks_keep_the_invariants() {
+    // The seed's Table 5.1 cases; the component counts are reported by the
+    // benchmark, the invariants are checked here.
+    for block in ["block-6x2x6.vox", "block-6x3x6.vox"] {
+        for bricks in [&["1x1", "1x2"][..], &["1x1", "1x2", "2x2"][..]] {
+            for iterations in [98, 198] {
+                let mut s = settings(16, 1, bricks);
+                s.config.optimizer.max_iterations = iterations;
+                let library = s.library.clone();
+                let mut app = run(asset(block), s);
+                let voxels = target_voxels(app.world());
+                assert_eq!(voxels.len(), if block.contains("6x2") { 72 } else { 108 });
+                let layout = layout(&mut app);
+                assert_exact_cover(&layout, &voxels, &library);
+                let components = brick_components(&layout).count();
+                assert!(
+                    components >= 1 && components < voxels.len() / 2,
+                    "{block} {bricks:?} {iterations}: {components}"
+                );
+            }
+        }
+    }
+}

@@ -89,3 +89,24 @@ fn pressure_test_blocks_keep_the_invariants() {
         }
     }
 }
+
+#[test]
+fn a_library_with_tall_bricks_merges_along_y() {
+    let mut s = settings(16, 1, &["1x1", "1x2"]);
+    let mut types = s.library.types.clone();
+    let mut tall = types[0].clone();
+    tall.height = 2;
+    tall.part = "test-1x1x2".into();
+    types.push(tall);
+    s.library = legolizer::config::BrickLibrary::from_types("with 1x1x2".into(), types);
+    let library = s.library.clone();
+    let mut app = run(asset("block-6x3x6.vox"), s);
+    let voxels = target_voxels(app.world());
+    let layout = layout(&mut app);
+    assert_exact_cover(&layout, &voxels, &library);
+    assert_occupancy_agrees(app.world_mut());
+    assert!(
+        layout.bricks.iter().any(|b| b.dims.y == 2),
+        "some cells merged into 1x1x2 pillars"
+    );
+}

@@ -16,6 +16,46 @@ pub trait BrickGrid {
     fn brick_at(&self, c: IVec3) -> Option<(Self::Key, Brick)> {
         self.key_at(c).map(|k| (k, self.brick(k)))
     }
+
+    /// The distinct bricks touching `brick`'s four sides (the horizontal
+    /// neighbourhood of the seed's Definition 3), in probe order.
+    fn horizontal_neighbours(&self, brick: &Brick) -> Vec<Self::Key> {
+        let (p, e) = (brick.pos, brick.end());
+        let mut out: Vec<Self::Key> = Vec::new();
+        let mut add = |c: IVec3| {
+            if let Some(k) = self.key_at(c)
+                && !out.contains(&k)
+            {
+                out.push(k);
+            }
+        };
+        for y in p.y..e.y {
+            for x in p.x..e.x {
+                add(IVec3::new(x, y, p.z - 1));
+                add(IVec3::new(x, y, e.z));
+            }
+            for z in p.z..e.z {
+                add(IVec3::new(p.x - 1, y, z));
+                add(IVec3::new(e.x, y, z));
+            }
+        }
+        out
+    }
+
+    /// The distinct bricks directly above and below `brick` (Definition 2).
+    fn vertical_neighbours(&self, brick: &Brick) -> Vec<Self::Key> {
+        let mut out: Vec<Self::Key> = Vec::new();
+        for y in [brick.pos.y - 1, brick.end().y] {
+            for c in brick.footprint_at(y) {
+                if let Some(k) = self.key_at(c)
+                    && !out.contains(&k)
+                {
+                    out.push(k);
+                }
+            }
+        }
+        out
+    }
 }
 
 /// Write access for the merge/split phase.

@@ -97,6 +97,19 @@ impl LayoutIndex {
     pub fn dims(&self) -> UVec3 {
         self.dims
     }
+
+    /// Whether `c` lies inside the grid.
+    pub fn in_grid(&self, c: IVec3) -> bool {
+        self.cell(c).is_some()
+    }
+
+    pub fn len(&self) -> usize {
+        self.slots.iter().flatten().count()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
 }
 
 impl BrickGrid for LayoutIndex {

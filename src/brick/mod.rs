@@ -7,6 +7,7 @@ mod cuboid;
 mod grid_view;
 mod layout;
 mod occupancy;
+mod world_sync;
 
 pub use color::BrickColor;
 pub use components::{ActiveLayer, BestMerge, BrickBundle, BrickDims, GridPos, MergeFails};
@@ -14,3 +15,4 @@ pub use cuboid::{Axis, Brick};
 pub use grid_view::{BrickGrid, BrickStore};
 pub use layout::{Layout, LayoutIndex, unit_layout};
 pub use occupancy::Occupancy;
+pub use world_sync::{sync_world, world_layout};

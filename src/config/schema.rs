@@ -11,6 +11,8 @@ pub struct PipelineConfig {
     pub voxelize: VoxelizeConfig,
     pub preprocess: PreprocessConfig,
     pub optimizer: OptimizerConfig,
+    pub refine: RefineConfig,
+    pub instruct: InstructConfig,
     /// The brick library file, relative to the config file.
     pub bricks: PathBuf,
 }
@@ -152,4 +154,37 @@ pub struct EnergyWeights {
     pub num_conn_bricks: f64,
     pub area_conn_bricks: f64,
     pub num_distinct_color: f64,
+}
+
+/// The seed's post-optimization refinement.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RefineConfig {
+    pub enabled: bool,
+    pub l_conflicts: LConflictFill,
+    pub fit_quantities: bool,
+}
+
+/// Where the L-conflict pass may add a voxel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum LConflictFill {
+    /// Wherever the conflict is, as the seed does (may add surface voxels).
+    Anywhere,
+    /// Only where the solid model had a voxel (inside the hollow shell), so
+    /// the visible surface never changes.
+    Inside,
+    /// Never add voxels.
+    Never,
+}
+
+/// Building instructions and output files.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InstructConfig {
+    /// At most this many bricks per building step.
+    pub bricks_per_step: u32,
+    /// LDraw colour code for bricks without a colour of their own.
+    pub default_color: u16,
+    /// The `0 Author:` line of the LDraw file.
+    pub author: String,
 }

@@ -83,6 +83,30 @@ pub fn check_pipeline(
             ));
         }
     }
+    let instruct = &config.instruct;
+    if instruct.bricks_per_step == 0 {
+        return Err(ConfigError::new(
+            file,
+            at("bricks_per_step"),
+            "bricks_per_step is 0: no step could hold a brick",
+            "use a handful, e.g. 8",
+        ));
+    }
+    if crate::instruct::colors::name(instruct.default_color).is_none() {
+        let known: Vec<String> = crate::instruct::colors::PALETTE
+            .iter()
+            .map(|c| c.0.to_string())
+            .collect();
+        return Err(ConfigError::new(
+            file,
+            at("default_color"),
+            format!(
+                "default_color {} is not a colour Legolizer knows",
+                instruct.default_color
+            ),
+            format!("use one of the LDraw codes {}", known.join(", ")),
+        ));
+    }
     Ok(())
 }
 

@@ -22,6 +22,8 @@ pub enum PipelineState {
     Voxelize,
     Preprocess,
     Optimize,
+    Refine,
+    Instruct,
     Done,
     Failed,
 }
@@ -69,6 +71,8 @@ impl Plugin for LegolizerPlugin {
             crate::automaton::plugin,
             prepare_stages::plugin,
             optimize_stage::plugin,
+            crate::refine::plugin,
+            crate::instruct::plugin,
         ));
     }
 }

@@ -67,6 +67,6 @@ fn drive(world: &mut World) {
     if world.resource::<CaClock>().finished {
         world
             .resource_mut::<NextState<PipelineState>>()
-            .set(PipelineState::Done);
+            .set(PipelineState::Refine);
     }
 }

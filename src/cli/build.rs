@@ -1,0 +1,304 @@
+//! `legolizer build`: the whole pipeline, then the files to build from.
+
+use super::{Outcome, Overrides, say};
+use crate::atomic_write::write_atomic;
+use crate::automaton::CaClock;
+use crate::brick::{BrickColor, Layout};
+use crate::config::Settings;
+use crate::instruct::BuildPlan;
+use crate::instruct::ldraw::{LdrawDoc, to_ldraw};
+use crate::instruct::parts::{part_counts, to_bricklink_xml, to_csv};
+use crate::instruct::report::{ReportInput, report_json};
+use crate::layout_stats::{LayoutStats, layout_stats};
+use crate::pipeline::{
+    PipelineRequest, PipelineState, RunTimes, VoxelData, headless_app, run_to_end,
+};
+use crate::prepare::Prepared;
+use crate::refine::RefineReport;
+use crate::voxel::GridSpec;
+use bevy::prelude::*;
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use std::path::{Path, PathBuf};
+
+#[derive(Args, Debug)]
+pub struct BuildArgs {
+    /// A mesh (.obj) or voxel model (.vox, .binvox, .json).
+    pub input: PathBuf,
+    /// The model: LDraw (.ldr) with building steps, or the layout as JSON.
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// Parts list (CSV): part, name, colour, quantity.
+    #[arg(long)]
+    pub parts: Option<PathBuf>,
+    /// BrickLink XML wanted list.
+    #[arg(long)]
+    pub bricklink: Option<PathBuf>,
+    /// Report (JSON): counts against quantities, energy, components, times.
+    #[arg(long)]
+    pub report: Option<PathBuf>,
+    /// Use only these brick sizes of the library, e.g. `1x1,1x2` (either
+    /// orientation).
+    #[arg(long, value_delimiter = ',')]
+    pub bricks: Option<Vec<String>>,
+    #[command(flatten)]
+    pub overrides: Overrides,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum ModelFormat {
+    Ldraw,
+    LayoutJson,
+}
+
+fn extension_is(path: &Path, ext: &str) -> bool {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case(ext))
+}
+
+/// Checks the output names before any work is done.
+fn check_outputs(args: &BuildArgs) -> Result<ModelFormat, String> {
+    let format = if extension_is(&args.output, "ldr") {
+        ModelFormat::Ldraw
+    } else if extension_is(&args.output, "json") {
+        ModelFormat::LayoutJson
+    } else {
+        return Err(format!(
+            "{}: unsupported output type\n  fix: name the model .ldr (LDraw) or .json (layout)",
+            args.output.display()
+        ));
+    };
+    for (path, ext, flag) in [
+        (&args.parts, "csv", "--parts"),
+        (&args.bricklink, "xml", "--bricklink"),
+        (&args.report, "json", "--report"),
+    ] {
+        if let Some(p) = path
+            && !extension_is(p, ext)
+        {
+            return Err(format!(
+                "{}: {flag} writes .{ext}\n  fix: name it something.{ext}",
+                p.display()
+            ));
+        }
+    }
+    Ok(format)
+}
+
+/// Restricts the library to the sizes named on the command line.
+fn restrict_library(settings: &mut Settings, labels: &[String]) -> Result<(), String> {
+    let known: Vec<String> = settings.library.types.iter().map(|t| t.label()).collect();
+    let mut wanted = Vec::new();
+    for label in labels {
+        let normal = normalize_label(label).ok_or_else(|| {
+            format!(
+                "--bricks: `{label}` is not a size like 1x2\n  fix: use sizes such as 1x1,1x2,2x2"
+            )
+        })?;
+        if !known.contains(&normal) {
+            return Err(format!(
+                "--bricks: the library has no {label} brick\n  fix: use sizes of the library: {}",
+                known.join(", ")
+            ));
+        }
+        wanted.push(normal);
+    }
+    if !wanted.iter().any(|l| l == "1x1") {
+        return Err("--bricks: the sizes must include 1x1, or some voxels could not be filled\n  fix: add 1x1".into());
+    }
+    settings.library = settings.library.restricted_to(&wanted);
+    Ok(())
+}
+
+/// `2x1` → `1x2`: the same type in either orientation.
+fn normalize_label(label: &str) -> Option<String> {
+    let parts: Vec<u32> = label
+        .trim()
+        .split('x')
+        .map(|p| p.parse().ok())
+        .collect::<Option<_>>()?;
+    match parts[..] {
+        [a, b] if a > 0 && b > 0 => Some(format!("{}x{}", a.min(b), a.max(b))),
+        [a, b, h] if a > 0 && b > 0 && h > 0 => Some(if h == 1 {
+            format!("{}x{}", a.min(b), a.max(b))
+        } else {
+            format!("{}x{}x{h}", a.min(b), a.max(b))
+        }),
+        _ => None,
+    }
+}
+
+pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
+    let format = check_outputs(args)?;
+    let mut settings = args.overrides.settings()?;
+    if let Some(labels) = &args.bricks {
+        restrict_library(&mut settings, labels)?;
+    }
+    let mut app = headless_app(PipelineRequest {
+        input: args.input.clone(),
+        settings: settings.clone(),
+    });
+    let bar = ProgressBar::new(0).with_style(
+        ProgressStyle::with_template("{msg:>10} [{bar:30}] layer {pos}/{len} {elapsed}")
+            .expect("valid template"),
+    );
+    run_to_end(&mut app, |world| {
+        if *world.resource::<State<PipelineState>>().get() == PipelineState::Optimize
+            && let Some(clock) = world.get_resource::<CaClock>()
+        {
+            bar.set_length(clock.layers.max(0) as u64);
+            bar.set_position(clock.layer.clamp(0, clock.layers) as u64);
+            bar.set_message("optimize");
+        }
+    })?;
+    bar.finish_and_clear();
+
+    let world = app.world_mut();
+    let plan = world
+        .remove_resource::<BuildPlan>()
+        .expect("a finished run has a plan");
+    let data = world.resource::<VoxelData>().clone();
+    let refine = world.resource::<RefineReport>().clone();
+    let mut times = world.resource::<RunTimes>().0.clone();
+    let weights = settings.config.optimizer.weights;
+    let stats = layout_stats(&plan.layout, &settings.library, &weights);
+    let voxelized = data.voxelized.expect("voxelized");
+    let preprocessed = data.preprocessed.expect("preprocessed");
+    let model_voxels = preprocessed.hollow.count();
+    let spec = voxelized.spec;
+    let prepared = Prepared {
+        voxelized,
+        preprocessed,
+        stats: data.stats,
+        times: times.clone(),
+    };
+
+    // Everything is encoded first, then written: a failure to encode never
+    // leaves some files written and others not.
+    let default_color = settings.config.instruct.default_color;
+    let notes = buildability_notes(&plan);
+    let title = args
+        .input
+        .file_stem()
+        .map_or("model".into(), |s| s.to_string_lossy().to_string());
+    let file_name = args
+        .output
+        .file_name()
+        .map_or("model.ldr".into(), |s| s.to_string_lossy().to_string());
+    let model = match format {
+        ModelFormat::Ldraw => {
+            let doc = LdrawDoc {
+                title: &format!("{title} — legolized"),
+                file_name: &file_name,
+                author: &settings.config.instruct.author,
+                notes: &notes,
+                default_color,
+            };
+            to_ldraw(&doc, &plan.layout, &plan.steps, &settings.library)
+        }
+        ModelFormat::LayoutJson => layout_json(&plan.layout, &spec, &settings, &stats),
+    };
+    let parts = part_counts(&plan.layout, &settings.library, default_color);
+    let mut files: Vec<(&Path, String)> = vec![(&args.output, model)];
+    if let Some(p) = &args.parts {
+        files.push((p, to_csv(&parts)));
+    }
+    if let Some(p) = &args.bricklink {
+        files.push((p, to_bricklink_xml(&parts)));
+    }
+    let write_start = std::time::Instant::now();
+    for (path, text) in &files {
+        write_atomic(path, text.as_bytes()).map_err(|e| e.to_string())?;
+    }
+    times.record("write", write_start.elapsed());
+    if let Some(p) = &args.report {
+        let report = report_json(&ReportInput {
+            input: &args.input,
+            settings: &settings,
+            plan: &plan,
+            stats: &stats,
+            refine: &refine,
+            model_voxels,
+            times: &times,
+        });
+        let text = serde_json::to_string_pretty(&report).expect("report serializes");
+        write_atomic(p, text.as_bytes()).map_err(|e| e.to_string())?;
+        files.push((p, String::new()));
+    }
+
+    say!("{}", super::voxelize::summary(&args.input, &prepared));
+    say!("{}", stats.table(&weights));
+    say!(
+        "{} bricks for {} voxels ({:.2} voxels per brick; {} added by refinement), {} steps",
+        stats.bricks,
+        stats.voxels,
+        stats.voxels as f64 / stats.bricks.max(1) as f64,
+        refine.voxels_added.len(),
+        plan.steps.len()
+    );
+    say!(
+        "components: {} after the automaton, {} after refinement",
+        refine.components_before,
+        stats.components.count()
+    );
+    say!("time: {} (total {:.1} ms)", times, times.total() * 1e3);
+    for (path, _) in &files {
+        say!("wrote {}", path.display());
+    }
+    say!("{}", plan.diagnosis.summary());
+    Ok(if plan.diagnosis.buildable {
+        Outcome::Success
+    } else {
+        Outcome::NotBuildable
+    })
+}
+
+/// Header lines that say whether the model builds.
+fn buildability_notes(plan: &BuildPlan) -> Vec<String> {
+    let mut notes = vec![if plan.diagnosis.buildable {
+        "BUILDABLE: one connected piece, within the bricks you own".to_string()
+    } else {
+        "NOT BUILDABLE".to_string()
+    }];
+    notes.extend(plan.diagnosis.reasons());
+    notes
+}
+
+/// The layout document `build -o OUT.json` writes.
+fn layout_json(
+    layout: &Layout,
+    spec: &GridSpec,
+    settings: &Settings,
+    stats: &LayoutStats,
+) -> String {
+    let bricks: Vec<serde_json::Value> = layout
+        .bricks
+        .iter()
+        .map(|b| {
+            let ty = settings
+                .library
+                .get(settings.library.find(b.dims).expect("library size"));
+            serde_json::json!({
+                "type": ty.label(),
+                "part": ty.part,
+                "pos": b.pos.to_array(),
+                "dims": b.dims.to_array(),
+                "color": match b.color {
+                    BrickColor::Wildcard => serde_json::Value::from("wildcard"),
+                    BrickColor::Ldraw(code) => serde_json::Value::from(code),
+                },
+            })
+        })
+        .collect();
+    let doc = serde_json::json!({
+        "grid": { "dims": spec.dims.to_array(), "origin": spec.origin.to_array(), "voxel_size": spec.voxel_size.to_array() },
+        "library": settings.library.name,
+        "seed": settings.config.optimizer.seed,
+        "components": stats.components.count(),
+        "energy": stats.energy,
+        "total_energy": stats.total_energy,
+        "bricks": bricks,
+    });
+    serde_json::to_string(&doc).expect("layout serializes")
+}

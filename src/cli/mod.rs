@@ -1,0 +1,155 @@
+//! The command line: `voxelize`, `build` and `check-config`.
+//!
+//! Exit status: 0 on success, 1 on an error (bad input, bad config, a file
+//! that cannot be written), 2 on bad usage (from clap), 3 when `build`
+//! finished but the sculpture is not buildable (its files are written and
+//! marked so).
+
+mod build;
+mod voxelize;
+
+use crate::config::{Settings, UpAxis, VoxelMethod};
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Prints a line to stdout; a closed pipe (`| head`) is not worth a panic,
+/// so write failures are ignored.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stdout().lock(), $($arg)*);
+    }};
+}
+pub(crate) use say;
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "legolizer",
+    version,
+    about = "Turn a 3D mesh or voxel model into a buildable LEGO sculpture"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Voxelize a mesh (or repair a voxel model) and write one of its grids.
+    Voxelize {
+        /// A mesh (.obj) or voxel model (.vox, .binvox, .json).
+        input: PathBuf,
+        /// Output file: .json, .vox or .binvox.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Which grid to write.
+        #[arg(long, value_enum, default_value_t = VoxelStage::Hollow)]
+        stage: VoxelStage,
+        #[command(flatten)]
+        overrides: Overrides,
+    },
+    /// Turn a model into a brick layout with building instructions.
+    Build(build::BuildArgs),
+    /// Validate a config file and print the effective config.
+    CheckConfig {
+        /// A pipeline config such as config/default.ron.
+        file: PathBuf,
+    },
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum VoxelStage {
+    /// What the voxelizer produced before any repair.
+    Raw,
+    /// Solidified and repaired.
+    Solid,
+    /// Isolated components removed.
+    Clean,
+    /// Hollowed to the configured shell.
+    Hollow,
+}
+
+/// Flags that override the config for the common knobs.
+#[derive(Args, Debug, Clone, Default)]
+pub struct Overrides {
+    /// Pipeline config (RON); the built-in config/default.ron when omitted.
+    #[arg(short, long)]
+    pub config: Option<PathBuf>,
+    /// Voxels along the longest axis.
+    #[arg(short, long)]
+    pub resolution: Option<u32>,
+    /// Random seed of the optimizer.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Which axis of the input points up.
+    #[arg(long, value_enum, ignore_case = true)]
+    pub up: Option<UpAxis>,
+    /// Voxelization method.
+    #[arg(long, value_enum, ignore_case = true)]
+    pub method: Option<VoxelMethod>,
+}
+
+impl Overrides {
+    /// The config file (or the built-in one) with these flags applied.
+    pub fn settings(&self) -> Result<Settings, String> {
+        let mut settings = match &self.config {
+            Some(path) => Settings::load(path).map_err(|e| e.to_string())?,
+            None => Settings::embedded_default(),
+        };
+        let grid = &mut settings.config.grid;
+        if let Some(r) = self.resolution {
+            grid.resolution = r;
+        }
+        if let Some(up) = self.up {
+            grid.up = up;
+        }
+        if let Some(method) = self.method {
+            settings.config.voxelize.method = method;
+        }
+        if let Some(seed) = self.seed {
+            settings.config.optimizer.seed = seed;
+        }
+        settings
+            .revalidate("the command line")
+            .map_err(|e| e.to_string().replace("resolution", "--resolution"))?;
+        Ok(settings)
+    }
+}
+
+/// What a successful command reports through the exit status.
+enum Outcome {
+    Success,
+    NotBuildable,
+}
+
+/// Parses the arguments, runs the command and maps the outcome to the exit
+/// status, with any error on stderr.
+pub fn run() -> ExitCode {
+    let cli = Cli::parse();
+    match execute(cli.command) {
+        Ok(Outcome::Success) => ExitCode::SUCCESS,
+        Ok(Outcome::NotBuildable) => ExitCode::from(3),
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn execute(command: Command) -> Result<Outcome, String> {
+    match command {
+        Command::Voxelize {
+            input,
+            output,
+            stage,
+            overrides,
+        } => voxelize::voxelize(&input, &output, stage, &overrides).map(|()| Outcome::Success),
+        Command::Build(args) => build::build(&args),
+        Command::CheckConfig { file } => {
+            let settings = Settings::load(&file).map_err(|e| e.to_string())?;
+            say!("{}// {} is valid", settings.to_ron(), file.display());
+            Ok(Outcome::Success)
+        }
+    }
+}

@@ -1,0 +1,79 @@
+//! `legolizer voxelize`: write one of the voxel stages.
+
+use super::{Overrides, VoxelStage, say};
+use crate::atomic_write::write_atomic;
+use crate::prepare::{Prepared, prepare};
+use crate::voxel::io::{self, VoxelFormat, VoxelModel};
+use std::path::Path;
+
+pub(super) fn voxelize(
+    input: &Path,
+    output: &Path,
+    stage: VoxelStage,
+    overrides: &Overrides,
+) -> Result<(), String> {
+    // Check everything about the output before the work, so a bad name
+    // fails fast and nothing is written on failure.
+    let format = VoxelFormat::from_path(output).ok_or_else(|| {
+        format!(
+            "{}: unsupported output type\n  fix: name the output .json, .vox or .binvox",
+            output.display()
+        )
+    })?;
+    let settings = overrides.settings()?;
+    let mut prepared = prepare(input, &settings).map_err(|e| e.to_string())?;
+    let grid = match stage {
+        VoxelStage::Raw => &prepared.voxelized.raw,
+        VoxelStage::Solid => &prepared.voxelized.solid,
+        VoxelStage::Clean => &prepared.preprocessed.clean,
+        VoxelStage::Hollow => &prepared.preprocessed.hollow,
+    };
+    let model = VoxelModel {
+        spec: prepared.voxelized.spec,
+        grid: grid.clone(),
+    };
+    let bytes = io::encode(&model, format, output).map_err(|e| e.to_string())?;
+    prepared
+        .times
+        .time("write", || write_atomic(output, &bytes))
+        .map_err(|e| e.to_string())?;
+    say!("{}", summary(input, &prepared));
+    say!(
+        "wrote {} ({:?} stage, {} voxels)",
+        output.display(),
+        stage,
+        model.grid.count()
+    );
+    Ok(())
+}
+
+/// The one-line account of the voxel stages.
+pub fn summary(input: &Path, p: &Prepared) -> String {
+    let d = p.voxelized.spec.dims;
+    let source = if p.stats.from_voxels {
+        "voxel input".to_string()
+    } else {
+        format!(
+            "{} triangles ({} skipped)",
+            p.stats.triangles, p.stats.skipped_triangles
+        )
+    };
+    let pre = &p.preprocessed;
+    format!(
+        "{}: {source}; grid {}x{}x{}; voxels raw {}, solid {} (+{} connectivity, +{} holes), clean {} ({} components, {} removed with {} voxels), hollow {}; {}",
+        input.display(),
+        d.x,
+        d.y,
+        d.z,
+        p.voxelized.raw.count(),
+        p.voxelized.solid.count(),
+        p.voxelized.connectivity_added,
+        p.voxelized.holes_filled,
+        pre.clean.count(),
+        pre.component_sizes.len(),
+        pre.components_removed,
+        pre.voxels_removed,
+        pre.hollow.count(),
+        p.times
+    )
+}

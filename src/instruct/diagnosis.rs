@@ -1,0 +1,110 @@
+//! Whether the sculpture can be built, and if not, exactly why: which brick
+//! types are short and by how many, and which parts hang free where.
+
+use crate::brick::Layout;
+use crate::connectivity::BrickComponents;
+use crate::refine::Shortfall;
+use serde::Serialize;
+
+/// A component other than the main one: bricks that are not attached.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LoosePart {
+    pub bricks: usize,
+    pub lowest_layer: i32,
+    /// Centre of its bricks' pivots in the layer plane.
+    pub around: [i32; 2],
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Diagnosis {
+    pub buildable: bool,
+    pub components: usize,
+    pub shortfalls: Vec<Shortfall>,
+    pub loose_parts: Vec<LoosePart>,
+}
+
+pub fn diagnose(
+    layout: &Layout,
+    components: &BrickComponents,
+    shortfalls: Vec<Shortfall>,
+) -> Diagnosis {
+    let loose_parts = (1..components.count() as u32)
+        .map(|c| {
+            let bricks: Vec<_> = components.bricks_of(c).map(|i| layout.bricks[i]).collect();
+            let n = bricks.len() as i32;
+            let sx: i32 = bricks.iter().map(|b| b.pos.x).sum();
+            let sz: i32 = bricks.iter().map(|b| b.pos.z).sum();
+            LoosePart {
+                bricks: bricks.len(),
+                lowest_layer: bricks.iter().map(|b| b.pos.y).min().unwrap_or(0),
+                around: [sx / n, sz / n],
+            }
+        })
+        .collect();
+    Diagnosis {
+        buildable: components.count() <= 1 && shortfalls.is_empty(),
+        components: components.count(),
+        shortfalls,
+        loose_parts,
+    }
+}
+
+impl Diagnosis {
+    /// One sentence per problem, as the CLI prints and the LDraw header keeps.
+    pub fn reasons(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        if !self.shortfalls.is_empty() {
+            let parts: Vec<String> = self
+                .shortfalls
+                .iter()
+                .map(|s| format!("{} × {}", s.missing(), s.label))
+                .collect();
+            out.push(format!("short of {}", join_and(&parts)));
+        }
+        if self.components > 1 {
+            let shown: Vec<String> = self
+                .loose_parts
+                .iter()
+                .take(5)
+                .map(|p| {
+                    format!(
+                        "{} brick{} at layer {} around (x {}, z {})",
+                        p.bricks,
+                        if p.bricks == 1 { "" } else { "s" },
+                        p.lowest_layer,
+                        p.around[0],
+                        p.around[1]
+                    )
+                })
+                .collect();
+            let more = self.loose_parts.len().saturating_sub(5);
+            let tail = if more > 0 {
+                format!(" and {more} more parts")
+            } else {
+                String::new()
+            };
+            out.push(format!(
+                "{} components: {}{tail} hang free",
+                self.components,
+                shown.join("; ")
+            ));
+        }
+        out
+    }
+
+    pub fn summary(&self) -> String {
+        if self.buildable {
+            "this builds: one connected piece, within the bricks you own".into()
+        } else {
+            format!("not buildable: {}", self.reasons().join("; "))
+        }
+    }
+}
+
+fn join_and(items: &[String]) -> String {
+    match items {
+        [] => String::new(),
+        [one] => one.clone(),
+        [rest @ .., last] => format!("{} and {last}", rest.join(", ")),
+    }
+}

@@ -1,0 +1,69 @@
+//! LDraw output. 20 LDU per stud, 24 LDU per brick height, −Y up, a part's
+//! origin at the centre of its top face; parts lie along LDraw's X.
+//!
+//! The grid is y-up and right-handed; LDraw is −Y-up and also
+//! right-handed, so grid (x, y, z) maps to (x, −y, −z): a half turn about
+//! X. Mapping to (x, −y, z) would mirror the sculpture.
+
+use super::order::Step;
+use crate::brick::{Brick, BrickColor, Layout};
+use crate::config::BrickLibrary;
+use std::fmt::Write;
+
+pub const LDU_PER_STUD: i32 = 20;
+pub const LDU_PER_HEIGHT: i32 = 24;
+
+/// The header lines and bricks of one model.
+pub struct LdrawDoc<'a> {
+    pub title: &'a str,
+    pub file_name: &'a str,
+    pub author: &'a str,
+    /// Lines after the header, written as `0 ` comments (buildability).
+    pub notes: &'a [String],
+    pub default_color: u16,
+}
+
+pub fn to_ldraw(doc: &LdrawDoc, layout: &Layout, steps: &[Step], library: &BrickLibrary) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "0 {}", doc.title);
+    let _ = writeln!(out, "0 Name: {}", doc.file_name);
+    let _ = writeln!(out, "0 Author: {}", doc.author);
+    for note in doc.notes {
+        let _ = writeln!(out, "0 // {note}");
+    }
+    for (n, step) in steps.iter().enumerate() {
+        if n > 0 {
+            let _ = writeln!(out, "0 STEP");
+        }
+        for &i in &step.bricks {
+            let _ = writeln!(
+                out,
+                "{}",
+                part_line(&layout.bricks[i], library, doc.default_color)
+            );
+        }
+    }
+    let _ = writeln!(out, "0 STEP");
+    out
+}
+
+/// The type-1 line of one brick.
+pub fn part_line(b: &Brick, library: &BrickLibrary, default_color: u16) -> String {
+    let ty = library.get(library.find(b.dims).expect("library size"));
+    let color = match b.color {
+        BrickColor::Ldraw(c) => c,
+        BrickColor::Wildcard => default_color,
+    };
+    // Twice the centre, to stay in integers for odd footprints.
+    let x = LDU_PER_STUD * (2 * b.pos.x + b.dims.x as i32) / 2;
+    let z = -LDU_PER_STUD * (2 * b.pos.z + b.dims.z as i32) / 2;
+    let y = -LDU_PER_HEIGHT * b.end().y;
+    // Parts are modelled along X; one whose long side runs along the grid's
+    // z turns a quarter about Y (which maps LDraw X to LDraw Z).
+    let rotation = if b.dims.z > b.dims.x {
+        "0 0 1 0 1 0 -1 0 0"
+    } else {
+        "1 0 0 0 1 0 0 0 1"
+    };
+    format!("1 {color} {x} {y} {z} {rotation} {}.dat", ty.part)
+}

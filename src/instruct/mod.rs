@@ -1,0 +1,79 @@
+//! Building instructions: the build order and its steps, the diagnosis, and
+//! the files a person builds from (LDraw, parts list, wanted list, report).
+
+pub mod colors;
+mod diagnosis;
+pub mod ldraw;
+mod order;
+pub mod parts;
+pub mod report;
+
+pub use diagnosis::{Diagnosis, LoosePart, diagnose};
+pub use order::{Step, build_order, group_steps};
+
+use crate::brick::{Layout, world_layout};
+use crate::connectivity::{BrickComponents, brick_components};
+use crate::pipeline::{PipelineRequest, PipelineState, RunTimes};
+use crate::refine::{RefineReport, TypeCounts};
+use bevy::prelude::*;
+use std::time::Instant;
+
+/// The finished plan: the layout, its steps and whether it builds.
+#[derive(Resource, Debug, Clone)]
+pub struct BuildPlan {
+    pub layout: Layout,
+    pub components: BrickComponents,
+    pub order: Vec<usize>,
+    pub steps: Vec<Step>,
+    pub diagnosis: Diagnosis,
+}
+
+/// Computes the plan for a layout.
+pub fn plan(
+    layout: Layout,
+    library: &crate::config::BrickLibrary,
+    bricks_per_step: usize,
+) -> BuildPlan {
+    let components = brick_components(&layout);
+    let order = build_order(&layout, &components);
+    let steps = group_steps(&layout, &components, &order, bricks_per_step);
+    let shortfalls = TypeCounts::of(&layout.index(), library).shortfalls();
+    let diagnosis = diagnose(&layout, &components, shortfalls);
+    BuildPlan {
+        layout,
+        components,
+        order,
+        steps,
+        diagnosis,
+    }
+}
+
+pub(crate) fn plugin(app: &mut App) {
+    app.add_systems(OnEnter(PipelineState::Instruct), make_plan);
+}
+
+fn make_plan(world: &mut World) {
+    let start = Instant::now();
+    let layout = world_layout(world).layout();
+    let settings = &world.resource::<PipelineRequest>().settings;
+    let plan = plan(
+        layout,
+        &settings.library,
+        settings.config.instruct.bricks_per_step as usize,
+    );
+    // The refinement's own account of shortfalls agrees with the plan's.
+    debug_assert!(
+        world
+            .get_resource::<RefineReport>()
+            .is_none_or(|r| !settings.config.refine.enabled
+                || r.quantity.shortfalls == plan.diagnosis.shortfalls)
+    );
+    world.insert_resource(plan);
+    world
+        .resource_mut::<RunTimes>()
+        .0
+        .record("order", start.elapsed());
+    world
+        .resource_mut::<NextState<PipelineState>>()
+        .set(PipelineState::Done);
+}

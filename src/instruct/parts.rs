@@ -1,0 +1,87 @@
+//! The parts list (CSV) and the BrickLink XML wanted list.
+
+use super::colors;
+use crate::brick::{BrickColor, Layout};
+use crate::config::BrickLibrary;
+use std::collections::BTreeMap;
+use std::fmt::Write;
+
+/// One line of the parts list.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct PartCount {
+    pub part: String,
+    pub name: String,
+    pub ldraw_color: u16,
+    pub quantity: u32,
+}
+
+/// Bricks grouped by part and colour, in library order.
+pub fn part_counts(layout: &Layout, library: &BrickLibrary, default_color: u16) -> Vec<PartCount> {
+    let mut counts: BTreeMap<(u8, u16), u32> = BTreeMap::new();
+    for b in &layout.bricks {
+        let ty = library.find(b.dims).expect("library size");
+        let color = match b.color {
+            BrickColor::Ldraw(c) => c,
+            BrickColor::Wildcard => default_color,
+        };
+        *counts.entry((ty, color)).or_default() += 1;
+    }
+    counts
+        .into_iter()
+        .map(|((ty, color), quantity)| {
+            let t = library.get(ty);
+            PartCount {
+                part: t.part.clone(),
+                name: t.name.clone(),
+                ldraw_color: color,
+                quantity,
+            }
+        })
+        .collect()
+}
+
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+pub fn to_csv(parts: &[PartCount]) -> String {
+    let mut out = String::from("part,name,color,ldraw_color,quantity\n");
+    for p in parts {
+        let color = colors::name(p.ldraw_color).unwrap_or("Unknown");
+        let _ = writeln!(
+            out,
+            "{},{},{},{},{}",
+            csv_field(&p.part),
+            csv_field(&p.name),
+            csv_field(color),
+            p.ldraw_color,
+            p.quantity
+        );
+    }
+    out
+}
+
+fn xml_text(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+pub fn to_bricklink_xml(parts: &[PartCount]) -> String {
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<INVENTORY>\n");
+    for p in parts {
+        let color = colors::bricklink(p.ldraw_color).unwrap_or(0);
+        let _ = writeln!(
+            out,
+            "  <ITEM>\n    <ITEMTYPE>P</ITEMTYPE>\n    <ITEMID>{}</ITEMID>\n    <COLOR>{color}</COLOR>\n    <MINQTY>{}</MINQTY>\n  </ITEM>",
+            xml_text(&p.part),
+            p.quantity
+        );
+    }
+    out.push_str("</INVENTORY>\n");
+    out
+}

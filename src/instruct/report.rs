@@ -1,0 +1,70 @@
+//! The machine-readable report of a build: what was used against what is
+//! owned, the energy, connectivity, voxels, time per stage, seed and config.
+
+use super::BuildPlan;
+use crate::config::Settings;
+use crate::layout_stats::LayoutStats;
+use crate::refine::RefineReport;
+use crate::stage_times::StageTimes;
+use serde_json::{Value, json};
+use std::path::Path;
+
+pub struct ReportInput<'a> {
+    pub input: &'a Path,
+    pub settings: &'a Settings,
+    pub plan: &'a BuildPlan,
+    pub stats: &'a LayoutStats,
+    pub refine: &'a RefineReport,
+    /// Voxels of the hollow model before refinement.
+    pub model_voxels: usize,
+    pub times: &'a StageTimes,
+}
+
+pub fn report_json(r: &ReportInput) -> Value {
+    let per_type: Vec<Value> = r
+        .stats
+        .per_type
+        .iter()
+        .map(|t| {
+            json!({
+                "type": t.label,
+                "part": t.part,
+                "used": t.used,
+                "owned": t.owned,
+                "short": t.used.saturating_sub(t.owned),
+            })
+        })
+        .collect();
+    let d = &r.plan.diagnosis;
+    json!({
+        "input": r.input.display().to_string(),
+        "buildable": d.buildable,
+        "summary": d.summary(),
+        "reasons": d.reasons(),
+        "components": d.components,
+        "component_sizes": r.plan.components.sizes,
+        "loose_parts": d.loose_parts,
+        "shortfalls": d.shortfalls,
+        "bricks": r.stats.bricks,
+        "voxels": r.stats.voxels,
+        "model_voxels": r.model_voxels,
+        "voxels_added_by_refinement": r.refine.voxels_added.len(),
+        "bricks_per_voxel": r.stats.bricks as f64 / r.stats.voxels.max(1) as f64,
+        "per_type": per_type,
+        "energy": r.stats.energy,
+        "total_energy": r.stats.total_energy,
+        "steps": r.plan.steps.len(),
+        "refinement": {
+            "components_before": r.refine.components_before,
+            "hanging_bricks_split": r.refine.hanging_split,
+            "remerges": r.refine.remerges,
+            "quantity_splits": r.refine.quantity.splits,
+            "quantity_merges": r.refine.quantity.merges,
+        },
+        "seconds_per_stage": r.times.stages.iter().map(|(n, t)| (n.clone(), json!(t))).collect::<serde_json::Map<_, _>>(),
+        "seed": r.settings.config.optimizer.seed,
+        "config_file": r.settings.config_path.display().to_string(),
+        "library_file": r.settings.library_path.display().to_string(),
+        "config": r.settings.config,
+    })
+}

@@ -1,0 +1,62 @@
+//! Refinement 2: L-shaped conflicts. Three voxels in an L around an empty
+//! one, held by bricks of different components, can never be joined by a
+//! rectangular brick; a 1x1 in the empty corner makes the L a square that
+//! the re-merge can cover (the seed's second procedure). This adds voxels.
+
+use crate::brick::{Brick, BrickColor, BrickGrid, LayoutIndex};
+use crate::connectivity::brick_components;
+use glam::IVec3;
+
+/// Fills the empty corners of L conflicts for which `allowed` holds;
+/// returns the voxels added.
+pub fn fill_l_conflicts(index: &mut LayoutIndex, allowed: impl Fn(IVec3) -> bool) -> Vec<IVec3> {
+    let layout = index.layout();
+    let components = brick_components(&layout);
+    if components.count() <= 1 {
+        return Vec::new();
+    }
+    let component_at = |c: IVec3| {
+        index.key_at(c).map(|k| {
+            let pivot = index.brick(k).pos;
+            let i = layout
+                .bricks
+                .binary_search_by_key(&sort_key(pivot), |b| sort_key(b.pos))
+                .expect("indexed brick");
+            components.component_of[i]
+        })
+    };
+    let d = index.dims().as_ivec3();
+    let mut added = Vec::new();
+    for y in 0..d.y {
+        for z in 0..d.z {
+            for x in 0..d.x {
+                let e = IVec3::new(x, y, z);
+                if index.key_at(e).is_some() || !allowed(e) {
+                    continue;
+                }
+                let conflict = [(-1, -1), (-1, 1), (1, -1), (1, 1)]
+                    .iter()
+                    .any(|&(sx, sz)| {
+                        let a = component_at(e + IVec3::new(sx, 0, 0));
+                        let b = component_at(e + IVec3::new(0, 0, sz));
+                        let corner = component_at(e + IVec3::new(sx, 0, sz));
+                        match (a, b, corner) {
+                            (Some(a), Some(b), Some(c)) => a != b || a != c,
+                            _ => false,
+                        }
+                    });
+                if conflict {
+                    added.push(e);
+                }
+            }
+        }
+    }
+    for &e in &added {
+        index.insert(Brick::unit(e, BrickColor::Wildcard));
+    }
+    added
+}
+
+fn sort_key(p: IVec3) -> (i32, i32, i32) {
+    (p.y, p.z, p.x)
+}

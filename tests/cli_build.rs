@@ -1,0 +1,222 @@
+//! `legolizer build` end to end: files, exit status, diagnosis.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join("legolizer-cli-build").join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn asset(name: &str) -> String {
+    format!("{}/assets/models/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn legolizer(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_legolizer"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn a_buildable_model_writes_every_file_and_exits_0() {
+    let dir = scratch("heart");
+    let p = |f: &str| dir.join(f).to_str().unwrap().to_string();
+    let o = legolizer(&[
+        "build",
+        &asset("heart.obj"),
+        "-o",
+        &p("heart.ldr"),
+        "--parts",
+        &p("heart.csv"),
+        "--bricklink",
+        &p("heart.xml"),
+        "--report",
+        &p("heart.json"),
+        "-r",
+        "16",
+        "--seed",
+        "2",
+    ]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{out}\n{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(out.contains("this builds: one connected piece"), "{out}");
+    for f in ["heart.ldr", "heart.csv", "heart.xml", "heart.json"] {
+        assert!(dir.join(f).exists(), "{f} missing");
+    }
+    let ldr = std::fs::read_to_string(dir.join("heart.ldr")).unwrap();
+    assert!(ldr.contains("0 // BUILDABLE"));
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("heart.json")).unwrap()).unwrap();
+    assert_eq!(report["buildable"], true);
+    assert_eq!(report["components"], 1);
+    assert_eq!(report["seed"], 2);
+    let used: u64 = report["per_type"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t["used"].as_u64().unwrap())
+        .sum();
+    assert_eq!(used, report["bricks"].as_u64().unwrap());
+    for stage in [
+        "load",
+        "voxelize",
+        "preprocess",
+        "optimize",
+        "refine",
+        "order",
+        "write",
+    ] {
+        assert!(
+            report["seconds_per_stage"][stage].is_number(),
+            "no time for {stage}"
+        );
+    }
+}
+
+#[test]
+fn short_of_bricks_is_diagnosed_with_exit_3_and_files_marked() {
+    let dir = scratch("short");
+    let cfg = dir.join("few.ron");
+    let lib = dir.join("few-bricks.ron");
+    let default =
+        include_str!("../config/default.ron").replace("bricks/lego-5623x2.ron", "few-bricks.ron");
+    std::fs::write(&cfg, default).unwrap();
+    std::fs::write(
+        &lib,
+        r#"(name: "few", bricks: [
+            (size: (1, 1, 1), quantity: 5, split_probability: 0.0, part: "3005", name: "Brick 1 x 1"),
+            (size: (1, 1, 2), quantity: 3, split_probability: 0.7, part: "3004", name: "Brick 1 x 2"),
+        ])"#,
+    )
+    .unwrap();
+    let out_ldr = dir.join("s.ldr");
+    let report = dir.join("s.json");
+    let o = legolizer(&[
+        "build",
+        &asset("sphere.obj"),
+        "-o",
+        out_ldr.to_str().unwrap(),
+        "--report",
+        report.to_str().unwrap(),
+        "-r",
+        "8",
+        "--config",
+        cfg.to_str().unwrap(),
+    ]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(o.status.code(), Some(3), "{out}");
+    assert!(out.contains("not buildable: short of "), "{out}");
+    assert!(out.contains("× 1x1") && out.contains("× 1x2"), "{out}");
+    let ldr = std::fs::read_to_string(&out_ldr).unwrap();
+    assert!(ldr.contains("0 // NOT BUILDABLE"), "{ldr}");
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    assert_eq!(r["buildable"], false);
+    let short: Vec<(String, u64)> = r["shortfalls"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| {
+            (
+                s["label"].as_str().unwrap().to_string(),
+                s["used"].as_u64().unwrap() - s["owned"].as_u64().unwrap(),
+            )
+        })
+        .collect();
+    for (label, n) in short {
+        assert!(out.contains(&format!("{n} × {label}")), "{out}");
+    }
+}
+
+#[test]
+fn disconnected_parts_are_located() {
+    // A row of voxels in one layer, built of 1x1 bricks only, can never connect.
+    let dir = scratch("apart");
+    let json = dir.join("apart.json");
+    std::fs::write(
+        &json,
+        r#"{"dims": [3, 1, 1], "origin": [0, 0, 0], "voxel_size": [1, 1, 1], "cells": [[0,0,0],[1,0,0],[2,0,0]]}"#,
+    )
+    .unwrap();
+    let out = dir.join("apart.ldr");
+    let o = legolizer(&[
+        "build",
+        json.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+        "--bricks",
+        "1x1",
+    ]);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(o.status.code(), Some(3), "{stdout}");
+    assert!(stdout.contains("3 components: 1 brick at layer 0 around (x 1, z 0); 1 brick at layer 0 around (x 2, z 0) hang free"), "{stdout}");
+}
+
+#[test]
+fn bad_build_arguments_fail_cleanly() {
+    let dir = scratch("bad");
+    let out = dir.join("x.ldr");
+    for (args, needle) in [
+        (vec!["--bricks", "1x1,1x5"], "the library has no 1x5 brick"),
+        (vec!["--bricks", "1x2"], "must include 1x1"),
+        (vec!["--bricks", "big"], "is not a size"),
+        (vec!["--parts", "parts.txt"], "--parts writes .csv"),
+    ] {
+        let mut a = vec![
+            "build",
+            &*asset("heart.obj").leak(),
+            "-o",
+            out.to_str().unwrap(),
+        ];
+        a.extend(args);
+        let o = legolizer(&a);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        assert!(err.contains(needle), "{err}");
+        assert!(!out.exists());
+    }
+    let o = legolizer(&[
+        "build",
+        &asset("heart.obj"),
+        "-o",
+        dir.join("x.stl").to_str().unwrap(),
+    ]);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("unsupported output type"));
+}
+
+#[test]
+fn bricks_flag_restricts_the_library_in_either_orientation() {
+    let dir = scratch("restrict");
+    let out = dir.join("b.json");
+    let o = legolizer(&[
+        "build",
+        &asset("block-6x2x6.vox"),
+        "-o",
+        out.to_str().unwrap(),
+        "--bricks",
+        "1x1,2x1",
+    ]);
+    assert!(
+        matches!(o.status.code(), Some(0) | Some(3)),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let types: std::collections::BTreeSet<String> = doc["bricks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|b| b["type"].as_str().unwrap().to_string())
+        .collect();
+    assert!(types.iter().all(|t| t == "1x1" || t == "1x2"), "{types:?}");
+}

@@ -123,6 +123,54 @@ fn pressure_table() {
     }
 }
 
+/// The seed's Table 4.5: 20 runs with 20 seeds per model, how many end
+/// disconnected before and after refinement, and how many runs refinement
+/// improved. Cubic voxels at resolution 16, near the seed's 15×15×12 bunny.
+fn connectivity_table(models: &Path) {
+    println!(
+        "\n## Connectivity over 20 seeds (the seed's Table 4.5), resolution 16, cubic voxels\n"
+    );
+    println!(
+        "| model | disconnected without refinement | disconnected with refinement | runs improved | seed's numbers |"
+    );
+    println!("|---|---:|---:|---:|---|");
+    let own = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/models"));
+    let cases = [
+        (own.join("heart.obj"), "Heart 5 / 0 / 5"),
+        (own.join("stick-figure.obj"), "Child 20 / 7 / 20"),
+        (own.join("sphere.obj"), "—"),
+        (models.join("stanford-bunny.obj"), "Bunny 20 / 14 / 20"),
+        (models.join("spot.obj"), "—"),
+        (models.join("teapot.obj"), "—"),
+    ];
+    for (path, seed_numbers) in cases {
+        if !path.exists() {
+            continue;
+        }
+        let (mut before, mut after, mut improved) = (0, 0, 0);
+        for seed in 1..=20 {
+            let mut s = settings(16);
+            s.config.grid.voxel_aspect = legolizer::config::VoxelAspect::Cube;
+            s.config.optimizer.seed = seed;
+            let mut app = headless_app(PipelineRequest {
+                input: path.clone(),
+                settings: s,
+            });
+            run_to_end(&mut app, |_| {}).expect("runs");
+            let world = app.world_mut();
+            let b = world
+                .resource::<legolizer::refine::RefineReport>()
+                .components_before;
+            let a = brick_components(&layout_of(world)).count();
+            before += (b > 1) as u32;
+            after += (a > 1) as u32;
+            improved += (a < b) as u32;
+        }
+        let name = path.file_stem().unwrap().to_string_lossy();
+        println!("| {name} | {before} | {after} | {improved} | {seed_numbers} |");
+    }
+}
+
 fn main() {
     let models = std::env::args()
         .skip(1)
@@ -143,4 +191,5 @@ fn main() {
         println!("\n({} not found: bunny rows skipped)", bunny.display());
     }
     pressure_table();
+    connectivity_table(&models);
 }

@@ -10,6 +10,7 @@ pub mod automaton;
 pub mod brick;
 pub mod cli;
 pub mod config;
+pub mod connect;
 pub mod connectivity;
 pub mod input;
 pub mod instruct;

@@ -5,6 +5,7 @@ use crate::atomic_write::write_atomic;
 use crate::automaton::CaClock;
 use crate::brick::{BrickColor, Layout};
 use crate::config::Settings;
+use crate::connect::ConnectReport;
 use crate::instruct::BuildPlan;
 use crate::instruct::ldraw::{LdrawDoc, to_ldraw};
 use crate::instruct::parts::{part_counts, to_bricklink_xml, to_csv};
@@ -160,6 +161,7 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
         .expect("a finished run has a plan");
     let data = world.resource::<VoxelData>().clone();
     let refine = world.resource::<RefineReport>().clone();
+    let connect = world.resource::<ConnectReport>().clone();
     let mut times = world.resource::<RunTimes>().0.clone();
     let weights = settings.config.optimizer.weights;
     let stats = layout_stats(&plan.layout, &settings.library, &weights);
@@ -219,6 +221,7 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
             plan: &plan,
             stats: &stats,
             refine: &refine,
+            connect: &connect,
             model_voxels,
             times: &times,
         });
@@ -238,9 +241,12 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
         plan.steps.len()
     );
     say!(
-        "components: {} after the automaton, {} after refinement",
+        "components: {} after the automaton, {} after refinement, {} after connecting ({} rounds); {} weak points",
         refine.components_before,
-        stats.components.count()
+        connect.components_before,
+        stats.components.count(),
+        connect.rounds,
+        plan.diagnosis.weak_points.len()
     );
     say!("time: {} (total {:.1} ms)", times, times.total() * 1e3);
     for (path, _) in &files {

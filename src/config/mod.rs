@@ -13,7 +13,7 @@ pub use error::ConfigError;
 pub use library::{BrickLibrary, BrickType, BrickTypeId, LibraryEntry, LibraryFile};
 pub use load::{DEFAULT_CONFIG_NAME, Settings};
 pub use schema::{
-    EnergyWeights, GridConfig, InstructConfig, LConflictFill, OptimizerConfig, PipelineConfig,
-    PreprocessConfig, RefineConfig, ShellThickness, UpAxis, VoxelAspect, VoxelMethod,
-    VoxelizeConfig,
+    ConnectConfig, EnergyWeights, GridConfig, InstructConfig, LConflictFill, OptimizerConfig,
+    PipelineConfig, PreprocessConfig, RefineConfig, ShellThickness, UpAxis, VoxelAspect,
+    VoxelMethod, VoxelizeConfig,
 };

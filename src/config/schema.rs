@@ -12,6 +12,7 @@ pub struct PipelineConfig {
     pub preprocess: PreprocessConfig,
     pub optimizer: OptimizerConfig,
     pub refine: RefineConfig,
+    pub connect: ConnectConfig,
     pub instruct: InstructConfig,
     /// The brick library file, relative to the config file.
     pub bricks: PathBuf,
@@ -187,4 +188,14 @@ pub struct InstructConfig {
     pub default_color: u16,
     /// The `0 Author:` line of the LDraw file.
     pub author: String,
+}
+
+/// The connect stage after refinement.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConnectConfig {
+    /// Re-lay bricks at component boundaries until the sculpture is one piece.
+    pub enabled: bool,
+    /// At most this many re-layout rounds (each joins at least two components).
+    pub max_rounds: u32,
 }

@@ -1,7 +1,8 @@
 //! Whether the sculpture can be built, and if not, exactly why: which brick
 //! types are short and by how many, and which parts hang free where.
 
-use crate::brick::Layout;
+use crate::brick::{Brick, Layout};
+use crate::connect::Obstacle;
 use crate::connectivity::BrickComponents;
 use crate::refine::Shortfall;
 use serde::Serialize;
@@ -21,12 +22,18 @@ pub struct Diagnosis {
     pub components: usize,
     pub shortfalls: Vec<Shortfall>,
     pub loose_parts: Vec<LoosePart>,
+    /// Proof that no layout can be one piece, with the places.
+    pub obstacles: Vec<Obstacle>,
+    /// Pivots of the bricks whose loss would split the sculpture.
+    pub weak_points: Vec<[i32; 3]>,
 }
 
 pub fn diagnose(
     layout: &Layout,
     components: &BrickComponents,
     shortfalls: Vec<Shortfall>,
+    obstacles: Vec<Obstacle>,
+    weak_points: &[Brick],
 ) -> Diagnosis {
     let loose_parts = (1..components.count() as u32)
         .map(|c| {
@@ -46,6 +53,8 @@ pub fn diagnose(
         components: components.count(),
         shortfalls,
         loose_parts,
+        obstacles,
+        weak_points: weak_points.iter().map(|b| b.pos.to_array()).collect(),
     }
 }
 
@@ -60,6 +69,17 @@ impl Diagnosis {
                 .map(|s| format!("{} × {}", s.missing(), s.label))
                 .collect();
             out.push(format!("short of {}", join_and(&parts)));
+        }
+        for o in self.obstacles.iter().take(5) {
+            out.push(format!(
+                "no layout can connect it: the part of {} voxel{} at (x {}, y {}, z {}) {}",
+                o.voxels,
+                if o.voxels == 1 { "" } else { "s" },
+                o.at[0],
+                o.at[1],
+                o.at[2],
+                o.kind.describe()
+            ));
         }
         if self.components > 1 {
             let shown: Vec<String> = self

@@ -11,7 +11,8 @@ pub mod report;
 pub use diagnosis::{Diagnosis, LoosePart, diagnose};
 pub use order::{Step, build_order, group_steps};
 
-use crate::brick::{Layout, world_layout};
+use crate::brick::{Brick, Layout, world_layout};
+use crate::connect::{ConnectReport, Obstacle, obstacles, weak_points};
 use crate::connectivity::{BrickComponents, brick_components};
 use crate::pipeline::{PipelineRequest, PipelineState, RunTimes};
 use crate::refine::{RefineReport, TypeCounts};
@@ -28,17 +29,35 @@ pub struct BuildPlan {
     pub diagnosis: Diagnosis,
 }
 
-/// Computes the plan for a layout.
+/// Computes the plan for a layout, with its obstacles and weak points.
 pub fn plan(
     layout: Layout,
     library: &crate::config::BrickLibrary,
     bricks_per_step: usize,
 ) -> BuildPlan {
+    let voxels: Vec<IVec3> = layout
+        .bricks
+        .iter()
+        .flat_map(|b| b.cells().collect::<Vec<_>>())
+        .collect();
+    let proof = obstacles(&voxels, library);
+    let weak = weak_points(&layout);
+    plan_with(layout, library, bricks_per_step, proof, &weak)
+}
+
+/// The plan when the connect stage has found the obstacles and weak points.
+pub fn plan_with(
+    layout: Layout,
+    library: &crate::config::BrickLibrary,
+    bricks_per_step: usize,
+    obstacles: Vec<Obstacle>,
+    weak: &[Brick],
+) -> BuildPlan {
     let components = brick_components(&layout);
     let order = build_order(&layout, &components);
     let steps = group_steps(&layout, &components, &order, bricks_per_step);
     let shortfalls = TypeCounts::of(&layout.index(), library).shortfalls();
-    let diagnosis = diagnose(&layout, &components, shortfalls);
+    let diagnosis = diagnose(&layout, &components, shortfalls, obstacles, weak);
     BuildPlan {
         layout,
         components,
@@ -56,10 +75,13 @@ fn make_plan(world: &mut World) {
     let start = Instant::now();
     let layout = world_layout(world).layout();
     let settings = &world.resource::<PipelineRequest>().settings;
-    let plan = plan(
+    let connect = world.resource::<ConnectReport>();
+    let plan = plan_with(
         layout,
         &settings.library,
         settings.config.instruct.bricks_per_step as usize,
+        connect.obstacles.clone(),
+        &connect.weak_points,
     );
     // The refinement's own account of shortfalls agrees with the plan's.
     debug_assert!(

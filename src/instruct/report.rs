@@ -3,6 +3,7 @@
 
 use super::BuildPlan;
 use crate::config::Settings;
+use crate::connect::ConnectReport;
 use crate::layout_stats::LayoutStats;
 use crate::refine::RefineReport;
 use crate::stage_times::StageTimes;
@@ -15,6 +16,7 @@ pub struct ReportInput<'a> {
     pub plan: &'a BuildPlan,
     pub stats: &'a LayoutStats,
     pub refine: &'a RefineReport,
+    pub connect: &'a ConnectReport,
     /// Voxels of the hollow model before refinement.
     pub model_voxels: usize,
     pub times: &'a StageTimes,
@@ -61,6 +63,15 @@ pub fn report_json(r: &ReportInput) -> Value {
             "quantity_splits": r.refine.quantity.splits,
             "quantity_merges": r.refine.quantity.merges,
         },
+        "connect": {
+            "components_before": r.connect.components_before,
+            "rounds": r.connect.rounds,
+            "direct_merges": r.connect.outcome.direct_merges,
+            "relayouts_tried": r.connect.outcome.relayouts_tried,
+            "relayouts_kept": r.connect.outcome.relayouts_kept,
+        },
+        "weak_points": d.weak_points,
+        "obstacles": d.obstacles,
         "seconds_per_stage": r.times.stages.iter().map(|(n, t)| (n.clone(), json!(t))).collect::<serde_json::Map<_, _>>(),
         "seed": r.settings.config.optimizer.seed,
         "config_file": r.settings.config_path.display().to_string(),

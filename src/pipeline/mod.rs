@@ -23,6 +23,7 @@ pub enum PipelineState {
     Preprocess,
     Optimize,
     Refine,
+    Connect,
     Instruct,
     Done,
     Failed,
@@ -72,6 +73,7 @@ impl Plugin for LegolizerPlugin {
             prepare_stages::plugin,
             optimize_stage::plugin,
             crate::refine::plugin,
+            crate::connect::plugin,
             crate::instruct::plugin,
         ));
     }

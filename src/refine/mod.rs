@@ -14,7 +14,7 @@ mod type_counts;
 pub use hanging::split_hanging;
 pub use lshape::fill_l_conflicts;
 pub use quantity::{QuantityFit, fit_quantities};
-pub use remerge::{merge_closure_rounds, remerge, risk};
+pub use remerge::{merge_closure_rounds, remerge, remerge_keys, risk};
 pub use type_counts::{Shortfall, TypeCounts};
 
 use crate::brick::{sync_world, world_layout};
@@ -100,7 +100,7 @@ fn start_refine(world: &mut World) {
     {
         world
             .resource_mut::<NextState<PipelineState>>()
-            .set(PipelineState::Instruct);
+            .set(PipelineState::Connect);
     }
 }
 
@@ -125,7 +125,7 @@ fn run_pass(
         Some(next) => world.resource_mut::<NextRefinePass>().0 = next,
         None => world
             .resource_mut::<NextState<PipelineState>>()
-            .set(PipelineState::Instruct),
+            .set(PipelineState::Connect),
     }
 }
 

@@ -104,11 +104,22 @@ impl PartialOrd for Entry {
 pub fn remerge_pass(
     index: &mut LayoutIndex,
     library: &BrickLibrary,
+    counts: Option<&mut TypeCounts>,
+) -> usize {
+    let keys: Vec<u32> = index.keys().collect();
+    remerge_keys(index, library, counts, keys)
+}
+
+/// A pass whose queue starts with `keys` only, so bricks elsewhere merge
+/// only when one of these reaches them.
+pub fn remerge_keys(
+    index: &mut LayoutIndex,
+    library: &BrickLibrary,
     mut counts: Option<&mut TypeCounts>,
+    keys: Vec<u32>,
 ) -> usize {
     let mut current: HashMap<u32, f64> = HashMap::new();
     let mut heap = BinaryHeap::new();
-    let keys: Vec<u32> = index.keys().collect();
     for key in keys {
         let b = index.brick(key);
         let r = risk(index, library, counts.as_deref(), &b);

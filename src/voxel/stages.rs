@@ -107,6 +107,8 @@ pub struct Preprocessed {
     /// Components (and their voxels) dropped by the cleaning.
     pub components_removed: usize,
     pub voxels_removed: usize,
+    /// Voxels of shell pieces that hollowing cut off and cleaning removed.
+    pub hollow_cut_off: usize,
 }
 
 pub fn preprocess(solid: &VoxelGrid, config: &PreprocessConfig) -> Preprocessed {
@@ -117,10 +119,18 @@ pub fn preprocess(solid: &VoxelGrid, config: &PreprocessConfig) -> Preprocessed 
     } else {
         (solid.clone(), 0, 0)
     };
-    let hollow = if config.hollow {
-        hollow::hollow(&clean, &config.shell)
+    // Hollowing can cut thin parts off the shell; those go too.
+    let (hollow, cut_off) = if config.hollow {
+        let shell = hollow::hollow(&clean, &config.shell);
+        if config.remove_isolated {
+            let (largest, comps) = keep_largest(&shell);
+            let cut: usize = comps.sizes.iter().skip(1).sum();
+            (largest, cut)
+        } else {
+            (shell, 0)
+        }
     } else {
-        clean.clone()
+        (clean.clone(), 0)
     };
     Preprocessed {
         clean,
@@ -128,5 +138,6 @@ pub fn preprocess(solid: &VoxelGrid, config: &PreprocessConfig) -> Preprocessed 
         component_sizes: comps.sizes,
         components_removed,
         voxels_removed,
+        hollow_cut_off: cut_off,
     }
 }

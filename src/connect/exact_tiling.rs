@@ -1,0 +1,190 @@
+//! Exact search in a small window: tile a set of cells with library
+//! bricks so that the layout around it ends in as few components as
+//! possible. Backtracking over the first uncovered cell (layer, z, x order),
+//! largest bricks first, within a node budget; each complete tiling is
+//! scored on a small union-find over the outside components it touches.
+
+use crate::brick::{Brick, BrickColor, BrickGrid, LayoutIndex};
+use crate::config::BrickLibrary;
+use crate::refine::TypeCounts;
+use crate::union_find::UnionFind;
+use glam::{IVec3, UVec3};
+use std::collections::{HashMap, HashSet};
+
+/// The best tiling found: its bricks and the component count it leads to
+/// among the region and the outside parts it touches.
+pub struct Tiling {
+    pub bricks: Vec<Brick>,
+    pub local_components: usize,
+}
+
+struct Search<'a> {
+    cells: Vec<IVec3>,
+    inside: HashSet<IVec3>,
+    covered: HashSet<IVec3>,
+    /// Outside component label of the brick at each outside voxel touching the region.
+    outside: &'a HashMap<IVec3, u32>,
+    footprints: Vec<(UVec3, u8)>,
+    counts: Option<TypeCounts>,
+    placed: Vec<Brick>,
+    best: Option<Tiling>,
+    nodes: usize,
+    budget: usize,
+    color: BrickColor,
+}
+
+/// Searches tilings of `cells` (the voxels of removed bricks). `outside`
+/// gives the component label of outside bricks at voxels vertically next to
+/// the cells. With `counts`, only types with bricks to spare are used.
+pub fn best_tiling(
+    cells: &[IVec3],
+    outside: &HashMap<IVec3, u32>,
+    library: &BrickLibrary,
+    counts: Option<TypeCounts>,
+    budget: usize,
+    color: BrickColor,
+) -> Option<Tiling> {
+    let mut footprints: Vec<(UVec3, u8)> = library
+        .types
+        .iter()
+        .enumerate()
+        .filter(|(_, t)| t.height == 1)
+        .flat_map(|(i, t)| {
+            let a = UVec3::new(t.width, 1, t.length);
+            let b = UVec3::new(t.length, 1, t.width);
+            if a == b {
+                vec![(a, i as u8)]
+            } else {
+                vec![(a, i as u8), (b, i as u8)]
+            }
+        })
+        .collect();
+    footprints.sort_by_key(|(d, _)| std::cmp::Reverse(d.x * d.z));
+    let mut sorted = cells.to_vec();
+    sorted.sort_by_key(|c| (c.y, c.z, c.x));
+    let mut s = Search {
+        inside: sorted.iter().copied().collect(),
+        cells: sorted,
+        covered: HashSet::new(),
+        outside,
+        footprints,
+        counts,
+        placed: Vec::new(),
+        best: None,
+        nodes: 0,
+        budget,
+        color,
+    };
+    s.recurse(0);
+    s.best
+}
+
+impl Search<'_> {
+    fn recurse(&mut self, from: usize) {
+        self.nodes += 1;
+        if self.nodes > self.budget || self.best.as_ref().is_some_and(|b| b.local_components == 1) {
+            return;
+        }
+        let Some(i) = (from..self.cells.len()).find(|&i| !self.covered.contains(&self.cells[i]))
+        else {
+            let n = self.score();
+            if self.best.as_ref().is_none_or(|b| n < b.local_components) {
+                self.best = Some(Tiling {
+                    bricks: self.placed.clone(),
+                    local_components: n,
+                });
+            }
+            return;
+        };
+        let c = self.cells[i];
+        for k in 0..self.footprints.len() {
+            let (dims, ty) = self.footprints[k];
+            let brick = Brick {
+                pos: c,
+                dims,
+                color: self.color,
+            };
+            if !brick
+                .cells()
+                .all(|v| self.inside.contains(&v) && !self.covered.contains(&v))
+            {
+                continue;
+            }
+            if let Some(counts) = &self.counts
+                && !counts.has_room(ty)
+            {
+                continue;
+            }
+            for v in brick.cells() {
+                self.covered.insert(v);
+            }
+            if let Some(counts) = &mut self.counts {
+                counts.replace(&[], &[dims]);
+            }
+            self.placed.push(brick);
+            self.recurse(i + 1);
+            self.placed.pop();
+            if let Some(counts) = &mut self.counts {
+                counts.replace(&[dims], &[]);
+            }
+            for v in brick.cells() {
+                self.covered.remove(&v);
+            }
+        }
+    }
+
+    /// Components among the placed bricks and the outside parts they touch.
+    fn score(&self) -> usize {
+        let mut label_index: HashMap<u32, usize> = HashMap::new();
+        for l in self.outside.values() {
+            let n = label_index.len();
+            label_index.entry(*l).or_insert(n);
+        }
+        let base = label_index.len();
+        let mut uf = UnionFind::new(base + self.placed.len());
+        let at: HashMap<IVec3, usize> = self
+            .placed
+            .iter()
+            .enumerate()
+            .flat_map(|(i, b)| b.cells().map(move |c| (c, i)))
+            .collect();
+        for (i, b) in self.placed.iter().enumerate() {
+            for y in [b.pos.y - 1, b.end().y] {
+                for c in b.footprint_at(y) {
+                    if let Some(&j) = at.get(&c) {
+                        uf.union((base + i) as u32, (base + j) as u32);
+                    } else if let Some(l) = self.outside.get(&c) {
+                        uf.union((base + i) as u32, label_index[l] as u32);
+                    }
+                }
+            }
+        }
+        let (labels, _) = uf.labels();
+        let mut distinct: Vec<u32> = labels.clone();
+        distinct.sort_unstable();
+        distinct.dedup();
+        distinct.len()
+    }
+}
+
+/// Outside labels at the voxels directly above and below `cells`.
+pub fn outside_labels(
+    index: &LayoutIndex,
+    cells: &[IVec3],
+    labels: &HashMap<u32, u32>,
+) -> HashMap<IVec3, u32> {
+    let inside: HashSet<IVec3> = cells.iter().copied().collect();
+    let mut out = HashMap::new();
+    for c in cells {
+        for d in [IVec3::Y, -IVec3::Y] {
+            let v = *c + d;
+            if inside.contains(&v) {
+                continue;
+            }
+            if let Some(k) = index.key_at(v) {
+                out.insert(v, labels[&k]);
+            }
+        }
+    }
+    out
+}

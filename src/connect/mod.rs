@@ -1,0 +1,93 @@
+//! The connect stage, beyond the seed: join the components the refinement
+//! left, find the bricks the sculpture hangs by, and prove it when no
+//! layout can connect the shape. One re-layout round runs per frame, so a
+//! viewer can watch the pieces join.
+
+mod exact_tiling;
+mod feasibility;
+mod relayout;
+mod weak_points;
+
+pub use feasibility::{Obstacle, ObstacleKind, obstacles};
+pub use relayout::{RelayoutOutcome, labels, relayout_round};
+pub use weak_points::weak_points;
+
+use crate::brick::{Brick, sync_world, world_layout};
+use crate::pipeline::{PipelineRequest, PipelineState, RunTimes};
+use bevy::prelude::*;
+use std::time::Instant;
+
+/// What the connect stage did and found.
+#[derive(Resource, Debug, Clone, Default)]
+pub struct ConnectReport {
+    pub rounds: usize,
+    pub outcome: RelayoutOutcome,
+    pub components_before: usize,
+    pub components_after: usize,
+    /// Articulation bricks of the final layout.
+    pub weak_points: Vec<Brick>,
+    /// Why no layout can be one piece, when that is provable.
+    pub obstacles: Vec<Obstacle>,
+}
+
+pub(crate) fn plugin(app: &mut App) {
+    app.init_resource::<ConnectReport>()
+        .add_systems(OnEnter(PipelineState::Connect), start_connect)
+        .add_systems(
+            Update,
+            connect_round.run_if(in_state(PipelineState::Connect)),
+        );
+}
+
+fn start_connect(world: &mut World) {
+    let index = world_layout(world);
+    let voxels: Vec<IVec3> = index
+        .layout()
+        .bricks
+        .iter()
+        .flat_map(|b| b.cells().collect::<Vec<_>>())
+        .collect();
+    let library = world.resource::<PipelineRequest>().settings.library.clone();
+    let (_, components) = labels(&index);
+    world.insert_resource(ConnectReport {
+        components_before: components,
+        components_after: components,
+        obstacles: obstacles(&voxels, &library),
+        ..Default::default()
+    });
+}
+
+/// One round per frame; the last one records the weak points and moves on.
+fn connect_round(world: &mut World) {
+    let start = Instant::now();
+    let settings = world.resource::<PipelineRequest>().settings.clone();
+    let mut index = world_layout(world);
+    let report = world.resource::<ConnectReport>().clone();
+    let mut outcome = report.outcome;
+    let enabled = settings.config.connect.enabled && report.obstacles.is_empty();
+    let progressed = enabled
+        && report.rounds < settings.config.connect.max_rounds as usize
+        && relayout_round(&mut index, &settings.library, &mut outcome);
+    if progressed {
+        sync_world(world, &index.layout());
+    }
+    let layout = index.layout();
+    let (_, components) = labels(&index);
+    let mut report = world.resource_mut::<ConnectReport>();
+    report.outcome = outcome;
+    report.components_after = components;
+    if progressed {
+        report.rounds += 1;
+    } else {
+        report.weak_points = weak_points(&layout);
+        world
+            .resource_mut::<NextState<PipelineState>>()
+            .set(PipelineState::Instruct);
+    }
+    let elapsed = start.elapsed();
+    let mut times = world.resource_mut::<RunTimes>();
+    match times.0.stages.iter_mut().find(|(n, _)| n == "connect") {
+        Some((_, t)) => *t += elapsed.as_secs_f64(),
+        None => times.0.record("connect", elapsed),
+    }
+}

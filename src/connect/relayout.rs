@@ -1,0 +1,193 @@
+//! Re-layout at component boundaries (after Testuz, Schwartzburg & Pauly,
+//! 2013). Two bricks side by side in different components are joined by
+//! merging them when their sizes allow; otherwise the bricks around their
+//! shared boundary, in its layer and the layers just above and below, are
+//! taken out and the window re-tiled by exact search for the tiling that
+//! joins the most. A round keeps its change only when it lowers the number
+//! of components without using more bricks than the user owns, so the stage
+//! never makes a layout worse.
+
+use super::exact_tiling::{best_tiling, outside_labels};
+use crate::automaton::rules::merge_rule::try_merge;
+use crate::brick::{Brick, BrickGrid, BrickStore, LayoutIndex};
+use crate::config::BrickLibrary;
+use crate::refine::TypeCounts;
+use crate::union_find::UnionFind;
+use glam::IVec3;
+use std::collections::{HashMap, HashSet};
+
+/// Component label of every live brick, and how many components there are.
+pub fn labels(index: &LayoutIndex) -> (HashMap<u32, u32>, usize) {
+    let keys: Vec<u32> = index.keys().collect();
+    let pos: HashMap<u32, u32> = keys
+        .iter()
+        .enumerate()
+        .map(|(i, &k)| (k, i as u32))
+        .collect();
+    let mut uf = UnionFind::new(keys.len());
+    for (i, &k) in keys.iter().enumerate() {
+        let b = index.brick(k);
+        for c in b.footprint_at(b.end().y) {
+            if let Some(n) = index.key_at(c) {
+                uf.union(i as u32, pos[&n]);
+            }
+        }
+    }
+    let (l, n) = uf.labels();
+    (keys.into_iter().zip(l).collect(), n)
+}
+
+/// Pairs of bricks side by side in different components, at most
+/// `per_pair` for each pair of components, in layout order.
+fn boundary_pairs(
+    index: &LayoutIndex,
+    labels: &HashMap<u32, u32>,
+    per_pair: usize,
+) -> Vec<(u32, u32)> {
+    let mut keys: Vec<u32> = index.keys().collect();
+    keys.sort_by_key(|&k| {
+        let p = index.brick(k).pos;
+        (p.y, p.z, p.x)
+    });
+    let mut seen: HashMap<(u32, u32), usize> = HashMap::new();
+    let mut out = Vec::new();
+    for a in keys {
+        let ba = index.brick(a);
+        for b in index.horizontal_neighbours(&ba) {
+            let (la, lb) = (labels[&a], labels[&b]);
+            if la == lb || a > b {
+                continue; // same component, or met already from b's side
+            }
+            let n = seen.entry((la.min(lb), la.max(lb))).or_default();
+            if *n < per_pair {
+                *n += 1;
+                out.push((a, b));
+            }
+        }
+    }
+    out
+}
+
+/// What the re-layout did.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct RelayoutOutcome {
+    pub direct_merges: usize,
+    pub relayouts_kept: usize,
+    pub relayouts_tried: usize,
+}
+
+/// One round: the first boundary change that lowers the component count.
+/// Returns false when no boundary pair could be joined.
+pub fn relayout_round(
+    index: &mut LayoutIndex,
+    library: &BrickLibrary,
+    out: &mut RelayoutOutcome,
+) -> bool {
+    let (labels, count) = labels(index);
+    if count <= 1 {
+        return false;
+    }
+    let excess = TypeCounts::of(index, library).excess();
+    // Pairs by pivot: a failed attempt puts its bricks back under new keys.
+    let pairs: Vec<_> = boundary_pairs(index, &labels, 6)
+        .into_iter()
+        .map(|(a, b)| (index.brick(a).pos, index.brick(b).pos))
+        .collect();
+    for (pa, pb) in pairs {
+        let (Some(a), Some(b)) = (index.key_at(pa), index.key_at(pb)) else {
+            continue;
+        };
+        let (ba, bb) = (index.brick(a), index.brick(b));
+        if let Ok(merged) = try_merge(&ba, &bb, library) {
+            let mut counts = TypeCounts::of(index, library);
+            counts.replace(&[ba.dims, bb.dims], &[merged.dims]);
+            if counts.excess() <= excess {
+                index.merge(a, b, merged);
+                out.direct_merges += 1;
+                return true;
+            }
+        }
+        out.relayouts_tried += 1;
+        if try_relayout(index, library, a, b, count, excess) {
+            out.relayouts_kept += 1;
+            return true;
+        }
+    }
+    false
+}
+
+/// Re-tiles the neighbourhood of the boundary between `a` and `b` by exact
+/// search; keeps the result only if the layout then has fewer than `count`
+/// components and no more than `excess` bricks beyond the quantities. The
+/// window grows by one ring of bricks when it fails.
+fn try_relayout(
+    index: &mut LayoutIndex,
+    library: &BrickLibrary,
+    a: u32,
+    b: u32,
+    count: usize,
+    excess: i64,
+) -> bool {
+    let color = index.brick(a).color;
+    let mut region = vec![a, b];
+    for _ in 0..WINDOW_GROWTHS {
+        let ring: Vec<u32> = region
+            .iter()
+            .flat_map(|&k| {
+                let brick = index.brick(k);
+                let mut n = index.horizontal_neighbours(&brick);
+                n.extend(index.vertical_neighbours(&brick));
+                n
+            })
+            .filter(|&k| index.brick(k).color == color)
+            .collect();
+        let before = region.len();
+        region.extend(ring);
+        region.sort_unstable();
+        region.dedup();
+        let cells: usize = region
+            .iter()
+            .map(|&k| index.brick(k).volume() as usize)
+            .sum();
+        if cells > MAX_WINDOW_CELLS {
+            return false;
+        }
+        if region.len() == before && before > 2 {
+            return false; // nothing more to grow into
+        }
+        let saved: Vec<Brick> = region.iter().map(|&k| index.brick(k)).collect();
+        let cells: Vec<IVec3> = saved
+            .iter()
+            .flat_map(|b| b.cells().collect::<Vec<_>>())
+            .collect();
+        for &k in &region {
+            index.remove(k);
+        }
+        let (outside_labels_all, outside_count) = labels(index);
+        let outside = outside_labels(index, &cells, &outside_labels_all);
+        let touched: HashSet<u32> = outside.values().copied().collect();
+        let counts = (excess == 0).then(|| TypeCounts::of(index, library));
+        let tiling = best_tiling(&cells, &outside, library, counts, SEARCH_BUDGET, color);
+        if let Some(t) = tiling {
+            let total = outside_count - touched.len() + t.local_components;
+            if total < count {
+                let keys: Vec<u32> = t.bricks.iter().map(|b| index.insert(*b)).collect();
+                if TypeCounts::of(index, library).excess() <= excess {
+                    return true;
+                }
+                for k in keys {
+                    index.remove(k);
+                }
+            }
+        }
+        region = saved.into_iter().map(|b| index.insert(b)).collect();
+    }
+    false
+}
+
+/// Rings of bricks the window may grow by.
+const WINDOW_GROWTHS: usize = 3;
+/// The largest window the exact search takes on.
+const MAX_WINDOW_CELLS: usize = 48;
+/// Search nodes per window.
+const SEARCH_BUDGET: usize = 20_000;

@@ -1,0 +1,120 @@
+//! The connect stage: one piece where one exists, proof where none can.
+
+mod common;
+
+use bevy::prelude::*;
+use common::*;
+use legolizer::connect::ConnectReport;
+use legolizer::connectivity::brick_components;
+use legolizer::pipeline::{PipelineRequest, PipelineState, headless_app};
+use legolizer::refine::TypeCounts;
+use std::process::Command;
+
+#[test]
+fn the_6x2x6_block_with_1x2_bricks_ends_as_one_piece() {
+    for seed in 1..=5 {
+        let s = settings(16, seed, &["1x1", "1x2"]);
+        let library = s.library.clone();
+        let mut app = run(asset("block-6x2x6.vox"), s);
+        let voxels = target_voxels(app.world());
+        let layout = layout(&mut app);
+        assert_exact_cover(&layout, &voxels, &library);
+        assert_eq!(brick_components(&layout).count(), 1, "seed {seed}");
+        assert!(
+            TypeCounts::of(&layout.index(), &library)
+                .shortfalls()
+                .is_empty()
+        );
+    }
+}
+
+#[test]
+fn every_connect_round_keeps_the_cover_and_never_adds_components() {
+    let s = settings(16, 3, &["1x1", "1x2"]);
+    let library = s.library.clone();
+    let mut app = headless_app(PipelineRequest {
+        input: asset("block-6x3x6.vox"),
+        settings: s,
+    });
+    let mut last = usize::MAX;
+    let mut rounds = 0;
+    loop {
+        app.update();
+        let state = *app.world().resource::<State<PipelineState>>().get();
+        if state == PipelineState::Connect {
+            let voxels = target_voxels(app.world());
+            let layout = layout(&mut app);
+            assert_exact_cover(&layout, &voxels, &library);
+            assert_occupancy_agrees(app.world_mut());
+            let n = brick_components(&layout).count();
+            assert!(n <= last, "a round added components: {last} → {n}");
+            last = n;
+            rounds += 1;
+        }
+        if matches!(state, PipelineState::Done | PipelineState::Failed) {
+            break;
+        }
+    }
+    assert!(rounds >= 1);
+    let report = app.world().resource::<ConnectReport>();
+    assert_eq!(report.components_after, 1, "{report:?}");
+}
+
+#[test]
+fn blocks_meeting_along_an_edge_are_proven_impossible() {
+    let dir = std::env::temp_dir().join("legolizer-connect-edge");
+    std::fs::create_dir_all(&dir).unwrap();
+    // Two 2x2x2 blocks that share only the edge x = 2, y = 2.
+    let mut cells = Vec::new();
+    for (ox, oy) in [(0, 0), (2, 2)] {
+        for y in 0..2 {
+            for z in 0..2 {
+                for x in 0..2 {
+                    cells.push(format!("[{}, {}, {z}]", ox + x, oy + y));
+                }
+            }
+        }
+    }
+    let model = dir.join("edge.json");
+    std::fs::write(
+        &model,
+        format!(
+            r#"{{"dims": [4, 4, 2], "origin": [0, 0, 0], "voxel_size": [1, 1, 1], "cells": [{}]}}"#,
+            cells.join(",")
+        ),
+    )
+    .unwrap();
+    let config = dir.join("keep.ron");
+    let text = include_str!("../config/default.ron")
+        .replace("remove_isolated: true", "remove_isolated: false")
+        .replace(
+            "bricks/lego-5623x2.ron",
+            concat!(env!("CARGO_MANIFEST_DIR"), "/config/bricks/lego-5623x2.ron"),
+        );
+    std::fs::write(&config, text).unwrap();
+    let out = dir.join("edge.ldr");
+    let o = Command::new(env!("CARGO_BIN_EXE_legolizer"))
+        .args([
+            "build",
+            model.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--config",
+            config.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(
+        o.status.code(),
+        Some(3),
+        "{stdout}{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(
+        stdout.contains("no layout can connect it: the part of 8 voxels at (x 2, y 2, z 0) touches the rest only along an edge"),
+        "{stdout}"
+    );
+    let ldr = std::fs::read_to_string(&out).unwrap();
+    assert!(ldr.contains("touches the rest only along an edge"));
+}

@@ -7,6 +7,7 @@
 
 pub mod atomic_write;
 pub mod automaton;
+pub mod bench;
 pub mod brick;
 pub mod cli;
 pub mod config;
@@ -21,6 +22,8 @@ pub mod prepare;
 pub mod refine;
 pub mod stage_times;
 pub mod union_find;
+#[cfg(feature = "viewer")]
+pub mod viewer;
 pub mod voxel;
 
 pub use pipeline::LegolizerPlugin;

@@ -88,6 +88,29 @@ pub struct StepStats {
     pub bricks_in_layer: usize,
 }
 
+/// Runs only one phase of the next time step (a viewer stepping phase by
+/// phase); `None`, the default, runs them all.
+#[derive(Resource, Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct PhaseGate(pub Option<CaPhase>);
+
+impl CaPhase {
+    /// The phases in the order a time step runs them.
+    pub const ORDER: [CaPhase; 6] = [
+        CaPhase::LayerStart,
+        CaPhase::Probe,
+        CaPhase::Cluster,
+        CaPhase::MergeSplit,
+        CaPhase::Score,
+        CaPhase::Advance,
+    ];
+
+    /// The phase after this one, wrapping to the next step's first.
+    pub fn next(self) -> CaPhase {
+        let i = Self::ORDER.iter().position(|p| *p == self).expect("listed");
+        Self::ORDER[(i + 1) % Self::ORDER.len()]
+    }
+}
+
 pub(crate) fn plugin(app: &mut App) {
     // The phases are a strict chain, so a multi-threaded executor would only
     // add hand-offs between threads; parallelism lives inside the probe.
@@ -96,6 +119,7 @@ pub(crate) fn plugin(app: &mut App) {
             s.set_executor(SingleThreadedExecutor::new());
         })
         .init_resource::<CaClock>()
+        .init_resource::<PhaseGate>()
         .init_resource::<LayerBest>()
         .init_resource::<Clusters>()
         .init_resource::<StepStats>()
@@ -111,6 +135,12 @@ pub(crate) fn plugin(app: &mut App) {
             )
                 .chain(),
         );
+    for phase in CaPhase::ORDER {
+        app.configure_sets(
+            CaStep,
+            phase.run_if(move |gate: Res<PhaseGate>| gate.0.is_none_or(|p| p == phase)),
+        );
+    }
     app.add_plugins((
         layer_start::plugin,
         probe_phase::plugin,

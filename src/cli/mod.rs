@@ -5,7 +5,10 @@
 //! finished but the sculpture is not buildable (its files are written and
 //! marked so).
 
+mod bench;
 mod build;
+#[cfg(feature = "viewer")]
+mod view;
 mod voxelize;
 
 use crate::config::{Settings, UpAxis, VoxelMethod};
@@ -30,8 +33,9 @@ pub(crate) use say;
     about = "Turn a 3D mesh or voxel model into a buildable LEGO sculpture"
 )]
 pub struct Cli {
+    /// Without a command, the viewer opens on the shipped heart.
     #[command(subcommand)]
-    pub command: Command,
+    pub command: Option<Command>,
 }
 
 #[derive(Subcommand, Debug)]
@@ -51,6 +55,11 @@ pub enum Command {
     },
     /// Turn a model into a brick layout with building instructions.
     Build(build::BuildArgs),
+    /// Run the benchmark suite and write docs/benchmarks.md.
+    Bench(bench::BenchArgs),
+    /// Open the live viewer on a model.
+    #[cfg(feature = "viewer")]
+    View(view::ViewArgs),
     /// Validate a config file and print the effective config.
     CheckConfig {
         /// A pipeline config such as config/default.ron.
@@ -127,7 +136,18 @@ enum Outcome {
 /// status, with any error on stderr.
 pub fn run() -> ExitCode {
     let cli = Cli::parse();
-    match execute(cli.command) {
+    let command = match cli.command {
+        Some(c) => c,
+        #[cfg(feature = "viewer")]
+        None => Command::View(view::ViewArgs::default()),
+        #[cfg(not(feature = "viewer"))]
+        None => {
+            use clap::CommandFactory;
+            let _ = Cli::command().print_help();
+            return ExitCode::from(2);
+        }
+    };
+    match execute(command) {
         Ok(Outcome::Success) => ExitCode::SUCCESS,
         Ok(Outcome::NotBuildable) => ExitCode::from(3),
         Err(message) => {
@@ -146,6 +166,9 @@ fn execute(command: Command) -> Result<Outcome, String> {
             overrides,
         } => voxelize::voxelize(&input, &output, stage, &overrides).map(|()| Outcome::Success),
         Command::Build(args) => build::build(&args),
+        Command::Bench(args) => bench::bench(&args),
+        #[cfg(feature = "viewer")]
+        Command::View(args) => view::view(&args),
         Command::CheckConfig { file } => {
             let settings = Settings::load(&file).map_err(|e| e.to_string())?;
             say!("{}// {} is valid", settings.to_ron(), file.display());

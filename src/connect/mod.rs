@@ -13,7 +13,7 @@ pub use relayout::{RelayoutOutcome, labels, relayout_round};
 pub use weak_points::weak_points;
 
 use crate::brick::{Brick, sync_world, world_layout};
-use crate::pipeline::{PipelineRequest, PipelineState, RunTimes};
+use crate::pipeline::{PipelineRequest, PipelineState, RunTimes, not_held};
 use bevy::prelude::*;
 use std::time::Instant;
 
@@ -35,7 +35,9 @@ pub(crate) fn plugin(app: &mut App) {
         .add_systems(OnEnter(PipelineState::Connect), start_connect)
         .add_systems(
             Update,
-            connect_round.run_if(in_state(PipelineState::Connect)),
+            connect_round
+                .run_if(in_state(PipelineState::Connect))
+                .run_if(not_held),
         );
 }
 

@@ -4,8 +4,10 @@
 mod headless;
 mod optimize_stage;
 mod prepare_stages;
+mod restart;
 
 pub use headless::{headless_app, layout_of, run_to_end};
+pub use restart::restart;
 
 use crate::config::Settings;
 use crate::prepare::InputStats;
@@ -58,6 +60,16 @@ pub struct PipelineFailure(pub Option<String>);
 #[derive(Resource, Debug, Clone, Copy, Default)]
 pub struct StepBudget(pub Option<u32>);
 
+/// Holds the stages that run one pass per frame (refine, connect) while a
+/// viewer is paused; headless runs never hold.
+#[derive(Resource, Debug, Clone, Copy, Default)]
+pub struct PipelineHold(pub bool);
+
+/// Run condition: the pipeline is not held.
+pub fn not_held(hold: Res<PipelineHold>) -> bool {
+    !hold.0
+}
+
 /// Every headless plugin of the pipeline.
 pub struct LegolizerPlugin;
 
@@ -67,7 +79,8 @@ impl Plugin for LegolizerPlugin {
             .init_resource::<VoxelData>()
             .init_resource::<RunTimes>()
             .init_resource::<PipelineFailure>()
-            .init_resource::<StepBudget>();
+            .init_resource::<StepBudget>()
+            .init_resource::<PipelineHold>();
         app.add_plugins((
             crate::automaton::plugin,
             prepare_stages::plugin,

@@ -19,7 +19,7 @@ pub use type_counts::{Shortfall, TypeCounts};
 
 use crate::brick::{sync_world, world_layout};
 use crate::config::LConflictFill;
-use crate::pipeline::{PipelineRequest, PipelineState, RunTimes, VoxelData};
+use crate::pipeline::{PipelineRequest, PipelineState, RunTimes, VoxelData, not_held};
 use bevy::prelude::*;
 use glam::IVec3;
 use std::time::Instant;
@@ -72,6 +72,7 @@ pub(crate) fn plugin(app: &mut App) {
         app.configure_sets(
             Update,
             pass.run_if(in_state(PipelineState::Refine))
+                .run_if(not_held)
                 .run_if(|request: Res<PipelineRequest>| request.settings.config.refine.enabled)
                 .run_if(move |next: Res<NextRefinePass>| next.0 == pass),
         );

@@ -1,0 +1,128 @@
+//! One benchmark run: the full pipeline on one model at one resolution,
+//! with everything the tables report, and the invariants checked.
+
+use super::memory;
+use crate::brick::{Layout, world_layout};
+use crate::config::Settings;
+use crate::connect::ConnectReport;
+use crate::connectivity::brick_components;
+use crate::instruct::BuildPlan;
+use crate::layout_stats::{LayoutStats, layout_stats};
+use crate::pipeline::{PipelineRequest, RunTimes, VoxelData, headless_app, run_to_end};
+use crate::refine::RefineReport;
+use crate::stage_times::StageTimes;
+use glam::UVec3;
+use serde::Serialize;
+use std::collections::HashMap;
+use std::path::Path;
+use std::time::Instant;
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Run {
+    pub model: String,
+    pub resolution: u32,
+    pub seed: u64,
+    pub grid: [u32; 3],
+    pub voxels: u32,
+    pub bricks: usize,
+    pub components_after_optimize: usize,
+    pub components_after_refine: usize,
+    pub components: usize,
+    pub weak_points: usize,
+    pub missing_bricks: u32,
+    pub seconds: Vec<(String, f64)>,
+    pub total_seconds: f64,
+    pub peak_mib: Option<f64>,
+    #[serde(skip)]
+    pub stats: LayoutStats,
+}
+
+/// Runs the pipeline and checks that the layout covers the model's voxels
+/// (plus those refinement added) exactly with library sizes.
+pub fn measure(input: &Path, settings: &Settings) -> Result<Run, String> {
+    memory::reset_peak();
+    let start = Instant::now();
+    let mut app = headless_app(PipelineRequest {
+        input: input.to_path_buf(),
+        settings: settings.clone(),
+    });
+    run_to_end(&mut app, |_| {})?;
+    let total = start.elapsed().as_secs_f64();
+    let peak = memory::peak_bytes().map(|b| b as f64 / (1 << 20) as f64);
+    let world = app.world_mut();
+    let layout = world_layout(world).layout();
+    let data = world.resource::<VoxelData>().clone();
+    let refine = world.resource::<RefineReport>().clone();
+    let connect = world.resource::<ConnectReport>().clone();
+    let plan = world.resource::<BuildPlan>().clone();
+    let times: StageTimes = world.resource::<RunTimes>().0.clone();
+    let hollow = data
+        .preprocessed
+        .as_ref()
+        .ok_or("no voxels")?
+        .hollow
+        .clone();
+    let mut expected: Vec<glam::IVec3> = hollow.occupied().map(|c| c.as_ivec3()).collect();
+    expected.extend(refine.voxels_added.iter().copied());
+    check_cover(&layout, &expected, settings)?;
+    let stats = layout_stats(
+        &layout,
+        &settings.library,
+        &settings.config.optimizer.weights,
+    );
+    let d: UVec3 = hollow.dims();
+    Ok(Run {
+        model: input
+            .file_stem()
+            .map_or("?".into(), |s| s.to_string_lossy().to_string()),
+        resolution: settings.config.grid.resolution,
+        seed: settings.config.optimizer.seed,
+        grid: d.to_array(),
+        voxels: stats.voxels,
+        bricks: stats.bricks,
+        components_after_optimize: refine.components_before,
+        components_after_refine: connect.components_before,
+        components: brick_components(&layout).count(),
+        weak_points: plan.diagnosis.weak_points.len(),
+        missing_bricks: plan.diagnosis.shortfalls.iter().map(|s| s.missing()).sum(),
+        seconds: times.stages.clone(),
+        total_seconds: total,
+        peak_mib: peak,
+        stats,
+    })
+}
+
+fn check_cover(
+    layout: &Layout,
+    expected: &[glam::IVec3],
+    settings: &Settings,
+) -> Result<(), String> {
+    let mut seen: HashMap<glam::IVec3, usize> = HashMap::new();
+    for (i, b) in layout.bricks.iter().enumerate() {
+        if settings.library.find(b.dims).is_none() {
+            return Err(format!("brick {b:?} is not a library size"));
+        }
+        for c in b.cells() {
+            if seen.insert(c, i).is_some() {
+                return Err(format!("bricks overlap at {c}"));
+            }
+        }
+    }
+    if seen.len() != expected.len() || expected.iter().any(|v| !seen.contains_key(v)) {
+        return Err(format!(
+            "bricks cover {} voxels, the model has {}",
+            seen.len(),
+            expected.len()
+        ));
+    }
+    Ok(())
+}
+
+impl Run {
+    pub fn stage(&self, name: &str) -> f64 {
+        self.seconds
+            .iter()
+            .find(|(n, _)| n == name)
+            .map_or(0.0, |(_, t)| *t)
+    }
+}

@@ -1,0 +1,498 @@
+//! `legolizer bench`: the seed's evaluation with our numbers beside its,
+//! speed and scaling, as Markdown, JSON and a plot.
+
+mod measure;
+mod memory;
+mod plot;
+
+pub use measure::{Run, measure};
+
+use crate::config::{Settings, VoxelAspect};
+use serde_json::json;
+use std::fmt::Write;
+use std::path::{Path, PathBuf};
+
+/// What to run.
+#[derive(Debug, Clone)]
+pub struct BenchOptions {
+    /// Folders whose `.obj` meshes join the suite.
+    pub model_dirs: Vec<PathBuf>,
+    pub resolutions: Vec<u32>,
+    pub scaling: Vec<u32>,
+    pub seeds: u64,
+    /// CI's smoke run: the smallest size, two seeds, no scaling.
+    pub quick: bool,
+    pub command_line: String,
+}
+
+/// The suite's results.
+pub struct BenchReport {
+    pub markdown: String,
+    pub json: serde_json::Value,
+    pub plot_svg: Option<String>,
+}
+
+fn sample_models() -> Vec<PathBuf> {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/models");
+    [
+        "heart.obj",
+        "stick-figure.obj",
+        "sphere.obj",
+        "block-6x2x6.vox",
+        "block-6x3x6.vox",
+    ]
+    .iter()
+    .map(|m| dir.join(m))
+    .collect()
+}
+
+fn meshes_in(dirs: &[PathBuf]) -> Vec<PathBuf> {
+    let mut out: Vec<PathBuf> = dirs
+        .iter()
+        .filter_map(|d| std::fs::read_dir(d).ok())
+        .flatten()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e.eq_ignore_ascii_case("obj")))
+        .collect();
+    out.sort();
+    out
+}
+
+fn settings(resolution: u32, seed: u64) -> Settings {
+    let mut s = Settings::embedded_default();
+    s.config.grid.resolution = resolution;
+    s.config.optimizer.seed = seed;
+    s
+}
+
+fn ms(t: f64) -> String {
+    if t < 10.0 {
+        format!("{:.1}", t * 1e3)
+    } else {
+        format!("{:.0}", t * 1e3)
+    }
+}
+
+fn machine() -> String {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|c| {
+            c.lines()
+                .find(|l| l.starts_with("model name"))
+                .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown CPU".into());
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    format!("{cpu}, {cores} cores")
+}
+
+fn today() -> String {
+    std::process::Command::new("date")
+        .args(["-u", "+%Y-%m-%d %H:%M UTC"])
+        .output()
+        .ok()
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+        .unwrap_or_default()
+}
+
+pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
+    let mut md = String::new();
+    let mut runs_json = Vec::new();
+    let _ = writeln!(md, "# Legolizer benchmarks\n");
+    let _ = writeln!(
+        md,
+        "- machine: {}\n- date: {}\n- command: `{}`",
+        machine(),
+        today(),
+        options.command_line
+    );
+    let _ = writeln!(
+        md,
+        "- release build; times are wall clock for one run; peak memory is the process's high-water mark for that run.\n"
+    );
+
+    // The suite: every model at every resolution.
+    let mut models = sample_models();
+    models.extend(meshes_in(&options.model_dirs));
+    let resolutions: Vec<u32> = if options.quick {
+        vec![*options.resolutions.iter().min().unwrap_or(&16)]
+    } else {
+        options.resolutions.clone()
+    };
+    let _ = writeln!(md, "## Every model, seed 1\n");
+    let _ = writeln!(
+        md,
+        "| model | res | grid | voxels | bricks | voxels/brick | components | weak points | missing bricks | load | voxelize | preprocess | optimize | refine | connect | order | total (ms) | peak MiB |"
+    );
+    let _ = writeln!(
+        md,
+        "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    );
+    for model in &models {
+        let is_block = model.extension().is_some_and(|e| e == "vox");
+        for &r in &resolutions {
+            if is_block && r != resolutions[0] {
+                continue; // voxel input ignores the resolution
+            }
+            let run =
+                measure(model, &settings(r, 1)).map_err(|e| format!("{}: {e}", model.display()))?;
+            let g = run.grid;
+            let _ = writeln!(
+                md,
+                "| {} | {} | {}x{}x{} | {} | {} | {:.2} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                run.model,
+                if is_block {
+                    "—".to_string()
+                } else {
+                    r.to_string()
+                },
+                g[0],
+                g[1],
+                g[2],
+                run.voxels,
+                run.bricks,
+                run.voxels as f64 / run.bricks.max(1) as f64,
+                run.components,
+                run.weak_points,
+                run.missing_bricks,
+                ms(run.stage("load")),
+                ms(run.stage("voxelize")),
+                ms(run.stage("preprocess")),
+                ms(run.stage("optimize")),
+                ms(run.stage("refine")),
+                ms(run.stage("connect")),
+                ms(run.stage("order")),
+                ms(run.total_seconds),
+                run.peak_mib.map_or("—".into(), |m| format!("{m:.0}")),
+            );
+            runs_json.push(serde_json::to_value(&run).expect("run serializes"));
+        }
+    }
+
+    let seeds = if options.quick { 2 } else { options.seeds };
+    let connectivity = connectivity_table(&mut md, &models, seeds)?;
+    let pressure = pressure_table(&mut md)?;
+    if !options.quick {
+        seed_tables(&mut md, &options.model_dirs)?;
+    }
+    let (scaling, plot_svg) = if options.quick {
+        (json!(null), None)
+    } else {
+        scaling_section(&mut md, &options.model_dirs, &options.scaling)?
+    };
+    let json = json!({
+        "machine": machine(),
+        "date": today(),
+        "command": options.command_line,
+        "runs": runs_json,
+        "connectivity": connectivity,
+        "pressure": pressure,
+        "scaling": scaling,
+    });
+    Ok(BenchReport {
+        markdown: md,
+        json,
+        plot_svg,
+    })
+}
+
+/// The seed's Table 4.5, extended: N seeds per model at resolution 16 with
+/// cubic voxels (near the seed's 15×15×12 bunny).
+fn connectivity_table(
+    md: &mut String,
+    models: &[PathBuf],
+    seeds: u64,
+) -> Result<serde_json::Value, String> {
+    let _ = writeln!(
+        md,
+        "\n## Connectivity over {seeds} seeds (the seed's Table 4.5), resolution 16, cubic voxels\n"
+    );
+    let _ = writeln!(
+        md,
+        "Runs that end in more than one piece after the automaton alone, after the seed's refinement, and after our connect stage; weak points are the mean number of articulation bricks (bricks whose loss splits the sculpture) of the final layout.\n"
+    );
+    let _ = writeln!(
+        md,
+        "| model | disconnected: automaton | + seed's refinement | + connect | runs refinement improved | mean weak points | seed's numbers (automaton / refinement / improved) |"
+    );
+    let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---|");
+    let seed_numbers = |name: &str| match name {
+        "heart" => "Heart 5 / 0 / 5",
+        "stanford-bunny" => "Bunny 20 / 14 / 20",
+        "stick-figure" => "Child 20 / 7 / 20 (a humanoid)",
+        _ => "—",
+    };
+    let mut out = Vec::new();
+    for model in models
+        .iter()
+        .filter(|m| m.extension().is_some_and(|e| e == "obj"))
+    {
+        let (mut a, mut b, mut c, mut improved, mut weak) = (0, 0, 0, 0, 0usize);
+        let mut name = String::new();
+        for seed in 1..=seeds {
+            let mut s = settings(16, seed);
+            s.config.grid.voxel_aspect = VoxelAspect::Cube;
+            let run = measure(model, &s).map_err(|e| format!("{}: {e}", model.display()))?;
+            a += (run.components_after_optimize > 1) as u32;
+            b += (run.components_after_refine > 1) as u32;
+            c += (run.components > 1) as u32;
+            improved += (run.components_after_refine < run.components_after_optimize) as u32;
+            weak += run.weak_points;
+            name = run.model;
+        }
+        let mean_weak = weak as f64 / seeds as f64;
+        let _ = writeln!(
+            md,
+            "| {name} | {a} | {b} | {c} | {improved} | {mean_weak:.1} | {} |",
+            seed_numbers(&name)
+        );
+        out.push(json!({"model": name, "seeds": seeds, "automaton": a, "refinement": b, "connect": c, "improved": improved, "mean_weak_points": mean_weak}));
+    }
+    Ok(json!(out))
+}
+
+/// The seed's Table 5.1.
+fn pressure_table(md: &mut String) -> Result<serde_json::Value, String> {
+    let _ = writeln!(md, "\n## Pressure test (the seed's Table 5.1), seed 1\n");
+    let _ = writeln!(
+        md,
+        "| block | bricks | iterations | components: automaton (ours) | seed's automaton | after refinement and connect |"
+    );
+    let _ = writeln!(md, "|---|---|---:|---:|---:|---:|");
+    let seed_counts = [9, 6, 1, 2, 4, 8, 1, 1];
+    let mut out = Vec::new();
+    let mut i = 0;
+    for block in ["6x2x6", "6x3x6"] {
+        for bricks in [&["1x1", "1x2"][..], &["1x1", "1x2", "2x2"][..]] {
+            for iterations in [98, 198] {
+                let mut s = settings(16, 1);
+                let labels: Vec<String> = bricks.iter().map(|b| b.to_string()).collect();
+                s.library = s.library.restricted_to(&labels);
+                s.config.optimizer.max_iterations = iterations;
+                let input = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+                    .join(format!("assets/models/block-{block}.vox"));
+                let run = measure(&input, &s)?;
+                let _ = writeln!(
+                    md,
+                    "| {block} | {} | {iterations} | {} | {} | {} |",
+                    bricks.join(", "),
+                    run.components_after_optimize,
+                    seed_counts[i],
+                    run.components
+                );
+                out.push(json!({"block": block, "bricks": bricks, "iterations": iterations, "automaton": run.components_after_optimize, "seed": seed_counts[i], "final": run.components}));
+                i += 1;
+            }
+        }
+    }
+    Ok(json!(out))
+}
+
+/// Tables 4.2–4.4 and the seed's runtimes, at the seed's resolutions.
+fn seed_tables(md: &mut String, dirs: &[PathBuf]) -> Result<(), String> {
+    let Some(bunny) = meshes_in(dirs)
+        .into_iter()
+        .find(|p| p.file_stem().is_some_and(|s| s == "stanford-bunny"))
+    else {
+        return Ok(());
+    };
+    let mut s = settings(15, 1);
+    s.config.grid.voxel_aspect = VoxelAspect::Cube;
+    let run = measure(&bunny, &s)?;
+    let _ = writeln!(
+        md,
+        "\n## Bunny at the seed's resolution (Table 4.4), cubic voxels, resolution 15, seed 1\n"
+    );
+    let g = run.grid;
+    let _ = writeln!(
+        md,
+        "Grid {}x{}x{} (the seed: 15x15x12), {} bricks, total {:.0} ms (the seed: 2 s).\n",
+        g[0],
+        g[1],
+        g[2],
+        run.bricks,
+        run.total_seconds * 1e3
+    );
+    let seed_counts: [(&str, u32); 11] = [
+        ("1x1", 42),
+        ("1x2", 108),
+        ("1x3", 0),
+        ("1x4", 0),
+        ("1x6", 0),
+        ("1x8", 0),
+        ("2x2", 38),
+        ("2x3", 17),
+        ("2x4", 12),
+        ("2x6", 0),
+        ("2x8", 0),
+    ];
+    let _ = writeln!(md, "| type | ours | seed |\n|---|---:|---:|");
+    for t in &run.stats.per_type {
+        let seed = seed_counts
+            .iter()
+            .find(|(l, _)| *l == t.label)
+            .map_or("—".into(), |(_, n)| n.to_string());
+        let _ = writeln!(md, "| {} | {} | {seed} |", t.label, t.used);
+    }
+    let w = s.config.optimizer.weights;
+    let e = run.stats.energy;
+    let _ = writeln!(md, "\n| energy term | ours | seed |\n|---|---:|---:|");
+    for (name, n, weight, seed) in [
+        ("E_numBricks", e.num_bricks, w.num_bricks, 1519),
+        ("E_dirAltern", e.dir_altern, w.dir_altern, -284),
+        ("E_sameVedge", e.same_vedge, w.same_vedge, 0),
+        (
+            "E_numConnBricks",
+            e.num_conn_bricks,
+            w.num_conn_bricks,
+            -2201,
+        ),
+        (
+            "E_areaConnBricks",
+            e.area_conn_bricks,
+            w.area_conn_bricks,
+            -2400,
+        ),
+        (
+            "E_numDistinctColor",
+            e.num_distinct_color,
+            w.num_distinct_color,
+            -538,
+        ),
+    ] {
+        let _ = writeln!(md, "| {name} | {} | {seed} |", n as f64 * weight);
+    }
+    let _ = writeln!(md, "| total | {} | -3904 |", run.stats.total_energy);
+    Ok(())
+}
+
+/// Time against voxel count on the bunny.
+fn scaling_section(
+    md: &mut String,
+    dirs: &[PathBuf],
+    resolutions: &[u32],
+) -> Result<(serde_json::Value, Option<String>), String> {
+    let Some(bunny) = meshes_in(dirs)
+        .into_iter()
+        .find(|p| p.file_stem().is_some_and(|s| s == "stanford-bunny"))
+    else {
+        let _ = writeln!(
+            md,
+            "\n(no stanford-bunny.obj in the model folders: no scaling section)"
+        );
+        return Ok((json!(null), None));
+    };
+    let _ = writeln!(md, "\n## Scaling: the Stanford bunny, full pipeline\n");
+    let _ = writeln!(
+        md,
+        "| resolution | voxels | voxelize | optimize | refine | connect | total (ms) | µs per voxel | peak MiB |"
+    );
+    let _ = writeln!(md, "|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let mut runs = Vec::new();
+    for &r in resolutions {
+        let run = measure(&bunny, &settings(r, 1))?;
+        let _ = writeln!(
+            md,
+            "| {r} | {} | {} | {} | {} | {} | {} | {:.1} | {} |",
+            run.voxels,
+            ms(run.stage("voxelize")),
+            ms(run.stage("optimize")),
+            ms(run.stage("refine")),
+            ms(run.stage("connect")),
+            ms(run.total_seconds),
+            run.total_seconds * 1e6 / run.voxels.max(1) as f64,
+            run.peak_mib.map_or("—".into(), |m| format!("{m:.0}"))
+        );
+        runs.push(run);
+    }
+    // The targets of the benchmark issue.
+    let _ = writeln!(md, "\n### Targets\n");
+    let target = |res: u32, limit: f64| {
+        runs.iter().find(|r| r.resolution == res).map(|r| {
+            let ok = r.total_seconds < limit;
+            format!(
+                "- bunny at {res}: {} ms, target under {} ms: {}",
+                ms(r.total_seconds),
+                limit * 1e3,
+                if ok { "met" } else { "missed" }
+            )
+        })
+    };
+    for (res, limit) in [(16, 0.02), (64, 1.0), (128, 5.0), (256, 30.0)] {
+        if let Some(line) = target(res, limit) {
+            let _ = writeln!(md, "{line}");
+        }
+    }
+    if let Some(r) = runs.iter().find(|r| r.resolution == 256)
+        && let Some(m) = r.peak_mib
+    {
+        let _ = writeln!(
+            md,
+            "- bunny at 256: peak memory {m:.0} MiB, target under 1024 MiB: {}",
+            if m < 1024.0 { "met" } else { "missed" }
+        );
+    }
+    if let (Some(a), Some(b)) = (
+        runs.iter().find(|r| r.resolution == 64),
+        runs.iter().find(|r| r.resolution == 256),
+    ) {
+        let per = |r: &Run| r.total_seconds / r.voxels as f64;
+        let _ = writeln!(
+            md,
+            "- time per voxel from 64 to 256: {:.2}× ({}; linear or better is ≤ 1)",
+            per(b) / per(a),
+            if per(b) <= per(a) * 1.05 {
+                "met"
+            } else {
+                "missed"
+            }
+        );
+    }
+    let colors = ["#222222", "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728"];
+    let stage_series = |name: &str, color: &'static str, f: &dyn Fn(&Run) -> f64| plot::Series {
+        name: name.into(),
+        color,
+        points: runs.iter().map(|r| (r.voxels as f64, f(r))).collect(),
+    };
+    let series = vec![
+        stage_series("total", colors[0], &|r| r.total_seconds),
+        stage_series("voxelize", colors[1], &|r| r.stage("voxelize")),
+        stage_series("optimize", colors[2], &|r| r.stage("optimize")),
+        stage_series("refine", colors[3], &|r| r.stage("refine")),
+        stage_series("connect", colors[4], &|r| r.stage("connect")),
+    ];
+    let svg = plot::svg("Stanford bunny: time per stage against voxels", &series);
+    let _ = writeln!(md, "\n![scaling](scaling.png)");
+    let json = json!(runs.iter().map(|r| json!({"resolution": r.resolution, "voxels": r.voxels, "seconds": r.seconds, "total": r.total_seconds, "peak_mib": r.peak_mib})).collect::<Vec<_>>());
+    Ok((json, Some(svg)))
+}
+
+/// Writes the report's files (atomically).
+pub fn write(
+    report: &BenchReport,
+    markdown: &Path,
+    json_path: Option<&Path>,
+    plot_path: Option<&Path>,
+) -> Result<Vec<PathBuf>, String> {
+    use crate::atomic_write::write_atomic;
+    let mut written = vec![markdown.to_path_buf()];
+    write_atomic(markdown, report.markdown.as_bytes()).map_err(|e| e.to_string())?;
+    if let Some(p) = json_path {
+        write_atomic(
+            p,
+            serde_json::to_string_pretty(&report.json)
+                .expect("json")
+                .as_bytes(),
+        )
+        .map_err(|e| e.to_string())?;
+        written.push(p.to_path_buf());
+    }
+    if let (Some(p), Some(svg)) = (plot_path, &report.plot_svg) {
+        write_atomic(p, &plot::png(svg)?).map_err(|e| e.to_string())?;
+        written.push(p.to_path_buf());
+        let svg_path = p.with_extension("svg");
+        write_atomic(&svg_path, svg.as_bytes()).map_err(|e| e.to_string())?;
+        written.push(svg_path);
+    }
+    Ok(written)
+}

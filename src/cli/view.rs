@@ -1,0 +1,62 @@
+//! `legolizer view`: the live viewer.
+
+use super::{Outcome, Overrides};
+use crate::viewer::{ViewerOptions, run};
+use clap::Args;
+use std::path::PathBuf;
+
+#[derive(Args, Debug, Default)]
+pub struct ViewArgs {
+    /// A mesh (.obj) or voxel model; the shipped heart when omitted.
+    pub model: Option<PathBuf>,
+    /// Save a screenshot to this PNG after `--frames` frames, then exit.
+    #[arg(long)]
+    pub screenshot: Option<PathBuf>,
+    /// Frames to run before the screenshot.
+    #[arg(long, default_value_t = 120)]
+    pub frames: u32,
+    #[command(flatten)]
+    pub overrides: Overrides,
+}
+
+/// The heart in `assets/`, found from the working directory or the crate.
+fn default_model() -> PathBuf {
+    let local = PathBuf::from("assets/models/heart.obj");
+    if local.exists() {
+        local
+    } else {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/models/heart.obj")
+    }
+}
+
+pub(super) fn view(args: &ViewArgs) -> Result<Outcome, String> {
+    let input = args.model.clone().unwrap_or_else(default_model);
+    if !input.exists() {
+        return Err(format!(
+            "{}: no such file\n  fix: check the path; the sample models are in assets/models/",
+            input.display()
+        ));
+    }
+    if let Some(shot) = &args.screenshot
+        && !shot
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("png"))
+    {
+        return Err(format!(
+            "{}: --screenshot writes PNG\n  fix: name it something.png",
+            shot.display()
+        ));
+    }
+    let settings = args.overrides.settings()?;
+    let code = run(ViewerOptions {
+        input,
+        settings,
+        config_path: args.overrides.config.clone(),
+        screenshot: args.screenshot.clone().map(|p| (p, args.frames.max(1))),
+    });
+    if code == std::process::ExitCode::SUCCESS {
+        Ok(Outcome::Success)
+    } else {
+        Err("the viewer failed".into())
+    }
+}

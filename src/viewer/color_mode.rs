@@ -1,0 +1,106 @@
+//! How bricks are coloured: their own colour, or a view that teaches
+//! something (connected components, failed merges, risk, layer, clusters).
+
+use crate::brick::BrickColor;
+use bevy::prelude::*;
+
+#[derive(Resource, Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum ColorMode {
+    #[default]
+    Brick,
+    /// Largest component grey, the others by size on a jet map (the seed's figures).
+    Component,
+    /// Failed merges, blue (none) to red (at the split limit).
+    Failures,
+    /// Risk of disconnection, blue (low) to red (high).
+    Risk,
+    /// Layer, on a jet map from the bottom up.
+    Layer,
+    /// Phase 2's potential mergeable clusters.
+    Clusters,
+}
+
+impl ColorMode {
+    pub const ALL: [ColorMode; 6] = [
+        ColorMode::Brick,
+        ColorMode::Component,
+        ColorMode::Failures,
+        ColorMode::Risk,
+        ColorMode::Layer,
+        ColorMode::Clusters,
+    ];
+
+    pub fn label(self) -> &'static str {
+        match self {
+            ColorMode::Brick => "brick colour",
+            ColorMode::Component => "connected component",
+            ColorMode::Failures => "failed merges",
+            ColorMode::Risk => "risk of disconnection",
+            ColorMode::Layer => "layer",
+            ColorMode::Clusters => "merge clusters",
+        }
+    }
+}
+
+/// The jet colour map on [0, 1]: blue, cyan, yellow, red.
+pub fn jet(t: f32) -> [u8; 3] {
+    let t = t.clamp(0.0, 1.0);
+    let channel =
+        |offset: f32| ((1.5 - (4.0 * t - offset).abs()).clamp(0.0, 1.0) * 255.0).round() as u8;
+    [channel(3.0), channel(2.0), channel(1.0)]
+}
+
+/// sRGB of an LDraw colour code, for the codes the palette uses.
+pub fn ldraw_rgb(code: u16) -> [u8; 3] {
+    match code {
+        0 => [27, 42, 52],
+        1 => [30, 90, 168],
+        2 => [0, 133, 43],
+        4 => [180, 0, 0],
+        14 => [250, 200, 10],
+        15 => [244, 244, 244],
+        19 => [228, 205, 158],
+        25 => [214, 121, 35],
+        70 => [95, 49, 9],
+        72 => [99, 95, 98],
+        _ => [160, 165, 169], // 71, light bluish grey
+    }
+}
+
+/// A brick's own colour; the wildcard shows as the default colour.
+pub fn brick_rgb(color: BrickColor, default_color: u16) -> [u8; 3] {
+    match color {
+        BrickColor::Ldraw(c) => ldraw_rgb(c),
+        BrickColor::Wildcard => ldraw_rgb(default_color),
+    }
+}
+
+/// Component `rank` of `count` (0 = largest): grey, else jet by size order,
+/// smaller parts toward red.
+pub fn component_rgb(rank: u32, count: usize) -> [u8; 3] {
+    if rank == 0 {
+        return [170, 170, 170];
+    }
+    jet(rank as f32 / (count.max(2) - 1) as f32)
+}
+
+/// A stable, distinct colour per index (clusters).
+pub fn index_rgb(i: usize) -> [u8; 3] {
+    let golden = 0.618_034_f32;
+    jet((i as f32 * golden).fract())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn jet_runs_blue_to_red() {
+        assert_eq!(jet(0.0), [0, 0, 128]);
+        assert_eq!(jet(1.0), [128, 0, 0]);
+        let mid = jet(0.5);
+        assert!(mid[1] == 255, "{mid:?}");
+        assert_eq!(component_rgb(0, 5), [170, 170, 170]);
+        assert_ne!(component_rgb(1, 5), component_rgb(4, 5));
+    }
+}

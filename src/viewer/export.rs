@@ -1,0 +1,83 @@
+//! The viewer's export button: the same files `legolizer build` writes,
+//! named after the model, in the working directory.
+
+use crate::atomic_write::write_atomic;
+use crate::connect::ConnectReport;
+use crate::instruct::BuildPlan;
+use crate::instruct::ldraw::{LdrawDoc, to_ldraw};
+use crate::instruct::parts::{part_counts, to_bricklink_xml, to_csv};
+use crate::instruct::report::{ReportInput, report_json};
+use crate::layout_stats::layout_stats;
+use crate::pipeline::{PipelineRequest, RunTimes, VoxelData};
+use crate::refine::RefineReport;
+use bevy::prelude::*;
+use std::path::PathBuf;
+
+/// Writes the files and says what was written (or what failed).
+pub fn export(world: &World, plan: &BuildPlan) -> String {
+    let request = world.resource::<PipelineRequest>();
+    let settings = &request.settings;
+    let stem = request
+        .input
+        .file_stem()
+        .map_or("model".into(), |s| s.to_string_lossy().to_string());
+    let reasons = plan.diagnosis.reasons();
+    let mut notes = vec![if plan.diagnosis.buildable {
+        "BUILDABLE".to_string()
+    } else {
+        "NOT BUILDABLE".to_string()
+    }];
+    notes.extend(reasons);
+    let default_color = settings.config.instruct.default_color;
+    let ldr_name = format!("{stem}.ldr");
+    let doc = LdrawDoc {
+        title: &format!("{stem} — legolized"),
+        file_name: &ldr_name,
+        author: &settings.config.instruct.author,
+        notes: &notes,
+        default_color,
+    };
+    let parts = part_counts(&plan.layout, &settings.library, default_color);
+    let stats = layout_stats(
+        &plan.layout,
+        &settings.library,
+        &settings.config.optimizer.weights,
+    );
+    let model_voxels = world
+        .resource::<VoxelData>()
+        .preprocessed
+        .as_ref()
+        .map_or(0, |p| p.hollow.count());
+    let report = report_json(&ReportInput {
+        input: &request.input,
+        settings,
+        plan,
+        stats: &stats,
+        refine: world.resource::<RefineReport>(),
+        connect: world.resource::<ConnectReport>(),
+        model_voxels,
+        times: &world.resource::<RunTimes>().0,
+    });
+    let files = [
+        (
+            PathBuf::from(&ldr_name),
+            to_ldraw(&doc, &plan.layout, &plan.steps, &settings.library),
+        ),
+        (PathBuf::from(format!("{stem}-parts.csv")), to_csv(&parts)),
+        (
+            PathBuf::from(format!("{stem}-wanted.xml")),
+            to_bricklink_xml(&parts),
+        ),
+        (
+            PathBuf::from(format!("{stem}-report.json")),
+            serde_json::to_string_pretty(&report).expect("report serializes"),
+        ),
+    ];
+    for (path, text) in &files {
+        if let Err(e) = write_atomic(path, text.as_bytes()) {
+            return e.to_string();
+        }
+    }
+    let names: Vec<String> = files.iter().map(|(p, _)| p.display().to_string()).collect();
+    format!("wrote {}", names.join(", "))
+}

@@ -1,0 +1,92 @@
+//! Teaching overlays drawn with gizmos: the ground grid, phase 1's best
+//! merge of every active cell as an arrow, the bricks the last step made,
+//! the selected brick, the weak points, the current build step.
+
+use super::render::{aspect, brick_center};
+use super::view::{Selected, ViewSettings};
+use crate::brick::{ActiveLayer, BestMerge, BrickDims, GridPos, Occupancy};
+use crate::connect::ConnectReport;
+use crate::instruct::BuildPlan;
+use crate::pipeline::PipelineRequest;
+use bevy::prelude::*;
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_systems(Update, (ground, arrows, outlines));
+}
+
+fn outline(gizmos: &mut Gizmos, pos: IVec3, dims: UVec3, a: f32, color: Color) {
+    let size = Vec3::new(dims.x as f32, dims.y as f32 * a, dims.z as f32) + Vec3::splat(0.04);
+    gizmos.cube(
+        Transform::from_translation(brick_center(pos, dims, a)).with_scale(size),
+        color,
+    );
+}
+
+fn ground(mut gizmos: Gizmos, occupancy: Option<Res<Occupancy>>) {
+    let dims = occupancy.map_or(UVec3::splat(16), |o| o.dims());
+    let cells = UVec2::new(dims.x + 4, dims.z + 4);
+    let centre = Vec3::new(dims.x as f32 * 0.5, 0.0, dims.z as f32 * 0.5);
+    gizmos.grid(
+        Isometry3d::new(centre, Quat::from_rotation_x(std::f32::consts::FRAC_PI_2)),
+        cells,
+        Vec2::ONE,
+        Color::srgba(0.6, 0.6, 0.6, 0.35),
+    );
+}
+
+fn arrows(
+    view: Res<ViewSettings>,
+    request: Res<PipelineRequest>,
+    cells: Query<(&GridPos, &BrickDims, &BestMerge), With<ActiveLayer>>,
+    mut gizmos: Gizmos,
+) {
+    if !view.show_arrows {
+        return;
+    }
+    let a = aspect(&request);
+    for (pos, dims, best) in &cells {
+        if let Some(target) = best.0 {
+            let from =
+                brick_center(pos.0, dims.0, a) + Vec3::Y * (dims.0.y as f32 * a * 0.5 + 0.05);
+            let t = target.as_vec3() + Vec3::splat(0.5);
+            let to = Vec3::new(t.x, from.y, t.z);
+            gizmos.arrow(from, from.lerp(to, 0.8), Color::srgb(1.0, 0.85, 0.1));
+        }
+    }
+}
+
+fn outlines(
+    view: Res<ViewSettings>,
+    request: Res<PipelineRequest>,
+    selected: Res<Selected>,
+    added: Query<(&GridPos, &BrickDims), Added<GridPos>>,
+    bricks: Query<(&GridPos, &BrickDims)>,
+    connect: Option<Res<ConnectReport>>,
+    plan: Option<Res<BuildPlan>>,
+    mut gizmos: Gizmos,
+) {
+    let a = aspect(&request);
+    if view.show_changes && view.voxel_stage.is_none() {
+        for (pos, dims) in &added {
+            outline(&mut gizmos, pos.0, dims.0, a, Color::srgb(1.0, 1.0, 1.0));
+        }
+    }
+    if let Some((pos, dims)) = selected.0.and_then(|e| bricks.get(e).ok()) {
+        outline(&mut gizmos, pos.0, dims.0, a, Color::srgb(0.1, 1.0, 0.3));
+    }
+    if view.show_weak_points
+        && let Some(report) = connect
+    {
+        for b in &report.weak_points {
+            outline(&mut gizmos, b.pos, b.dims, a, Color::srgb(1.0, 0.2, 0.8));
+        }
+    }
+    if let (Some(plan), Some(s)) = (plan, view.build_step)
+        && let Some(step) = plan.steps.get(s)
+    {
+        for &i in &step.bricks {
+            let b = plan.layout.bricks[i];
+            outline(&mut gizmos, b.pos, b.dims, a, Color::srgb(1.0, 0.6, 0.0));
+        }
+    }
+}

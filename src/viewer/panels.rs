@@ -1,0 +1,444 @@
+//! The egui panels: where the run is, the controls, the view, the brick
+//! inspector, live charts, the config editor and the build-order scrubber.
+
+use super::color_mode::ColorMode;
+use super::config_edit::{ConfigEditor, save};
+use super::history::History;
+use super::hot_reload::WatchedConfig;
+use super::playback::{PlayCommand, Playback, SHORTCUTS};
+use super::view::{Selected, Slice, ViewSettings, VoxelStageView};
+use crate::automaton::ecs_grid::{EcsGrid, brick_of};
+use crate::automaton::rules::energy::brick_terms;
+use crate::automaton::{CaClock, CaConfig};
+use crate::brick::{BrickColor, BrickDims, GridPos, MergeFails, Occupancy};
+use crate::connect::ConnectReport;
+use crate::instruct::BuildPlan;
+use crate::pipeline::{PipelineFailure, PipelineRequest, PipelineState, restart};
+use crate::refine::NextRefinePass;
+use bevy::prelude::*;
+use bevy_egui::{EguiContext, EguiPrimaryContextPass, PrimaryEguiContext, egui};
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_systems(EguiPrimaryContextPass, ui);
+}
+
+fn ui(world: &mut World) {
+    let Ok(mut ctx) = world
+        .query_filtered::<&mut EguiContext, With<PrimaryEguiContext>>()
+        .single_mut(world)
+    else {
+        return;
+    };
+    let ctx = ctx.get_mut().clone();
+    egui::SidePanel::left("run")
+        .default_width(290.0)
+        .show(&ctx, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                stage_panel(world, ui);
+                ui.separator();
+                controls_panel(world, ui);
+                ui.separator();
+                view_panel(world, ui);
+                ui.separator();
+                inspector_panel(world, ui);
+            });
+        });
+    egui::SidePanel::right("charts")
+        .default_width(320.0)
+        .show(&ctx, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                charts_panel(world, ui);
+                ui.separator();
+                config_panel(world, ui);
+                ui.separator();
+                build_panel(world, ui);
+            });
+        });
+}
+
+/// A one-line account of where the pipeline is.
+pub fn stage_line(world: &World) -> String {
+    let state = *world.resource::<State<PipelineState>>().get();
+    match state {
+        PipelineState::Load => "load".into(),
+        PipelineState::Voxelize => "voxelize".into(),
+        PipelineState::Preprocess => "preprocess".into(),
+        PipelineState::Optimize => {
+            let clock = world.resource::<CaClock>();
+            let max = world
+                .get_resource::<CaConfig>()
+                .map_or(0, |c| c.optimizer.max_iterations);
+            format!(
+                "optimize: layer {} of {}, step {} of {max}",
+                clock.layer + 1,
+                clock.layers,
+                clock.step
+            )
+        }
+        PipelineState::Refine => format!("refine: {:?}", world.resource::<NextRefinePass>().0),
+        PipelineState::Connect => {
+            let r = world.resource::<ConnectReport>();
+            format!(
+                "connect: round {}, {} components",
+                r.rounds + 1,
+                r.components_after
+            )
+        }
+        PipelineState::Instruct => "order".into(),
+        PipelineState::Done => match world.get_resource::<BuildPlan>() {
+            Some(plan) if plan.diagnosis.buildable => "done: buildable, one piece".into(),
+            Some(_) => "done: not buildable".into(),
+            None => "done".into(),
+        },
+        PipelineState::Failed => "failed".into(),
+    }
+}
+
+fn stage_panel(world: &mut World, ui: &mut egui::Ui) {
+    ui.heading("Legolizer");
+    let input = world
+        .resource::<PipelineRequest>()
+        .input
+        .display()
+        .to_string();
+    ui.label(format!("model: {input}"));
+    ui.label(egui::RichText::new(format!("stage: {}", stage_line(world))).strong());
+    let stages = [
+        "voxelize",
+        "preprocess",
+        "optimize",
+        "refine",
+        "connect",
+        "order",
+        "done",
+    ];
+    let state = *world.resource::<State<PipelineState>>().get();
+    let at = match state {
+        PipelineState::Load | PipelineState::Voxelize => 0,
+        PipelineState::Preprocess => 1,
+        PipelineState::Optimize => 2,
+        PipelineState::Refine => 3,
+        PipelineState::Connect => 4,
+        PipelineState::Instruct => 5,
+        PipelineState::Done | PipelineState::Failed => 6,
+    };
+    ui.horizontal_wrapped(|ui| {
+        for (i, s) in stages.iter().enumerate() {
+            let text = egui::RichText::new(*s);
+            ui.label(if i == at {
+                text.strong().underline()
+            } else if i < at {
+                text
+            } else {
+                text.weak()
+            });
+            if i + 1 < stages.len() {
+                ui.label("→");
+            }
+        }
+    });
+    if let Some(clock) = world.get_resource::<CaClock>()
+        && state == PipelineState::Optimize
+        && clock.layers > 0
+    {
+        ui.add(egui::ProgressBar::new(
+            clock.layer.max(0) as f32 / clock.layers as f32,
+        ));
+    }
+    if let Some(error) = &world.resource::<PipelineFailure>().0 {
+        ui.colored_label(egui::Color32::LIGHT_RED, error);
+    }
+    if let Some(plan) = world.get_resource::<BuildPlan>() {
+        let color = if plan.diagnosis.buildable {
+            egui::Color32::LIGHT_GREEN
+        } else {
+            egui::Color32::LIGHT_RED
+        };
+        ui.colored_label(color, plan.diagnosis.summary());
+    }
+}
+
+fn controls_panel(world: &mut World, ui: &mut egui::Ui) {
+    let mut p = world.resource_mut::<Playback>();
+    ui.horizontal_wrapped(|ui| {
+        let play = if p.playing { "⏸ pause" } else { "▶ play" };
+        let buttons = [
+            (play, PlayCommand::TogglePlay),
+            ("step", PlayCommand::Step),
+            ("phase", PlayCommand::Phase),
+            ("layer", PlayCommand::Layer),
+            ("to end", PlayCommand::ToEnd),
+            ("restart", PlayCommand::Restart),
+        ];
+        for (label, command) in buttons {
+            if ui.button(label).clicked() {
+                p.command(command);
+            }
+        }
+    });
+    ui.label(format!("next phase: {:?}", p.next_phase));
+    let mut flat_out = p.steps_per_second.is_none();
+    let mut rate = p.steps_per_second.unwrap_or(60.0);
+    ui.horizontal(|ui| {
+        ui.label("speed");
+        ui.add_enabled(
+            !flat_out,
+            egui::Slider::new(&mut rate, 1.0..=2000.0)
+                .logarithmic(true)
+                .suffix(" steps/s"),
+        );
+        ui.checkbox(&mut flat_out, "max");
+    });
+    p.steps_per_second = if flat_out { None } else { Some(rate) };
+    let keys: Vec<String> = SHORTCUTS
+        .iter()
+        .map(|(_, k, c)| format!("{k}: {c:?}"))
+        .collect();
+    ui.small(format!("keys — {}", keys.join(", ")));
+}
+
+fn view_panel(world: &mut World, ui: &mut egui::Ui) {
+    let layers = world
+        .get_resource::<Occupancy>()
+        .map_or(1, |o| o.dims().y as i32);
+    let mut view = world.resource_mut::<ViewSettings>();
+    egui::ComboBox::from_label("colour")
+        .selected_text(view.color_mode.label())
+        .show_ui(ui, |ui| {
+            for m in ColorMode::ALL {
+                ui.selectable_value(&mut view.color_mode, m, m.label());
+            }
+        });
+    let (mut kind, mut k) = match view.slice {
+        Slice::All => (0, layers - 1),
+        Slice::UpTo(k) => (1, k),
+        Slice::Only(k) => (2, k),
+    };
+    ui.horizontal(|ui| {
+        ui.radio_value(&mut kind, 0, "all layers");
+        ui.radio_value(&mut kind, 1, "up to");
+        ui.radio_value(&mut kind, 2, "only");
+    });
+    if kind != 0 {
+        ui.add(egui::Slider::new(&mut k, 0..=(layers - 1).max(0)).text("layer"));
+    }
+    view.slice = match kind {
+        1 => Slice::UpTo(k),
+        2 => Slice::Only(k),
+        _ => Slice::All,
+    };
+    ui.checkbox(&mut view.show_arrows, "best-merge arrows (phase 1)");
+    ui.checkbox(&mut view.show_changes, "outline what the last step made");
+    ui.checkbox(&mut view.show_weak_points, "outline weak points");
+    let current = view.voxel_stage.map_or("bricks", |s| s.label());
+    egui::ComboBox::from_label("show")
+        .selected_text(current)
+        .show_ui(ui, |ui| {
+            ui.selectable_value(&mut view.voxel_stage, None, "bricks");
+            for s in VoxelStageView::ALL {
+                ui.selectable_value(&mut view.voxel_stage, Some(s), s.label());
+            }
+        });
+}
+
+fn inspector_panel(world: &mut World, ui: &mut egui::Ui) {
+    ui.strong("brick");
+    let Some(entity) = world.resource::<Selected>().0 else {
+        ui.label("click a brick to inspect it");
+        return;
+    };
+    let Some(brick) = world.get::<GridPos>(entity).and_then(|p| {
+        let d = world.get::<BrickDims>(entity)?;
+        let c = world.get::<BrickColor>(entity)?;
+        Some(brick_of(p, d, c))
+    }) else {
+        ui.label("(that brick has merged or split away)");
+        return;
+    };
+    let fails = world.get::<MergeFails>(entity).map_or(0, |f| f.0);
+    let settings = world.resource::<PipelineRequest>().settings.clone();
+    let label = settings
+        .library
+        .find(brick.dims)
+        .map_or("?".into(), |t| settings.library.get(t).label());
+    ui.label(format!(
+        "type {label}, pivot ({}, {}, {}), colour {:?}",
+        brick.pos.x, brick.pos.y, brick.pos.z, brick.color
+    ));
+    ui.label(format!("failed merges: {fails}"));
+    let mut state = bevy::ecs::system::SystemState::<(
+        Res<Occupancy>,
+        crate::automaton::ecs_grid::BrickQuery,
+    )>::new(world);
+    let (occupancy, bricks) = state.get(world);
+    let grid = EcsGrid {
+        occupancy: &occupancy,
+        bricks: &bricks,
+    };
+    let t = brick_terms(&grid, &brick);
+    let w = settings.config.optimizer.weights;
+    egui::Grid::new("energy").striped(true).show(ui, |ui| {
+        for (name, n, weight) in [
+            ("numBricks", t.num_bricks, w.num_bricks),
+            ("dirAltern", t.dir_altern, w.dir_altern),
+            ("sameVedge", t.same_vedge, w.same_vedge),
+            ("numConnBricks", t.num_conn_bricks, w.num_conn_bricks),
+            ("areaConnBricks", t.area_conn_bricks, w.area_conn_bricks),
+            (
+                "numDistinctColor",
+                t.num_distinct_color,
+                w.num_distinct_color,
+            ),
+        ] {
+            ui.label(name);
+            ui.label(n.to_string());
+            ui.label(format!("{:+}", n as f64 * weight));
+            ui.end_row();
+        }
+        ui.label("total");
+        ui.label("");
+        ui.label(format!("{:+}", t.total(&w)));
+        ui.end_row();
+    });
+    ui.label(format!("vertical neighbours: {}", t.num_conn_bricks));
+}
+
+fn charts_panel(world: &mut World, ui: &mut egui::Ui) {
+    use egui_plot::{Bar, BarChart, Line, Plot};
+    let history = world.resource::<History>().clone();
+    ui.strong("layer cost over time steps");
+    Plot::new("cost").height(120.0).show(ui, |p| {
+        p.line(Line::new("cost", history.cost.clone()));
+    });
+    ui.strong("connected components");
+    Plot::new("components").height(100.0).show(ui, |p| {
+        p.line(Line::new("components", history.components.clone()));
+    });
+    ui.strong("bricks per type (used / owned)");
+    let library = world.resource::<PipelineRequest>().settings.library.clone();
+    let mut used = vec![0u32; library.types.len()];
+    for dims in world.query::<&BrickDims>().iter(world) {
+        if let Some(t) = library.find(dims.0) {
+            used[t as usize] += 1;
+        }
+    }
+    let bars: Vec<Bar> = used
+        .iter()
+        .enumerate()
+        .map(|(i, &u)| Bar::new(i as f64, u as f64).name(library.types[i].label()))
+        .collect();
+    let owned: Vec<Bar> = library
+        .types
+        .iter()
+        .enumerate()
+        .map(|(i, t)| {
+            Bar::new(i as f64 + 0.35, t.quantity as f64)
+                .name(format!("{} owned", t.label()))
+                .width(0.3)
+        })
+        .collect();
+    Plot::new("types").height(120.0).show(ui, |p| {
+        p.bar_chart(BarChart::new("used", bars).width(0.3));
+        p.bar_chart(BarChart::new("owned", owned));
+    });
+    let labels: Vec<String> = library.types.iter().map(|t| t.label()).collect();
+    ui.small(format!("types left to right: {}", labels.join(", ")));
+}
+
+fn config_panel(world: &mut World, ui: &mut egui::Ui) {
+    egui::CollapsingHeader::new("config")
+        .default_open(false)
+        .show(ui, |ui| {
+            let path = world.resource::<WatchedConfig>().path.clone();
+            let mut rerun = None;
+            {
+                let mut editor = world.resource_mut::<ConfigEditor>();
+                let c = &mut editor.draft.config;
+                egui::Grid::new("config-grid").show(ui, |ui| {
+                    let mut row = |ui: &mut egui::Ui, name: &str, v: &mut f64| {
+                        ui.label(name);
+                        ui.add(egui::DragValue::new(v).speed(0.1));
+                        ui.end_row();
+                    };
+                    let w = &mut c.optimizer.weights;
+                    row(ui, "W numBricks", &mut w.num_bricks);
+                    row(ui, "W dirAltern", &mut w.dir_altern);
+                    row(ui, "W sameVedge", &mut w.same_vedge);
+                    row(ui, "W numConnBricks", &mut w.num_conn_bricks);
+                    row(ui, "W areaConnBricks", &mut w.area_conn_bricks);
+                    row(ui, "W numDistinctColor", &mut w.num_distinct_color);
+                    ui.label("max iterations");
+                    ui.add(egui::DragValue::new(&mut c.optimizer.max_iterations).range(0..=10_000));
+                    ui.end_row();
+                    ui.label("merge fail limit");
+                    ui.add(egui::DragValue::new(&mut c.optimizer.merge_fail_limit).range(0..=1000));
+                    ui.end_row();
+                    ui.label("seed");
+                    ui.add(egui::DragValue::new(&mut c.optimizer.seed));
+                    ui.end_row();
+                    ui.label("resolution");
+                    ui.add(egui::DragValue::new(&mut c.grid.resolution).range(0..=512));
+                    ui.end_row();
+                });
+                ui.checkbox(&mut c.preprocess.hollow, "hollow");
+                ui.checkbox(&mut c.refine.enabled, "refine");
+                ui.checkbox(&mut c.connect.enabled, "connect");
+                ui.horizontal(|ui| {
+                    if ui.button("rerun").clicked() {
+                        rerun = editor.validated();
+                    }
+                    if let Some(path) = &path
+                        && ui.button(format!("save to {}", path.display())).clicked()
+                    {
+                        let draft = editor.draft.clone();
+                        match save(&draft, path) {
+                            Ok(()) => editor.saved_note = Some(format!("saved {}", path.display())),
+                            Err(e) => editor.error = Some(e),
+                        }
+                    }
+                });
+                if let Some(e) = &editor.error {
+                    ui.colored_label(egui::Color32::LIGHT_RED, e);
+                }
+                if let Some(n) = &editor.saved_note {
+                    ui.small(n);
+                }
+            }
+            if let Some(settings) = rerun {
+                let input = world.resource::<PipelineRequest>().input.clone();
+                restart(world, PipelineRequest { input, settings });
+            }
+        });
+}
+
+fn build_panel(world: &mut World, ui: &mut egui::Ui) {
+    ui.strong("build order");
+    let Some(plan) = world.get_resource::<BuildPlan>().cloned() else {
+        ui.label("(when the run is done)");
+        return;
+    };
+    let mut view = world.resource_mut::<ViewSettings>();
+    let mut on = view.build_step.is_some();
+    ui.checkbox(&mut on, "show the build up to a step");
+    if on {
+        let last = plan.steps.len().saturating_sub(1);
+        let mut s = view.build_step.unwrap_or(last).min(last);
+        ui.add(egui::Slider::new(&mut s, 0..=last).text("step"));
+        ui.label(format!(
+            "step {} of {}: {} bricks on layer {}",
+            s + 1,
+            plan.steps.len(),
+            plan.steps[s].bricks.len(),
+            plan.steps[s].layer
+        ));
+        view.build_step = Some(s);
+    } else {
+        view.build_step = None;
+    }
+    ui.horizontal(|ui| {
+        if ui.button("export LDraw, parts, report").clicked() {
+            let note = super::export::export(world, &plan);
+            world.resource_mut::<ConfigEditor>().saved_note = Some(note);
+        }
+    });
+}

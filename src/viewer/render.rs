@@ -1,0 +1,249 @@
+//! Drawing the bricks: one shared mesh per brick size and one material per
+//! colour, so Bevy batches them; a brick gets its mesh once, when it is
+//! spawned (every merge and split spawns new bricks), and only its material
+//! changes with the colour mode.
+
+use super::color_mode::{ColorMode, brick_rgb, component_rgb, index_rgb, jet};
+use super::view::{Slice, ViewSettings};
+use crate::automaton::{CaConfig, Clusters};
+use crate::brick::{
+    BrickColor, BrickDims, BrickGrid, GridPos, MergeFails, Occupancy, world_layout,
+};
+use crate::pipeline::PipelineRequest;
+use crate::refine::risk;
+use bevy::platform::collections::HashMap;
+use bevy::prelude::*;
+
+/// Shared meshes and materials.
+#[derive(Resource, Default)]
+pub struct BrickAssets {
+    meshes: HashMap<UVec3, Handle<Mesh>>,
+    materials: HashMap<[u8; 3], Handle<StandardMaterial>>,
+}
+
+impl BrickAssets {
+    pub fn mesh(&mut self, dims: UVec3, aspect: f32, meshes: &mut Assets<Mesh>) -> Handle<Mesh> {
+        self.meshes
+            .entry(dims)
+            .or_insert_with(|| {
+                // A hair smaller than the cell, so neighbouring bricks show their seams.
+                let size = Vec3::new(dims.x as f32, dims.y as f32 * aspect, dims.z as f32)
+                    - Vec3::splat(0.06);
+                meshes.add(Cuboid::from_size(size))
+            })
+            .clone()
+    }
+
+    pub fn material(
+        &mut self,
+        rgb: [u8; 3],
+        materials: &mut Assets<StandardMaterial>,
+    ) -> Handle<StandardMaterial> {
+        self.materials
+            .entry(rgb)
+            .or_insert_with(|| {
+                materials.add(StandardMaterial {
+                    base_color: Color::srgb_u8(rgb[0], rgb[1], rgb[2]),
+                    perceptual_roughness: 0.45,
+                    ..default()
+                })
+            })
+            .clone()
+    }
+}
+
+/// Height of a voxel over its width in the view (the grid's aspect).
+pub fn aspect(request: &PipelineRequest) -> f32 {
+    request.settings.config.grid.voxel_aspect.height_ratio() as f32
+}
+
+/// World position of a brick's centre; the grid's origin is the world's.
+pub fn brick_center(pos: IVec3, dims: UVec3, aspect: f32) -> Vec3 {
+    let c = pos.as_vec3() + dims.as_vec3() * 0.5;
+    Vec3::new(c.x, c.y * aspect, c.z)
+}
+
+pub(super) fn plugin(app: &mut App) {
+    app.init_resource::<BrickAssets>()
+        .init_resource::<ColorCache>()
+        .add_systems(Update, (attach_meshes, recolor, apply_slice).chain());
+}
+
+fn attach_meshes(
+    mut commands: Commands,
+    added: Query<(Entity, &GridPos, &BrickDims), Added<GridPos>>,
+    request: Res<PipelineRequest>,
+    mut assets: ResMut<BrickAssets>,
+    mut meshes: ResMut<Assets<Mesh>>,
+    mut materials: ResMut<Assets<StandardMaterial>>,
+) {
+    let a = aspect(&request);
+    let grey = assets.material([160, 165, 169], &mut materials);
+    for (e, pos, dims) in &added {
+        commands.entity(e).insert((
+            Mesh3d(assets.mesh(dims.0, a, &mut meshes)),
+            MeshMaterial3d(grey.clone()),
+            Transform::from_translation(brick_center(pos.0, dims.0, a)),
+            Visibility::Inherited,
+        ));
+    }
+}
+
+/// Colours that need the whole layout (components, risk), recomputed when
+/// the bricks changed, at most a few times a second.
+#[derive(Resource, Default)]
+struct ColorCache {
+    by_pivot: HashMap<IVec3, [u8; 3]>,
+    mode: Option<ColorMode>,
+    stale: bool,
+    since: f32,
+}
+
+fn recolor(world: &mut World) {
+    let mode = world.resource::<ViewSettings>().color_mode;
+    let changed = world
+        .query_filtered::<(), Added<GridPos>>()
+        .iter(world)
+        .next()
+        .is_some();
+    let dt = world.resource::<Time>().delta_secs();
+    let needs_layout = matches!(mode, ColorMode::Component | ColorMode::Risk);
+    let refresh = {
+        let mut cache = world.resource_mut::<ColorCache>();
+        cache.stale |= changed;
+        cache.since += dt;
+        let due = cache.mode != Some(mode) || (cache.stale && cache.since > 0.2);
+        if due {
+            cache.mode = Some(mode);
+            cache.stale = false;
+            cache.since = 0.0;
+        }
+        due && needs_layout && world.contains_resource::<Occupancy>()
+    };
+    if refresh {
+        let by_pivot = layout_colors(world, mode);
+        world.resource_mut::<ColorCache>().by_pivot = by_pivot;
+    }
+    let default_color = world
+        .resource::<PipelineRequest>()
+        .settings
+        .config
+        .instruct
+        .default_color;
+    let limit = world
+        .get_resource::<CaConfig>()
+        .map_or(11, |c| c.optimizer.merge_fail_limit);
+    let layers = world
+        .get_resource::<Occupancy>()
+        .map_or(1, |o| o.dims().y.max(1));
+    let clusters: HashMap<Entity, usize> = world
+        .get_resource::<Clusters>()
+        .map(|c| {
+            c.0.iter()
+                .enumerate()
+                .flat_map(|(i, cl)| cl.cells.iter().map(move |e| (*e, i)))
+                .collect()
+        })
+        .unwrap_or_default();
+    let mut wanted: Vec<(Entity, [u8; 3])> = Vec::new();
+    {
+        let cache = world.resource::<ColorCache>();
+        let mut q = world.query::<(Entity, &GridPos, &BrickColor, &MergeFails)>();
+        for (e, pos, color, fails) in q.iter(world) {
+            let rgb = match mode {
+                ColorMode::Brick => brick_rgb(*color, default_color),
+                ColorMode::Failures => jet(fails.0 as f32 / (limit + 1) as f32),
+                ColorMode::Layer => jet(pos.0.y as f32 / layers as f32),
+                ColorMode::Clusters => clusters.get(&e).map_or([90, 90, 90], |&i| index_rgb(i)),
+                ColorMode::Component | ColorMode::Risk => {
+                    *cache.by_pivot.get(&pos.0).unwrap_or(&[200, 200, 200])
+                }
+            };
+            wanted.push((e, rgb));
+        }
+    }
+    world.resource_scope(|world, mut assets: Mut<BrickAssets>| {
+        world.resource_scope(|world, mut materials: Mut<Assets<StandardMaterial>>| {
+            for (e, rgb) in wanted {
+                let handle = assets.material(rgb, &mut materials);
+                if let Some(mut m) = world.get_mut::<MeshMaterial3d<StandardMaterial>>(e)
+                    && m.0 != handle
+                {
+                    m.0 = handle;
+                }
+            }
+        });
+    });
+}
+
+fn layout_colors(world: &mut World, mode: ColorMode) -> HashMap<IVec3, [u8; 3]> {
+    let index = world_layout(world);
+    let layout = index.layout();
+    match mode {
+        ColorMode::Component => {
+            let c = crate::connectivity::brick_components(&layout);
+            layout
+                .bricks
+                .iter()
+                .zip(&c.component_of)
+                .map(|(b, &k)| (b.pos, component_rgb(k, c.count())))
+                .collect()
+        }
+        _ => {
+            let library = world.resource::<PipelineRequest>().settings.library.clone();
+            let risks: Vec<(IVec3, f64)> = index
+                .keys()
+                .map(|k| {
+                    let b = index.brick(k);
+                    (b.pos, risk(&index, &library, None, &b))
+                })
+                .collect();
+            let max = risks.iter().map(|r| r.1).fold(1e-9, f64::max);
+            risks
+                .into_iter()
+                .map(|(p, r)| (p, jet((r / max) as f32)))
+                .collect()
+        }
+    }
+}
+
+fn apply_slice(
+    view: Res<ViewSettings>,
+    mut bricks: Query<(&GridPos, &BrickDims, &mut Visibility)>,
+    plan: Option<Res<crate::instruct::BuildPlan>>,
+) {
+    // The build-order scrubber shows the bricks of steps up to the chosen one.
+    let shown_by_plan: Option<bevy::platform::collections::HashSet<IVec3>> =
+        match (&plan, view.build_step) {
+            (Some(plan), Some(s)) => Some(
+                plan.steps
+                    .iter()
+                    .take(s + 1)
+                    .flat_map(|st| st.bricks.iter().map(|&i| plan.layout.bricks[i].pos))
+                    .collect(),
+            ),
+            _ => None,
+        };
+    for (pos, dims, mut vis) in &mut bricks {
+        let top = pos.0.y + dims.0.y as i32 - 1;
+        let mut show = match view.slice {
+            Slice::All => true,
+            Slice::UpTo(k) => pos.0.y <= k,
+            Slice::Only(k) => pos.0.y <= k && top >= k,
+        };
+        if let Some(set) = &shown_by_plan {
+            show &= set.contains(&pos.0);
+        }
+        if view.voxel_stage.is_some() {
+            show = false;
+        }
+        let want = if show {
+            Visibility::Inherited
+        } else {
+            Visibility::Hidden
+        };
+        if *vis != want {
+            *vis = want;
+        }
+    }
+}

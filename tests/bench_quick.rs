@@ -1,0 +1,43 @@
+//! The benchmark command, in its quick form, so it cannot rot: every row is
+//! produced and every run's invariants hold (the command fails otherwise).
+
+use std::process::Command;
+
+#[test]
+fn the_quick_benchmark_produces_every_row() {
+    let dir = std::env::temp_dir().join("legolizer-bench-quick");
+    std::fs::create_dir_all(&dir).unwrap();
+    let (md, json, png) = (dir.join("b.md"), dir.join("b.json"), dir.join("b.png"));
+    let o = Command::new(env!("CARGO_BIN_EXE_legolizer"))
+        .args([
+            "bench",
+            "--quick",
+            "--out",
+            md.to_str().unwrap(),
+            "--json",
+            json.to_str().unwrap(),
+        ])
+        .args(["--plot", png.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&md).unwrap();
+    for model in [
+        "heart",
+        "stick-figure",
+        "sphere",
+        "block-6x2x6",
+        "block-6x3x6",
+    ] {
+        assert!(text.contains(&format!("| {model} |")), "no row for {model}");
+    }
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(doc["runs"].as_array().unwrap().len(), 5);
+    assert_eq!(doc["pressure"].as_array().unwrap().len(), 8);
+    assert_eq!(doc["connectivity"].as_array().unwrap().len(), 3);
+    for run in doc["runs"].as_array().unwrap() {
+        assert!(run["bricks"].as_u64().unwrap() > 0);
+        assert!(run["voxels"].as_u64().unwrap() >= run["bricks"].as_u64().unwrap());
+    }
+}

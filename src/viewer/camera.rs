@@ -36,13 +36,13 @@ fn spawn_camera(mut commands: Commands) {
     ));
     commands.spawn((
         DirectionalLight {
-            illuminance: 9000.0,
+            illuminance: 3500.0,
             ..default()
         },
         Transform::from_xyz(-1.0, 3.0, 2.0).looking_at(Vec3::ZERO, Vec3::Y),
     ));
     commands.insert_resource(GlobalAmbientLight {
-        brightness: 600.0,
+        brightness: 250.0,
         ..default()
     });
 }

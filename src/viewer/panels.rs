@@ -30,9 +30,16 @@ fn ui(world: &mut World) {
         return;
     };
     let ctx = ctx.get_mut().clone();
-    egui::SidePanel::left("run")
-        .default_width(290.0)
-        .show(&ctx, |ui| {
+    let mut root = egui::Ui::new(
+        ctx.clone(),
+        "viewer".into(),
+        egui::UiBuilder::new()
+            .layer_id(egui::LayerId::background())
+            .max_rect(ctx.viewport_rect()),
+    );
+    egui::Panel::left("run")
+        .default_size(290.0)
+        .show(&mut root, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
                 stage_panel(world, ui);
                 ui.separator();
@@ -43,9 +50,9 @@ fn ui(world: &mut World) {
                 inspector_panel(world, ui);
             });
         });
-    egui::SidePanel::right("charts")
-        .default_width(320.0)
-        .show(&ctx, |ui| {
+    egui::Panel::right("charts")
+        .default_size(320.0)
+        .show(&mut root, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
                 charts_panel(world, ui);
                 ui.separator();
@@ -133,7 +140,7 @@ fn stage_panel(world: &mut World, ui: &mut egui::Ui) {
                 text.weak()
             });
             if i + 1 < stages.len() {
-                ui.label("→");
+                ui.label(">");
             }
         }
     });
@@ -270,7 +277,9 @@ fn inspector_panel(world: &mut World, ui: &mut egui::Ui) {
         Res<Occupancy>,
         crate::automaton::ecs_grid::BrickQuery,
     )>::new(world);
-    let (occupancy, bricks) = state.get(world);
+    let Ok((occupancy, bricks)) = state.get(world) else {
+        return;
+    };
     let grid = EcsGrid {
         occupancy: &occupancy,
         bricks: &bricks,
@@ -355,7 +364,7 @@ fn config_panel(world: &mut World, ui: &mut egui::Ui) {
                 let mut editor = world.resource_mut::<ConfigEditor>();
                 let c = &mut editor.draft.config;
                 egui::Grid::new("config-grid").show(ui, |ui| {
-                    let mut row = |ui: &mut egui::Ui, name: &str, v: &mut f64| {
+                    let row = |ui: &mut egui::Ui, name: &str, v: &mut f64| {
                         ui.label(name);
                         ui.add(egui::DragValue::new(v).speed(0.1));
                         ui.end_row();

@@ -147,7 +147,7 @@ fn recolor(world: &mut World) {
         .unwrap_or_default();
     let mut wanted: Vec<(Entity, [u8; 3])> = Vec::new();
     {
-        let cache = world.resource::<ColorCache>();
+        let by_pivot = std::mem::take(&mut world.resource_mut::<ColorCache>().by_pivot);
         let mut q = world.query::<(Entity, &GridPos, &BrickColor, &MergeFails)>();
         for (e, pos, color, fails) in q.iter(world) {
             let rgb = match mode {
@@ -156,11 +156,12 @@ fn recolor(world: &mut World) {
                 ColorMode::Layer => jet(pos.0.y as f32 / layers as f32),
                 ColorMode::Clusters => clusters.get(&e).map_or([90, 90, 90], |&i| index_rgb(i)),
                 ColorMode::Component | ColorMode::Risk => {
-                    *cache.by_pivot.get(&pos.0).unwrap_or(&[200, 200, 200])
+                    *by_pivot.get(&pos.0).unwrap_or(&[200, 200, 200])
                 }
             };
             wanted.push((e, rgb));
         }
+        world.resource_mut::<ColorCache>().by_pivot = by_pivot;
     }
     world.resource_scope(|world, mut assets: Mut<BrickAssets>| {
         world.resource_scope(|world, mut materials: Mut<Assets<StandardMaterial>>| {

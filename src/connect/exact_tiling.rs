@@ -167,11 +167,11 @@ impl Search<'_> {
     }
 }
 
-/// Outside labels at the voxels directly above and below `cells`.
+/// Outside labels (by brick pivot) at the voxels directly above and below `cells`.
 pub fn outside_labels(
     index: &LayoutIndex,
     cells: &[IVec3],
-    labels: &HashMap<u32, u32>,
+    labels: &HashMap<IVec3, u32>,
 ) -> HashMap<IVec3, u32> {
     let inside: HashSet<IVec3> = cells.iter().copied().collect();
     let mut out = HashMap::new();
@@ -182,7 +182,7 @@ pub fn outside_labels(
                 continue;
             }
             if let Some(k) = index.key_at(v) {
-                out.insert(v, labels[&k]);
+                out.insert(v, labels[&index.brick(k).pos]);
             }
         }
     }

@@ -78,37 +78,47 @@ pub struct RelayoutOutcome {
 
 /// One round: the first boundary change that lowers the component count.
 /// Returns false when no boundary pair could be joined.
+/// Gives up on the round at `deadline`.
 pub fn relayout_round(
     index: &mut LayoutIndex,
     library: &BrickLibrary,
     out: &mut RelayoutOutcome,
+    deadline: std::time::Instant,
 ) -> bool {
     let (labels, count) = labels(index);
     if count <= 1 {
         return false;
     }
-    let excess = TypeCounts::of(index, library).excess();
+    let counts = TypeCounts::of(index, library);
+    let excess = counts.excess();
     // Pairs by pivot: a failed attempt puts its bricks back under new keys.
     let pairs: Vec<_> = boundary_pairs(index, &labels, 6)
         .into_iter()
         .map(|(a, b)| (index.brick(a).pos, index.brick(b).pos))
         .collect();
     for (pa, pb) in pairs {
+        if std::time::Instant::now() > deadline {
+            return false;
+        }
         let (Some(a), Some(b)) = (index.key_at(pa), index.key_at(pb)) else {
             continue;
         };
         let (ba, bb) = (index.brick(a), index.brick(b));
         if let Ok(merged) = try_merge(&ba, &bb, library) {
-            let mut counts = TypeCounts::of(index, library);
-            counts.replace(&[ba.dims, bb.dims], &[merged.dims]);
-            if counts.excess() <= excess {
+            let mut after = counts.clone();
+            after.replace(&[ba.dims, bb.dims], &[merged.dims]);
+            if after.excess() <= excess {
                 index.merge(a, b, merged);
                 out.direct_merges += 1;
                 return true;
             }
         }
         out.relayouts_tried += 1;
-        if try_relayout(index, library, a, b, count, excess) {
+        let start = Attempt {
+            count,
+            counts: &counts,
+        };
+        if try_relayout(index, library, a, b, &start) {
             out.relayouts_kept += 1;
             return true;
         }
@@ -116,19 +126,28 @@ pub fn relayout_round(
     false
 }
 
+/// The layout's state at the start of a round.
+struct Attempt<'a> {
+    count: usize,
+    counts: &'a TypeCounts,
+}
+
 /// Re-tiles the neighbourhood of the boundary between `a` and `b` by exact
-/// search; keeps the result only if the layout then has fewer than `count`
-/// components and no more than `excess` bricks beyond the quantities. The
-/// window grows by one ring of bricks when it fails.
+/// search; keeps the result only if the layout then has fewer components
+/// and no more bricks beyond the quantities than before. The window grows
+/// by one ring of bricks when it fails.
+///
+/// The search scores tilings against the components of the layout without
+/// the window; a tiling that promises fewer components is checked exactly.
 fn try_relayout(
     index: &mut LayoutIndex,
     library: &BrickLibrary,
     a: u32,
     b: u32,
-    count: usize,
-    excess: i64,
+    at: &Attempt,
 ) -> bool {
     let color = index.brick(a).color;
+    let excess = at.counts.excess();
     let mut region = vec![a, b];
     for _ in 0..WINDOW_GROWTHS {
         let ring: Vec<u32> = region
@@ -149,35 +168,38 @@ fn try_relayout(
             .iter()
             .map(|&k| index.brick(k).volume() as usize)
             .sum();
-        if cells > MAX_WINDOW_CELLS {
-            return false;
-        }
-        if region.len() == before && before > 2 {
-            return false; // nothing more to grow into
+        if cells > MAX_WINDOW_CELLS || region.len() == before && before > 2 {
+            return false; // too big, or nothing more to grow into
         }
         let saved: Vec<Brick> = region.iter().map(|&k| index.brick(k)).collect();
         let cells: Vec<IVec3> = saved
             .iter()
             .flat_map(|b| b.cells().collect::<Vec<_>>())
             .collect();
-        for &k in &region {
+        let mut counts = at.counts.clone();
+        for (&k, b) in region.iter().zip(&saved) {
             index.remove(k);
+            counts.replace(&[b.dims], &[]);
         }
-        let (outside_labels_all, outside_count) = labels(index);
-        let outside = outside_labels(index, &cells, &outside_labels_all);
+        // Components without the window: the search joins what is left.
+        let (without, outside_count) = labels(index);
+        let by_pivot: HashMap<IVec3, u32> = without
+            .iter()
+            .map(|(&k, &l)| (index.brick(k).pos, l))
+            .collect();
+        let outside = outside_labels(index, &cells, &by_pivot);
         let touched: HashSet<u32> = outside.values().copied().collect();
-        let counts = (excess == 0).then(|| TypeCounts::of(index, library));
-        let tiling = best_tiling(&cells, &outside, library, counts, SEARCH_BUDGET, color);
-        if let Some(t) = tiling {
-            let total = outside_count - touched.len() + t.local_components;
-            if total < count {
-                let keys: Vec<u32> = t.bricks.iter().map(|b| index.insert(*b)).collect();
-                if TypeCounts::of(index, library).excess() <= excess {
-                    return true;
-                }
-                for k in keys {
-                    index.remove(k);
-                }
+        let limit = (excess == 0).then_some(counts);
+        let tiling = best_tiling(&cells, &outside, library, limit, SEARCH_BUDGET, color);
+        if let Some(t) = tiling
+            && outside_count - touched.len() + t.local_components < at.count
+        {
+            let keys: Vec<u32> = t.bricks.iter().map(|b| index.insert(*b)).collect();
+            if labels(index).1 < at.count && TypeCounts::of(index, library).excess() <= excess {
+                return true;
+            }
+            for k in keys {
+                index.remove(k);
             }
         }
         region = saved.into_iter().map(|b| index.insert(b)).collect();

@@ -239,8 +239,10 @@ mod tests {
 
     #[test]
     fn playing_runs_steps_at_the_chosen_rate() {
-        let mut p = Playback::default();
-        p.steps_per_second = Some(10.0);
+        let mut p = Playback {
+            steps_per_second: Some(10.0),
+            ..Default::default()
+        };
         assert_eq!(p.plan(0.05), Advance::Nothing);
         assert_eq!(p.plan(0.05), Advance::Steps(1));
         assert_eq!(p.plan(0.35), Advance::Steps(3));

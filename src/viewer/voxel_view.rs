@@ -14,7 +14,6 @@ pub(super) fn plugin(app: &mut App) {
     app.add_systems(Update, show_stage);
 }
 
-#[allow(clippy::too_many_arguments)]
 fn show_stage(
     mut commands: Commands,
     view: Res<ViewSettings>,

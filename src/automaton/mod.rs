@@ -122,19 +122,10 @@ pub(crate) fn plugin(app: &mut App) {
         .init_resource::<PhaseGate>()
         .init_resource::<LayerBest>()
         .init_resource::<Clusters>()
-        .init_resource::<StepStats>()
-        .configure_sets(
-            CaStep,
-            (
-                CaPhase::LayerStart,
-                CaPhase::Probe,
-                CaPhase::Cluster,
-                CaPhase::MergeSplit,
-                CaPhase::Score,
-                CaPhase::Advance,
-            )
-                .chain(),
-        );
+        .init_resource::<StepStats>();
+    for pair in CaPhase::ORDER.windows(2) {
+        app.configure_sets(CaStep, pair[1].after(pair[0]));
+    }
     for phase in CaPhase::ORDER {
         app.configure_sets(
             CaStep,

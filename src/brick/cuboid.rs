@@ -33,10 +33,6 @@ impl Brick {
         self.pos + self.dims.as_ivec3()
     }
 
-    pub fn contains(&self, c: IVec3) -> bool {
-        c.cmpge(self.pos).all() && c.cmplt(self.end()).all()
-    }
-
     /// Every voxel the brick covers.
     pub fn cells(&self) -> impl Iterator<Item = IVec3> + '_ {
         let (p, d) = (self.pos, self.dims.as_ivec3());
@@ -67,10 +63,5 @@ impl Brick {
             std::cmp::Ordering::Less => Some(Axis::Z),
             std::cmp::Ordering::Equal => None,
         }
-    }
-
-    /// Whether the brick reaches into layer `y`.
-    pub fn spans_layer(&self, y: i32) -> bool {
-        y >= self.pos.y && y < self.end().y
     }
 }

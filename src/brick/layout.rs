@@ -1,8 +1,8 @@
 //! A layout as plain data: what the build command writes, what refinement
 //! and the tests work on, and a voxel index over it.
 
+use super::Brick;
 use super::grid_view::{BrickGrid, BrickStore};
-use super::{Brick, BrickColor};
 use glam::{IVec3, UVec3};
 use serde::Serialize;
 
@@ -146,13 +146,5 @@ impl BrickStore for LayoutIndex {
         for c in brick.cells() {
             self.insert(Brick::unit(c, brick.color));
         }
-    }
-}
-
-/// A layout of 1x1x1 bricks, one per occupied voxel.
-pub fn unit_layout(dims: UVec3, cells: impl Iterator<Item = UVec3>, color: BrickColor) -> Layout {
-    Layout {
-        dims,
-        bricks: cells.map(|c| Brick::unit(c.as_ivec3(), color)).collect(),
     }
 }

@@ -13,6 +13,6 @@ pub use color::BrickColor;
 pub use components::{ActiveLayer, BestMerge, BrickBundle, BrickDims, GridPos, MergeFails};
 pub use cuboid::{Axis, Brick};
 pub use grid_view::{BrickGrid, BrickStore};
-pub use layout::{Layout, LayoutIndex, unit_layout};
+pub use layout::{Layout, LayoutIndex};
 pub use occupancy::Occupancy;
 pub use world_sync::{sync_world, world_layout};

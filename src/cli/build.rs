@@ -179,7 +179,7 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
     // Everything is encoded first, then written: a failure to encode never
     // leaves some files written and others not.
     let default_color = settings.config.instruct.default_color;
-    let notes = buildability_notes(&plan);
+    let notes = plan.diagnosis.header_notes();
     let title = args
         .input
         .file_stem()
@@ -258,17 +258,6 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
     } else {
         Outcome::NotBuildable
     })
-}
-
-/// Header lines that say whether the model builds.
-fn buildability_notes(plan: &BuildPlan) -> Vec<String> {
-    let mut notes = vec![if plan.diagnosis.buildable {
-        "BUILDABLE: one connected piece, within the bricks you own".to_string()
-    } else {
-        "NOT BUILDABLE".to_string()
-    }];
-    notes.extend(plan.diagnosis.reasons());
-    notes
 }
 
 /// The layout document `build -o OUT.json` writes.

@@ -112,6 +112,17 @@ impl Diagnosis {
         out
     }
 
+    /// The lines the LDraw header carries: buildable or not, and why.
+    pub fn header_notes(&self) -> Vec<String> {
+        let mut notes = vec![if self.buildable {
+            "BUILDABLE: one connected piece, within the bricks you own".to_string()
+        } else {
+            "NOT BUILDABLE".to_string()
+        }];
+        notes.extend(self.reasons());
+        notes
+    }
+
     pub fn summary(&self) -> String {
         if self.buildable {
             "this builds: one connected piece, within the bricks you own".into()

@@ -21,13 +21,7 @@ pub fn export(world: &World, plan: &BuildPlan) -> String {
         .input
         .file_stem()
         .map_or("model".into(), |s| s.to_string_lossy().to_string());
-    let reasons = plan.diagnosis.reasons();
-    let mut notes = vec![if plan.diagnosis.buildable {
-        "BUILDABLE".to_string()
-    } else {
-        "NOT BUILDABLE".to_string()
-    }];
-    notes.extend(reasons);
+    let notes = plan.diagnosis.header_notes();
     let default_color = settings.config.instruct.default_color;
     let ldr_name = format!("{stem}.ldr");
     let doc = LdrawDoc {

@@ -187,20 +187,6 @@ impl VoxelGrid {
             .filter(|(_, c)| **c)
             .map(|(i, _)| self.coord(i))
     }
-
-    /// Cells set in either grid.
-    pub fn union(&self, other: &VoxelGrid) -> VoxelGrid {
-        assert_eq!(self.dims, other.dims);
-        VoxelGrid {
-            dims: self.dims,
-            cells: self
-                .cells
-                .iter()
-                .zip(&other.cells)
-                .map(|(a, b)| *a || *b)
-                .collect(),
-        }
-    }
 }
 
 #[cfg(test)]

@@ -2,8 +2,8 @@
 //! work on the whole sculpture at once (refinement).
 
 use super::{Brick, BrickBundle, BrickColor, BrickDims, GridPos, Layout, LayoutIndex, Occupancy};
+use bevy::platform::collections::HashMap;
 use bevy::prelude::*;
-use std::collections::HashMap;
 
 /// The world's bricks as an indexed layout.
 pub fn world_layout(world: &mut World) -> LayoutIndex {

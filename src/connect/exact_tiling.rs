@@ -8,8 +8,8 @@ use crate::brick::{Brick, BrickColor, BrickGrid, LayoutIndex};
 use crate::config::BrickLibrary;
 use crate::refine::TypeCounts;
 use crate::union_find::UnionFind;
+use bevy::platform::collections::{HashMap, HashSet};
 use glam::{IVec3, UVec3};
-use std::collections::{HashMap, HashSet};
 
 /// The best tiling found: its bricks and the component count it leads to
 /// among the region and the outside parts it touches.

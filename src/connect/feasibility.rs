@@ -13,9 +13,9 @@
 
 use crate::config::BrickLibrary;
 use crate::union_find::UnionFind;
+use bevy::platform::collections::{HashMap, HashSet};
 use glam::IVec3;
 use serde::Serialize;
-use std::collections::{HashMap, HashSet};
 
 /// Where part of the model can never join the rest.
 #[derive(Debug, Clone, PartialEq, Serialize)]

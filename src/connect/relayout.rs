@@ -13,8 +13,8 @@ use crate::brick::{Brick, BrickGrid, BrickStore, LayoutIndex};
 use crate::config::BrickLibrary;
 use crate::refine::TypeCounts;
 use crate::union_find::UnionFind;
+use bevy::platform::collections::{HashMap, HashSet};
 use glam::IVec3;
-use std::collections::{HashMap, HashSet};
 
 /// Component label of every live brick, and how many components there are.
 pub fn labels(index: &LayoutIndex) -> (HashMap<u32, u32>, usize) {

@@ -8,8 +8,9 @@ use super::remerge::remerge;
 use super::type_counts::{Shortfall, TypeCounts};
 use crate::brick::{Brick, BrickGrid, LayoutIndex};
 use crate::config::{BrickLibrary, BrickTypeId};
+use bevy::platform::collections::{HashMap, HashSet};
 use glam::UVec3;
-use std::collections::{HashMap, HashSet, VecDeque};
+use std::collections::VecDeque;
 
 /// What quantity fitting achieved.
 #[derive(Debug, Clone, Default, PartialEq)]

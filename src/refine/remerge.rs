@@ -9,9 +9,10 @@ use crate::automaton::rules::merge_rule::try_merge;
 use crate::automaton::rules::probe::probe_voxels;
 use crate::brick::{Brick, BrickGrid, BrickStore, LayoutIndex};
 use crate::config::BrickLibrary;
+use bevy::platform::collections::HashMap;
 use glam::{IVec3, UVec3};
 use std::cmp::Ordering;
-use std::collections::{BinaryHeap, HashMap};
+use std::collections::BinaryHeap;
 
 /// The risk of disconnection of a brick: R per empty voxel directly above
 /// or below it, 2R per 1x1 brick directly above or below, and 1 per

@@ -17,6 +17,7 @@ mod picking;
 mod playback;
 mod render;
 mod screenshot;
+mod source_mesh;
 mod view;
 mod voxel_view;
 
@@ -69,6 +70,7 @@ pub fn run(options: ViewerOptions) -> ExitCode {
         panels::plugin,
         hot_reload::plugin,
         voxel_view::plugin,
+        source_mesh::plugin,
         screenshot::plugin,
     ))
     .add_systems(Update, load_dropped_file);

@@ -237,6 +237,7 @@ fn view_panel(world: &mut World, ui: &mut egui::Ui) {
     ui.checkbox(&mut view.show_arrows, "best-merge arrows (phase 1)");
     ui.checkbox(&mut view.show_changes, "outline what the last step made");
     ui.checkbox(&mut view.show_weak_points, "outline weak points");
+    ui.checkbox(&mut view.show_source, "source mesh overlay");
     let current = view.voxel_stage.map_or("bricks", |s| s.label());
     egui::ComboBox::from_label("show")
         .selected_text(current)

@@ -58,6 +58,8 @@ pub struct ViewSettings {
     /// Build-order scrubber: show steps up to this one.
     pub build_step: Option<usize>,
     pub voxel_stage: Option<VoxelStageView>,
+    /// The source mesh as a translucent overlay.
+    pub show_source: bool,
 }
 
 /// The brick the user clicked.

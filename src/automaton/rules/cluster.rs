@@ -2,8 +2,8 @@
 //! components of the graph whose edges are the cells' best merges.
 
 use crate::union_find::UnionFind;
+use bevy::platform::collections::HashMap;
 use glam::IVec3;
-use std::collections::HashMap;
 use std::hash::Hash;
 
 /// One cell as phase 2 sees it: its key, pivot and best merge (the probed

@@ -30,6 +30,8 @@ pub struct Run {
     pub components: usize,
     pub weak_points: usize,
     pub missing_bricks: u32,
+    /// Cells the automaton probed, over all steps.
+    pub cell_updates: u64,
     pub seconds: Vec<(String, f64)>,
     pub total_seconds: f64,
     pub peak_mib: Option<f64>,
@@ -56,6 +58,7 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, String> {
     let connect = world.resource::<ConnectReport>().clone();
     let plan = world.resource::<BuildPlan>().clone();
     let times: StageTimes = world.resource::<RunTimes>().0.clone();
+    let cell_updates = world.resource::<crate::automaton::CaClock>().cell_updates;
     let hollow = data
         .preprocessed
         .as_ref()
@@ -85,6 +88,7 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, String> {
         components: brick_components(&layout).count(),
         weak_points: plan.diagnosis.weak_points.len(),
         missing_bricks: plan.diagnosis.shortfalls.iter().map(|s| s.missing()).sum(),
+        cell_updates,
         seconds: times.stages.clone(),
         total_seconds: total,
         peak_mib: peak,

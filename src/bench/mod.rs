@@ -385,18 +385,19 @@ fn scaling_section(
     let _ = writeln!(md, "\n## Scaling: the Stanford bunny, full pipeline\n");
     let _ = writeln!(
         md,
-        "| resolution | voxels | voxelize | optimize | refine | connect | total (ms) | µs per voxel | peak MiB |"
+        "| resolution | voxels | voxelize | optimize | cell updates/s | refine | connect | total (ms) | µs per voxel | peak MiB |"
     );
-    let _ = writeln!(md, "|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(md, "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     let mut runs = Vec::new();
     for &r in resolutions {
         let run = measure(&bunny, &settings(r, 1))?;
         let _ = writeln!(
             md,
-            "| {r} | {} | {} | {} | {} | {} | {} | {:.1} | {} |",
+            "| {r} | {} | {} | {} | {:.2e} | {} | {} | {} | {:.1} | {} |",
             run.voxels,
             ms(run.stage("voxelize")),
             ms(run.stage("optimize")),
+            run.cell_updates as f64 / run.stage("optimize").max(1e-9),
             ms(run.stage("refine")),
             ms(run.stage("connect")),
             ms(run.total_seconds),

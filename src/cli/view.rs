@@ -12,6 +12,9 @@ pub struct ViewArgs {
     /// Save a screenshot to this PNG after `--frames` frames, then exit.
     #[arg(long)]
     pub screenshot: Option<PathBuf>,
+    /// Start with the source mesh drawn over the bricks.
+    #[arg(long)]
+    pub overlay: bool,
     /// Frames to run before the screenshot.
     #[arg(long, default_value_t = 120)]
     pub frames: u32,
@@ -53,6 +56,7 @@ pub(super) fn view(args: &ViewArgs) -> Result<Outcome, String> {
         settings,
         config_path: args.overrides.config.clone(),
         screenshot: args.screenshot.clone().map(|p| (p, args.frames.max(1))),
+        overlay: args.overlay,
     });
     if code == std::process::ExitCode::SUCCESS {
         Ok(Outcome::Success)

@@ -38,6 +38,8 @@ pub struct ViewerOptions {
     pub config_path: Option<PathBuf>,
     /// Save a screenshot after this many frames and exit.
     pub screenshot: Option<(PathBuf, u32)>,
+    /// Draw the source mesh over the bricks from the start.
+    pub overlay: bool,
 }
 
 pub fn run(options: ViewerOptions) -> ExitCode {
@@ -74,6 +76,9 @@ pub fn run(options: ViewerOptions) -> ExitCode {
         screenshot::plugin,
     ))
     .add_systems(Update, load_dropped_file);
+    app.world_mut()
+        .resource_mut::<view::ViewSettings>()
+        .show_source = options.overlay;
     if let Some((path, frames)) = options.screenshot {
         app.insert_resource(screenshot::ScreenshotPlan::new(path, frames));
         // A screenshot run shows the finished sculpture, as fast as it goes.

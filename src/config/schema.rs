@@ -198,4 +198,6 @@ pub struct ConnectConfig {
     pub enabled: bool,
     /// At most this many re-layout rounds (each joins at least two components).
     pub max_rounds: u32,
+    /// At most this many window searches in all: bounds the stage's work.
+    pub max_searches: u32,
 }

@@ -67,17 +67,17 @@ fn connect_round(world: &mut World) {
     let report = world.resource::<ConnectReport>().clone();
     let mut outcome = report.outcome;
     // Parts proven impossible stay apart, but the rest may still join. The
-    // stage spends no more time than the optimize stage did, and at least a
-    // second, which small models may need and people do not mind.
-    let times = &world.resource::<RunTimes>().0;
-    let budget = times.get("optimize").unwrap_or(0.0).max(1.0);
-    let spent = times.get("connect").unwrap_or(0.0);
-    let within_budget = spent < budget;
-    let deadline = start + std::time::Duration::from_secs_f64((budget - spent).max(0.0));
-    let progressed = settings.config.connect.enabled
-        && within_budget
-        && report.rounds < settings.config.connect.max_rounds as usize
-        && relayout_round(&mut index, &settings.library, &mut outcome, deadline);
+    // work is bounded by a count of window searches, not by time, so the
+    // same config and seed give the same layout on any machine.
+    let connect = settings.config.connect;
+    let progressed = connect.enabled
+        && report.rounds < connect.max_rounds as usize
+        && relayout_round(
+            &mut index,
+            &settings.library,
+            &mut outcome,
+            connect.max_searches as usize,
+        );
     if progressed {
         sync_world(world, &index.layout());
     }

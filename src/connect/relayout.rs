@@ -78,12 +78,12 @@ pub struct RelayoutOutcome {
 
 /// One round: the first boundary change that lowers the component count.
 /// Returns false when no boundary pair could be joined.
-/// Gives up on the round at `deadline`.
+/// Gives up once `max_searches` window searches have been made in all.
 pub fn relayout_round(
     index: &mut LayoutIndex,
     library: &BrickLibrary,
     out: &mut RelayoutOutcome,
-    deadline: std::time::Instant,
+    max_searches: usize,
 ) -> bool {
     let (labels, count) = labels(index);
     if count <= 1 {
@@ -97,7 +97,7 @@ pub fn relayout_round(
         .map(|(a, b)| (index.brick(a).pos, index.brick(b).pos))
         .collect();
     for (pa, pb) in pairs {
-        if std::time::Instant::now() > deadline {
+        if out.relayouts_tried >= max_searches {
             return false;
         }
         let (Some(a), Some(b)) = (index.key_at(pa), index.key_at(pb)) else {

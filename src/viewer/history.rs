@@ -41,9 +41,11 @@ fn record(world: &mut World) {
     history.last_layer = clock.layer;
     let sample = (new_layer && state == PipelineState::Optimize)
         || (matches!(state, PipelineState::Refine | PipelineState::Connect)
-            && stepped_or_changed(world));
+            && bricks_changed(world));
     if sample && world.contains_resource::<crate::brick::Occupancy>() {
         let n = brick_components(&world_layout(world).layout()).count();
+        // Refine and connect frames do not advance the step count; a
+        // nudge keeps their points in order along the axis.
         let t =
             clock.total_steps as f64 + world.resource::<History>().components.len() as f64 * 1e-3;
         world
@@ -53,7 +55,7 @@ fn record(world: &mut World) {
     }
 }
 
-fn stepped_or_changed(world: &mut World) -> bool {
+fn bricks_changed(world: &mut World) -> bool {
     world
         .query_filtered::<(), Added<crate::brick::GridPos>>()
         .iter(world)

@@ -42,6 +42,7 @@ pub(crate) fn plugin(app: &mut App) {
 }
 
 fn start_connect(world: &mut World) {
+    let start = Instant::now();
     let index = world_layout(world);
     let voxels: Vec<IVec3> = index
         .layout()
@@ -57,6 +58,10 @@ fn start_connect(world: &mut World) {
         obstacles: obstacles(&voxels, &library),
         ..Default::default()
     });
+    world
+        .resource_mut::<RunTimes>()
+        .0
+        .record("connect", start.elapsed());
 }
 
 /// One round per frame; the last one records the weak points and moves on.

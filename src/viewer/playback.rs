@@ -187,6 +187,16 @@ fn carry_out(world: &mut World) {
     let playing = world.resource::<Playback>().playing;
     world.insert_resource(PipelineHold(!playing));
     let optimizing = *world.resource::<State<PipelineState>>().get() == PipelineState::Optimize;
+    // Past the automaton, a step (or a phase, or a layer) while paused runs
+    // one refinement pass or one connect round.
+    if !optimizing
+        && matches!(
+            advance,
+            Advance::Steps(_) | Advance::Phase(_) | Advance::Layer
+        )
+    {
+        world.insert_resource(PipelineHold(false));
+    }
     let mut budget = StepBudget(Some(0));
     match advance {
         Advance::Nothing => {}

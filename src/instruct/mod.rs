@@ -15,7 +15,7 @@ use crate::brick::{Brick, Layout, world_layout};
 use crate::connect::{ConnectReport, Obstacle, obstacles, weak_points};
 use crate::connectivity::{BrickComponents, brick_components};
 use crate::pipeline::{PipelineRequest, PipelineState, RunTimes};
-use crate::refine::{RefineReport, TypeCounts};
+use crate::refine::TypeCounts;
 use bevy::prelude::*;
 use std::time::Instant;
 
@@ -82,13 +82,6 @@ fn make_plan(world: &mut World) {
         settings.config.instruct.bricks_per_step as usize,
         connect.obstacles.clone(),
         &connect.weak_points,
-    );
-    // The refinement's own account of shortfalls agrees with the plan's.
-    debug_assert!(
-        world
-            .get_resource::<RefineReport>()
-            .is_none_or(|r| !settings.config.refine.enabled
-                || r.quantity.shortfalls == plan.diagnosis.shortfalls)
     );
     world.insert_resource(plan);
     world

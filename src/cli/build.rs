@@ -140,18 +140,39 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
         input: args.input.clone(),
         settings: settings.clone(),
     });
-    let bar = ProgressBar::new(0).with_style(
-        ProgressStyle::with_template("{msg:>10} [{bar:30}] layer {pos}/{len} {elapsed}")
-            .expect("valid template"),
+    // A spinner with the stage (and the layer, pass or round) that is
+    // running; it ticks on its own, so it moves during long stages too. It
+    // draws only on a terminal.
+    let bar = ProgressBar::new_spinner().with_style(
+        ProgressStyle::with_template("{spinner} {msg} {elapsed}").expect("valid template"),
     );
+    bar.enable_steady_tick(std::time::Duration::from_millis(120));
+    bar.set_message("load");
     run_to_end(&mut app, |world| {
-        if *world.resource::<State<PipelineState>>().get() == PipelineState::Optimize
-            && let Some(clock) = world.get_resource::<CaClock>()
-        {
-            bar.set_length(clock.layers.max(0) as u64);
-            bar.set_position(clock.layer.clamp(0, clock.layers) as u64);
-            bar.set_message("optimize");
-        }
+        let state = *world.resource::<State<PipelineState>>().get();
+        let message = match state {
+            PipelineState::Optimize => {
+                world
+                    .get_resource::<CaClock>()
+                    .map_or("optimize".into(), |c| {
+                        format!(
+                            "optimize: layer {} of {}",
+                            (c.layer + 1).clamp(1, c.layers.max(1)),
+                            c.layers
+                        )
+                    })
+            }
+            PipelineState::Refine => format!(
+                "refine: {:?}",
+                world.resource::<crate::refine::NextRefinePass>().0
+            ),
+            PipelineState::Connect => format!(
+                "connect: round {}",
+                world.resource::<ConnectReport>().rounds + 1
+            ),
+            other => format!("{other:?}").to_lowercase(),
+        };
+        bar.set_message(message);
     })?;
     bar.finish_and_clear();
 

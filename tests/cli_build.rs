@@ -220,3 +220,22 @@ fn bricks_flag_restricts_the_library_in_either_orientation() {
         .collect();
     assert!(types.iter().all(|t| t == "1x1" || t == "1x2"), "{types:?}");
 }
+
+#[test]
+fn bad_bench_and_view_arguments_fail_cleanly() {
+    let o = legolizer(&["bench", "--quick", "--resolutions", "0"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("--resolutions") && err.contains("fix:"),
+        "{err}"
+    );
+    if cfg!(feature = "viewer") {
+        let o = legolizer(&["view", &asset("heart.obj"), "--screenshot", "shot.jpg"]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        assert!(err.contains("--screenshot writes PNG"), "{err}");
+        let o = legolizer(&["view", "no/such/model.obj"]);
+        assert!(String::from_utf8_lossy(&o.stderr).contains("no such file"));
+    }
+}

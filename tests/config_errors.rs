@@ -148,3 +148,27 @@ fn missing_files_name_the_path() {
     let e = Settings::load(&dir.join("c.ron")).unwrap_err();
     assert!(e.to_string().contains("none.ron: cannot read"), "{e}");
 }
+
+#[test]
+fn instruct_fields_are_checked() {
+    let bad = DEFAULT.replace("bricks_per_step: 8,", "bricks_per_step: 0,");
+    let e = config_error(&bad);
+    assert!(e.message.contains("bricks_per_step is 0"), "{e}");
+    assert_eq!(e.line, line_of(&bad, "bricks_per_step: 0"));
+    let bad = DEFAULT.replace("default_color: 71,", "default_color: 9999,");
+    let e = config_error(&bad);
+    assert!(e.message.contains("default_color 9999"), "{e}");
+    assert!(e.fix.contains("71"), "{e}");
+    assert_eq!(e.line, line_of(&bad, "default_color: 9999"));
+}
+
+#[test]
+fn refine_and_connect_fields_are_typed() {
+    let bad = DEFAULT.replace("l_conflicts: Anywhere,", "l_conflicts: Somewhere,");
+    let e = config_error(&bad);
+    assert!(e.fix.contains("Inside"), "{e}");
+    assert_eq!(e.line, line_of(&bad, "Somewhere"));
+    let bad = DEFAULT.replace("max_searches: 300,", "max_searches: -1,");
+    let e = config_error(&bad);
+    assert_eq!(e.line, line_of(&bad, "max_searches: -1"));
+}

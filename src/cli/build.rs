@@ -7,7 +7,7 @@ use crate::brick::{BrickColor, Layout};
 use crate::config::Settings;
 use crate::connect::ConnectReport;
 use crate::instruct::BuildPlan;
-use crate::instruct::ldraw::{LdrawDoc, to_ldraw};
+use crate::instruct::ldraw::plan_to_ldraw;
 use crate::instruct::parts::{part_counts, to_bricklink_xml, to_csv};
 use crate::instruct::report::{ReportInput, report_json};
 use crate::layout_stats::{LayoutStats, layout_stats};
@@ -200,7 +200,6 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
     // Everything is encoded first, then written: a failure to encode never
     // leaves some files written and others not.
     let default_color = settings.config.instruct.default_color;
-    let notes = plan.diagnosis.header_notes();
     let title = args
         .input
         .file_stem()
@@ -210,16 +209,7 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
         .file_name()
         .map_or("model.ldr".into(), |s| s.to_string_lossy().to_string());
     let model = match format {
-        ModelFormat::Ldraw => {
-            let doc = LdrawDoc {
-                title: &format!("{title} — legolized"),
-                file_name: &file_name,
-                author: &settings.config.instruct.author,
-                notes: &notes,
-                default_color,
-            };
-            to_ldraw(&doc, &plan.layout, &plan.steps, &settings.library)
-        }
+        ModelFormat::Ldraw => plan_to_ldraw(&plan, &settings, &title, &file_name),
         ModelFormat::LayoutJson => layout_json(&plan.layout, &spec, &settings, &stats),
     };
     let parts = part_counts(&plan.layout, &settings.library, default_color);

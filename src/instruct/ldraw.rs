@@ -67,3 +67,22 @@ pub fn part_line(b: &Brick, library: &BrickLibrary, default_color: u16) -> Strin
     };
     format!("1 {color} {x} {y} {z} {rotation} {}.dat", ty.part)
 }
+
+/// The LDraw file of a finished plan, titled after the model, with the
+/// buildability lines in its header.
+pub fn plan_to_ldraw(
+    plan: &super::BuildPlan,
+    settings: &crate::config::Settings,
+    model_stem: &str,
+    file_name: &str,
+) -> String {
+    let notes = plan.diagnosis.header_notes();
+    let doc = LdrawDoc {
+        title: &format!("{model_stem} — legolized"),
+        file_name,
+        author: &settings.config.instruct.author,
+        notes: &notes,
+        default_color: settings.config.instruct.default_color,
+    };
+    to_ldraw(&doc, &plan.layout, &plan.steps, &settings.library)
+}

@@ -4,7 +4,7 @@
 use crate::atomic_write::write_atomic;
 use crate::connect::ConnectReport;
 use crate::instruct::BuildPlan;
-use crate::instruct::ldraw::{LdrawDoc, to_ldraw};
+use crate::instruct::ldraw::plan_to_ldraw;
 use crate::instruct::parts::{part_counts, to_bricklink_xml, to_csv};
 use crate::instruct::report::{ReportInput, report_json};
 use crate::layout_stats::layout_stats;
@@ -21,16 +21,8 @@ pub fn export(world: &World, plan: &BuildPlan) -> String {
         .input
         .file_stem()
         .map_or("model".into(), |s| s.to_string_lossy().to_string());
-    let notes = plan.diagnosis.header_notes();
     let default_color = settings.config.instruct.default_color;
     let ldr_name = format!("{stem}.ldr");
-    let doc = LdrawDoc {
-        title: &format!("{stem} — legolized"),
-        file_name: &ldr_name,
-        author: &settings.config.instruct.author,
-        notes: &notes,
-        default_color,
-    };
     let parts = part_counts(&plan.layout, &settings.library, default_color);
     let stats = layout_stats(
         &plan.layout,
@@ -55,7 +47,7 @@ pub fn export(world: &World, plan: &BuildPlan) -> String {
     let files = [
         (
             PathBuf::from(&ldr_name),
-            to_ldraw(&doc, &plan.layout, &plan.steps, &settings.library),
+            plan_to_ldraw(plan, settings, &stem, &ldr_name),
         ),
         (PathBuf::from(format!("{stem}-parts.csv")), to_csv(&parts)),
         (

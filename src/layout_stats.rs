@@ -69,29 +69,9 @@ impl LayoutStats {
         for t in &self.per_type {
             out.push_str(&format!("{:<7} {:>5} {:>6}\n", t.label, t.used, t.owned));
         }
-        let e = &self.energy;
-        let rows = [
-            ("E_numBricks", e.num_bricks, weights.num_bricks),
-            ("E_dirAltern", e.dir_altern, weights.dir_altern),
-            ("E_sameVedge", e.same_vedge, weights.same_vedge),
-            (
-                "E_numConnBricks",
-                e.num_conn_bricks,
-                weights.num_conn_bricks,
-            ),
-            (
-                "E_areaConnBricks",
-                e.area_conn_bricks,
-                weights.area_conn_bricks,
-            ),
-            (
-                "E_numDistinctColor",
-                e.num_distinct_color,
-                weights.num_distinct_color,
-            ),
-        ];
         out.push_str("energy term          count      cost\n");
-        for (name, count, w) in rows {
+        for (name, count, w) in self.energy.weighted(weights) {
+            let name = format!("E_{name}");
             out.push_str(&format!("{name:<19} {count:>6} {:>9}\n", count as f64 * w));
         }
         out.push_str(&format!(

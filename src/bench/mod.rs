@@ -335,32 +335,11 @@ fn seed_tables(md: &mut String, dirs: &[PathBuf]) -> Result<(), String> {
         let _ = writeln!(md, "| {} | {} | {seed} |", t.label, t.used);
     }
     let w = s.config.optimizer.weights;
-    let e = run.stats.energy;
     let _ = writeln!(md, "\n| energy term | ours | seed |\n|---|---:|---:|");
-    for (name, n, weight, seed) in [
-        ("E_numBricks", e.num_bricks, w.num_bricks, 1519),
-        ("E_dirAltern", e.dir_altern, w.dir_altern, -284),
-        ("E_sameVedge", e.same_vedge, w.same_vedge, 0),
-        (
-            "E_numConnBricks",
-            e.num_conn_bricks,
-            w.num_conn_bricks,
-            -2201,
-        ),
-        (
-            "E_areaConnBricks",
-            e.area_conn_bricks,
-            w.area_conn_bricks,
-            -2400,
-        ),
-        (
-            "E_numDistinctColor",
-            e.num_distinct_color,
-            w.num_distinct_color,
-            -538,
-        ),
-    ] {
-        let _ = writeln!(md, "| {name} | {} | {seed} |", n as f64 * weight);
+    // The seed's Table 4.4 costs, in Definition 6's order.
+    let seed_costs = [1519, -284, 0, -2201, -2400, -538];
+    for ((name, n, weight), seed) in run.stats.energy.weighted(&w).into_iter().zip(seed_costs) {
+        let _ = writeln!(md, "| E_{name} | {} | {seed} |", n as f64 * weight);
     }
     let _ = writeln!(md, "| total | {} | -3904 |", run.stats.total_energy);
     Ok(())

@@ -288,18 +288,7 @@ fn inspector_panel(world: &mut World, ui: &mut egui::Ui) {
     let t = brick_terms(&grid, &brick);
     let w = settings.config.optimizer.weights;
     egui::Grid::new("energy").striped(true).show(ui, |ui| {
-        for (name, n, weight) in [
-            ("numBricks", t.num_bricks, w.num_bricks),
-            ("dirAltern", t.dir_altern, w.dir_altern),
-            ("sameVedge", t.same_vedge, w.same_vedge),
-            ("numConnBricks", t.num_conn_bricks, w.num_conn_bricks),
-            ("areaConnBricks", t.area_conn_bricks, w.area_conn_bricks),
-            (
-                "numDistinctColor",
-                t.num_distinct_color,
-                w.num_distinct_color,
-            ),
-        ] {
+        for (name, n, weight) in t.weighted(&w) {
             ui.label(name);
             ui.label(n.to_string());
             ui.label(format!("{:+}", n as f64 * weight));

@@ -29,13 +29,28 @@ pub struct EnergyTerms {
 }
 
 impl EnergyTerms {
+    /// Each term as (the seed's name, count, weight), in Definition 6's order:
+    /// what every table and the inspector show.
+    pub fn weighted(&self, w: &EnergyWeights) -> [(&'static str, u32, f64); 6] {
+        [
+            ("numBricks", self.num_bricks, w.num_bricks),
+            ("dirAltern", self.dir_altern, w.dir_altern),
+            ("sameVedge", self.same_vedge, w.same_vedge),
+            ("numConnBricks", self.num_conn_bricks, w.num_conn_bricks),
+            ("areaConnBricks", self.area_conn_bricks, w.area_conn_bricks),
+            (
+                "numDistinctColor",
+                self.num_distinct_color,
+                w.num_distinct_color,
+            ),
+        ]
+    }
+
     pub fn total(&self, w: &EnergyWeights) -> f64 {
-        w.num_bricks * self.num_bricks as f64
-            + w.dir_altern * self.dir_altern as f64
-            + w.same_vedge * self.same_vedge as f64
-            + w.num_conn_bricks * self.num_conn_bricks as f64
-            + w.area_conn_bricks * self.area_conn_bricks as f64
-            + w.num_distinct_color * self.num_distinct_color as f64
+        self.weighted(w)
+            .iter()
+            .map(|(_, n, weight)| weight * *n as f64)
+            .sum()
     }
 
     pub fn add(&mut self, o: &EnergyTerms) {

@@ -4,19 +4,13 @@
 //! largest bricks first, within a node budget; each complete tiling is
 //! scored on a small union-find over the outside components it touches.
 
-use crate::brick::{Brick, BrickColor, BrickGrid, LayoutIndex};
+use super::window::{Tiling, flat_footprints};
+use crate::brick::{Brick, BrickColor};
 use crate::config::BrickLibrary;
 use crate::refine::TypeCounts;
 use crate::union_find::UnionFind;
 use bevy::platform::collections::{HashMap, HashSet};
 use glam::{IVec3, UVec3};
-
-/// The best tiling found: its bricks and the component count it leads to
-/// among the region and the outside parts it touches.
-pub struct Tiling {
-    pub bricks: Vec<Brick>,
-    pub local_components: usize,
-}
 
 struct Search<'a> {
     cells: Vec<IVec3>,
@@ -44,22 +38,7 @@ pub fn best_tiling(
     budget: usize,
     color: BrickColor,
 ) -> Option<Tiling> {
-    let mut footprints: Vec<(UVec3, u8)> = library
-        .types
-        .iter()
-        .enumerate()
-        .filter(|(_, t)| t.height == 1)
-        .flat_map(|(i, t)| {
-            let a = UVec3::new(t.width, 1, t.length);
-            let b = UVec3::new(t.length, 1, t.width);
-            if a == b {
-                vec![(a, i as u8)]
-            } else {
-                vec![(a, i as u8), (b, i as u8)]
-            }
-        })
-        .collect();
-    footprints.sort_by_key(|(d, _)| std::cmp::Reverse(d.x * d.z));
+    let footprints = flat_footprints(library);
     let mut sorted = cells.to_vec();
     sorted.sort_by_key(|c| (c.y, c.z, c.x));
     let mut s = Search {
@@ -165,26 +144,4 @@ impl Search<'_> {
         distinct.dedup();
         distinct.len()
     }
-}
-
-/// Outside labels (by brick pivot) at the voxels directly above and below `cells`.
-pub fn outside_labels(
-    index: &LayoutIndex,
-    cells: &[IVec3],
-    labels: &HashMap<IVec3, u32>,
-) -> HashMap<IVec3, u32> {
-    let inside: HashSet<IVec3> = cells.iter().copied().collect();
-    let mut out = HashMap::new();
-    for c in cells {
-        for d in [IVec3::Y, -IVec3::Y] {
-            let v = *c + d;
-            if inside.contains(&v) {
-                continue;
-            }
-            if let Some(k) = index.key_at(v) {
-                out.insert(v, labels[&index.brick(k).pos]);
-            }
-        }
-    }
-    out
 }

@@ -5,8 +5,10 @@
 
 mod exact_tiling;
 mod feasibility;
+mod greedy_tiling;
 mod relayout;
 mod weak_points;
+mod window;
 
 pub use feasibility::{Obstacle, ObstacleKind, obstacles};
 pub use relayout::{RelayoutOutcome, labels, relayout_round};

@@ -7,7 +7,9 @@
 //! of components without using more bricks than the user owns, so the stage
 //! never makes a layout worse.
 
-use super::exact_tiling::{best_tiling, outside_labels};
+use super::exact_tiling::best_tiling;
+use super::greedy_tiling::greedy_tiling;
+use super::window::{Tiling, outside_labels};
 use crate::automaton::rules::merge_rule::try_merge;
 use crate::brick::{Brick, BrickGrid, BrickStore, LayoutIndex};
 use crate::config::BrickLibrary;
@@ -189,11 +191,24 @@ fn try_relayout(
             .collect();
         let outside = outside_labels(index, &cells, &by_pivot);
         let touched: HashSet<u32> = outside.values().copied().collect();
+        let mut mass: HashMap<u32, u32> = HashMap::new();
+        for (&k, &l) in &without {
+            *mass.entry(l).or_default() += index.brick(k).volume();
+        }
         let limit = (excess == 0).then_some(counts);
-        let tiling = best_tiling(&cells, &outside, library, limit, SEARCH_BUDGET, color);
-        if let Some(t) = tiling
-            && outside_count - touched.len() + t.local_components < at.count
-        {
+        let joins = |t: &Tiling| outside_count - touched.len() + t.local_components < at.count;
+        // Greedy restarts first (cheap, any size), the exact search on
+        // windows small enough for it.
+        let greedy = (0..GREEDY_RESTARTS)
+            .filter_map(|seed| greedy_tiling(&cells, &outside, &mass, library, limit.clone(), color, seed))
+            .find(|t| joins(t));
+        let tiling = greedy.or_else(|| {
+            (cells.len() <= MAX_EXACT_CELLS)
+                .then(|| best_tiling(&cells, &outside, library, limit, SEARCH_BUDGET, color))
+                .flatten()
+                .filter(|t| joins(t))
+        });
+        if let Some(t) = tiling {
             let keys: Vec<u32> = t.bricks.iter().map(|b| index.insert(*b)).collect();
             if labels(index).1 < at.count && TypeCounts::of(index, library).excess() <= excess {
                 return true;
@@ -208,8 +223,12 @@ fn try_relayout(
 }
 
 /// Rings of bricks the window may grow by.
-const WINDOW_GROWTHS: usize = 3;
+const WINDOW_GROWTHS: usize = 6;
+/// The largest window re-tiled at all.
+const MAX_WINDOW_CELLS: usize = 600;
 /// The largest window the exact search takes on.
-const MAX_WINDOW_CELLS: usize = 48;
+const MAX_EXACT_CELLS: usize = 48;
+/// Seeds of the greedy re-tiling tried per window.
+const GREEDY_RESTARTS: u64 = 15;
 /// Search nodes per window.
 const SEARCH_BUDGET: usize = 20_000;

@@ -1,0 +1,238 @@
+//! Greedy re-tiling of a window, for windows too big for the exact search:
+//! the window's cells start as 1x1 pieces and are merged into library
+//! footprints, always taking the footprint that joins the most distinct
+//! components next (the boundary re-merge of Testuz, Schwartzburg & Pauly,
+//! 2013, whose score rewards a brick for every component it joins).
+//!
+//! Merging never loses a connection (the merged brick touches everything
+//! its parts touched), so the component count only falls as the merges go
+//! on. Every footprint that can ever be placed is a valid candidate at the
+//! start, when all pieces are 1x1, and a candidate's gain only falls as
+//! components join, so a max-heap with lazy re-scoring gives the exact
+//! greedy order. Ties are broken by area (fewer bricks), then by a seeded
+//! hash: each seed is one reproducible restart.
+
+use super::window::{Tiling, flat_footprints};
+use crate::brick::{Brick, BrickColor};
+use crate::config::BrickLibrary;
+use crate::refine::TypeCounts;
+use crate::union_find::UnionFind;
+use bevy::platform::collections::{HashMap, HashSet};
+use glam::{IVec3, UVec3};
+use std::collections::BinaryHeap;
+
+/// Tiles `cells` greedily with the library's one-layer footprints, the
+/// result scored like `exact_tiling::best_tiling`'s. `outside` gives the
+/// component label of the outside brick at voxels vertically next to the
+/// cells; with `counts`, only types with bricks to spare are used. `None`
+/// when the pieces cannot all end as library bricks within the counts.
+pub fn greedy_tiling(
+    cells: &[IVec3],
+    outside: &HashMap<IVec3, u32>,
+    outside_mass: &HashMap<u32, u32>,
+    library: &BrickLibrary,
+    counts: Option<TypeCounts>,
+    color: BrickColor,
+    seed: u64,
+) -> Option<Tiling> {
+    let inside: HashSet<IVec3> = cells.iter().copied().collect();
+    let footprints = flat_footprints(library);
+    let unit = library.find(UVec3::ONE);
+    // Union-find nodes: outside labels first, then one per piece ever made
+    // (each merge makes one, and there are fewer merges than cells).
+    let mut outside_node: HashMap<u32, u32> = HashMap::new();
+    for l in outside.values() {
+        let n = outside_node.len() as u32;
+        outside_node.entry(*l).or_insert(n);
+    }
+    let base = outside_node.len();
+    let mut sets = Sets::new(base + 2 * cells.len());
+    for (l, &n) in &outside_node {
+        sets.mass[n as usize] = outside_mass.get(l).copied().unwrap_or(1) as u64;
+    }
+    let mut pieces: Vec<Option<(Brick, Option<u8>)>> = Vec::with_capacity(2 * cells.len());
+    let mut piece_at: HashMap<IVec3, usize> = HashMap::new();
+    for &c in cells {
+        piece_at.insert(c, pieces.len());
+        pieces.push(Some((Brick::unit(c, color), None)));
+    }
+    for &c in cells {
+        let node = (base + piece_at[&c]) as u32;
+        for v in [c + IVec3::Y, c - IVec3::Y] {
+            if let Some(&p) = piece_at.get(&v) {
+                sets.join(node, (base + p) as u32);
+            } else if let Some(l) = outside.get(&v) {
+                sets.join(node, outside_node[l]);
+            }
+        }
+    }
+    let mut counts = counts;
+    let mut heap = BinaryHeap::new();
+    for &c in cells {
+        for &(dims, ty) in &footprints {
+            let f = Brick {
+                pos: c,
+                dims,
+                color,
+            };
+            if f.area() > 1 && f.cells().all(|v| inside.contains(&v)) {
+                heap.push(Candidate {
+                    key: (u32::MAX, u32::MAX),
+                    area: f.area(),
+                    tie: mix(seed, c, dims),
+                    brick: f,
+                    ty,
+                });
+            }
+        }
+    }
+    while let Some(cand) = heap.pop() {
+        // The pieces under the footprint, which must all lie inside it.
+        let mut under: Vec<usize> = cand.brick.cells().map(|v| piece_at[&v]).collect();
+        under.sort_unstable();
+        under.dedup();
+        let lo = cand.brick.pos;
+        let hi = cand.brick.end();
+        let fits = under.len() > 1
+            && under.iter().all(|&p| {
+                let (b, _) = pieces[p].expect("live piece");
+                b.pos.cmpge(lo).all() && b.end().cmple(hi).all()
+            });
+        if !fits || counts.as_ref().is_some_and(|c| !c.has_room(cand.ty)) {
+            continue;
+        }
+        let mut roots: Vec<u32> = under.iter().map(|&p| sets.root((base + p) as u32)).collect();
+        roots.sort_unstable();
+        roots.dedup();
+        let gain = roots.len() - 1;
+        let mut masses: Vec<u64> = roots.iter().map(|&r| sets.mass[r as usize]).collect();
+        masses.sort_unstable_by(|a, b| b.cmp(a));
+        let key = priority(seed, gain as u32, &masses, cand.brick.area(), cand.tie);
+        if key != cand.key {
+            heap.push(Candidate { key, ..cand });
+            continue;
+        }
+        let id = pieces.len();
+        for &p in &under {
+            let (b, ty) = pieces[p].take().expect("live piece");
+            sets.join((base + id) as u32, (base + p) as u32);
+            if let (Some(c), Some(_)) = (&mut counts, ty) {
+                c.replace(&[b.dims], &[]);
+            }
+        }
+        if let Some(c) = &mut counts {
+            c.replace(&[], &[cand.brick.dims]);
+        }
+        for v in cand.brick.cells() {
+            piece_at.insert(v, id);
+        }
+        pieces.push(Some((cand.brick, Some(cand.ty))));
+    }
+    let bricks: Vec<Brick> = pieces.iter().flatten().map(|(b, _)| *b).collect();
+    let units = bricks.iter().filter(|b| b.area() == 1).count() as i64;
+    if units > 0 {
+        let ty = unit?;
+        if counts.as_ref().is_some_and(|c| c.spare(ty) < units) {
+            return None;
+        }
+    }
+    let nodes: Vec<u32> = (0..pieces.len())
+        .filter(|&p| pieces[p].is_some())
+        .map(|p| (base + p) as u32)
+        .chain(outside_node.values().copied())
+        .collect();
+    let mut roots: Vec<u32> = nodes.into_iter().map(|n| sets.root(n)).collect();
+    roots.sort_unstable();
+    roots.dedup();
+    Some(Tiling {
+        bricks,
+        local_components: roots.len(),
+    })
+}
+
+/// The order in which a restart places footprints that join `gain + 1`
+/// sets of the given cell counts (largest first). Merges that join nothing
+/// come last, largest first, in every restart. The restarts differ in
+/// what they join first:
+/// - the biggest loose piece onto anything bigger;
+/// - anything onto the biggest piece, most sets first;
+/// - the most sets, whatever their size;
+/// - anything onto the biggest piece with the smallest brick, so the body
+///   grows out to the loose parts without using up the cells their
+///   bridges need;
+/// - at random.
+fn priority(seed: u64, gain: u32, masses: &[u64], area: u32, tie: u64) -> (u32, u32) {
+    let bucket = |m: u64| m.ilog2() + 1;
+    match (gain, seed % 5) {
+        (0, _) => (0, 0),
+        (g, 0) => (bucket(masses[1]), g),
+        (g, 1) => (bucket(masses[0]), g),
+        (g, 2) => (1, g),
+        (_, 3) => (bucket(masses[0]), u32::MAX - area),
+        _ => (1 + (tie % 8) as u32, 0),
+    }
+}
+
+/// Union-find over pieces and outside parts, with the cells of each set
+/// kept at its root.
+struct Sets {
+    uf: UnionFind,
+    mass: Vec<u64>,
+}
+
+impl Sets {
+    fn new(n: usize) -> Self {
+        Self {
+            uf: UnionFind::new(n),
+            mass: vec![1; n],
+        }
+    }
+
+    fn root(&mut self, a: u32) -> u32 {
+        self.uf.find(a)
+    }
+
+    fn join(&mut self, a: u32, b: u32) {
+        let (ra, rb) = (self.root(a), self.root(b));
+        if self.uf.union(ra, rb) {
+            let m = self.mass[ra as usize] + self.mass[rb as usize];
+            let r = self.root(ra);
+            self.mass[r as usize] = m;
+        }
+    }
+}
+
+/// A footprint to place; the heap pops the highest `priority`, then the
+/// largest area, then the seeded tie-break.
+#[derive(PartialEq, Eq)]
+struct Candidate {
+    key: (u32, u32),
+    area: u32,
+    tie: u64,
+    brick: Brick,
+    ty: u8,
+}
+
+impl Ord for Candidate {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        (self.key, self.area, self.tie).cmp(&(other.key, other.area, other.tie))
+    }
+}
+
+impl PartialOrd for Candidate {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+/// A reproducible hash of a placement (SplitMix64 over its coordinates).
+fn mix(seed: u64, pos: IVec3, dims: UVec3) -> u64 {
+    let mut z = seed;
+    for v in [pos.x, pos.y, pos.z, dims.x as i32, dims.z as i32] {
+        z = (z ^ v as u32 as u64).wrapping_add(0x9E37_79B9_7F4A_7C15);
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+    }
+    z
+}

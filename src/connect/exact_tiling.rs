@@ -19,7 +19,7 @@ struct Search<'a> {
     /// Outside component label of the brick at each outside voxel touching the region.
     outside: &'a HashMap<IVec3, u32>,
     footprints: Vec<(UVec3, u8)>,
-    counts: Option<TypeCounts>,
+    counts: TypeCounts,
     placed: Vec<Brick>,
     best: Option<Tiling>,
     nodes: usize,
@@ -29,12 +29,12 @@ struct Search<'a> {
 
 /// Searches tilings of `cells` (the voxels of removed bricks). `outside`
 /// gives the component label of outside bricks at voxels vertically next to
-/// the cells. With `counts`, only types with bricks to spare are used.
+/// the cells. Only types with bricks to spare in `counts` are used.
 pub fn best_tiling(
     cells: &[IVec3],
     outside: &HashMap<IVec3, u32>,
     library: &BrickLibrary,
-    counts: Option<TypeCounts>,
+    counts: TypeCounts,
     budget: usize,
     color: BrickColor,
 ) -> Option<Tiling> {
@@ -89,23 +89,17 @@ impl Search<'_> {
             {
                 continue;
             }
-            if let Some(counts) = &self.counts
-                && !counts.has_room(ty)
-            {
+            if !self.counts.has_room(ty) {
                 continue;
             }
             for v in brick.cells() {
                 self.covered.insert(v);
             }
-            if let Some(counts) = &mut self.counts {
-                counts.replace(&[], &[dims]);
-            }
+            self.counts.replace(&[], &[dims]);
             self.placed.push(brick);
             self.recurse(i + 1);
             self.placed.pop();
-            if let Some(counts) = &mut self.counts {
-                counts.replace(&[dims], &[]);
-            }
+            self.counts.replace(&[dims], &[]);
             for v in brick.cells() {
                 self.covered.remove(&v);
             }

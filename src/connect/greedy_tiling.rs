@@ -24,14 +24,14 @@ use std::collections::BinaryHeap;
 /// Tiles `cells` greedily with the library's one-layer footprints, the
 /// result scored like `exact_tiling::best_tiling`'s. `outside` gives the
 /// component label of the outside brick at voxels vertically next to the
-/// cells; with `counts`, only types with bricks to spare are used. `None`
+/// cells; only types with bricks to spare in `counts` are used. `None`
 /// when the pieces cannot all end as library bricks within the counts.
 pub fn greedy_tiling(
     cells: &[IVec3],
     outside: &HashMap<IVec3, u32>,
     outside_mass: &HashMap<u32, u32>,
     library: &BrickLibrary,
-    counts: Option<TypeCounts>,
+    mut counts: TypeCounts,
     color: BrickColor,
     seed: u64,
 ) -> Option<Tiling> {
@@ -66,7 +66,6 @@ pub fn greedy_tiling(
             }
         }
     }
-    let mut counts = counts;
     let mut heap = BinaryHeap::new();
     for &c in cells {
         for &(dims, ty) in &footprints {
@@ -98,7 +97,7 @@ pub fn greedy_tiling(
                 let (b, _) = pieces[p].expect("live piece");
                 b.pos.cmpge(lo).all() && b.end().cmple(hi).all()
             });
-        if !fits || counts.as_ref().is_some_and(|c| !c.has_room(cand.ty)) {
+        if !fits || !counts.has_room(cand.ty) {
             continue;
         }
         let mut roots: Vec<u32> = under.iter().map(|&p| sets.root((base + p) as u32)).collect();
@@ -116,13 +115,11 @@ pub fn greedy_tiling(
         for &p in &under {
             let (b, ty) = pieces[p].take().expect("live piece");
             sets.join((base + id) as u32, (base + p) as u32);
-            if let (Some(c), Some(_)) = (&mut counts, ty) {
-                c.replace(&[b.dims], &[]);
+            if ty.is_some() {
+                counts.replace(&[b.dims], &[]);
             }
         }
-        if let Some(c) = &mut counts {
-            c.replace(&[], &[cand.brick.dims]);
-        }
+        counts.replace(&[], &[cand.brick.dims]);
         for v in cand.brick.cells() {
             piece_at.insert(v, id);
         }
@@ -132,7 +129,7 @@ pub fn greedy_tiling(
     let units = bricks.iter().filter(|b| b.area() == 1).count() as i64;
     if units > 0 {
         let ty = unit?;
-        if counts.as_ref().is_some_and(|c| c.spare(ty) < units) {
+        if counts.spare(ty) < units {
             return None;
         }
     }

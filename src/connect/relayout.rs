@@ -178,7 +178,8 @@ fn try_relayout(
             .iter()
             .flat_map(|b| b.cells().collect::<Vec<_>>())
             .collect();
-        let mut counts = at.counts.clone();
+        // Over-used types may keep their count but not grow it.
+        let mut counts = at.counts.allowing_current_use();
         for (&k, b) in region.iter().zip(&saved) {
             index.remove(k);
             counts.replace(&[b.dims], &[]);
@@ -195,22 +196,37 @@ fn try_relayout(
         for (&k, &l) in &without {
             *mass.entry(l).or_default() += index.brick(k).volume();
         }
-        let limit = (excess == 0).then_some(counts);
         let joins = |t: &Tiling| outside_count - touched.len() + t.local_components < at.count;
         // Greedy restarts first (cheap, any size), the exact search on
         // windows small enough for it.
-        let greedy = (0..GREEDY_RESTARTS)
-            .filter_map(|seed| greedy_tiling(&cells, &outside, &mass, library, limit.clone(), color, seed))
-            .find(|t| joins(t));
-        let tiling = greedy.or_else(|| {
-            (cells.len() <= MAX_EXACT_CELLS)
-                .then(|| best_tiling(&cells, &outside, library, limit, SEARCH_BUDGET, color))
-                .flatten()
-                .filter(|t| joins(t))
-        });
-        if let Some(t) = tiling {
+        let search = |counts: &TypeCounts| {
+            (0..GREEDY_RESTARTS)
+                .filter_map(|seed| {
+                    greedy_tiling(&cells, &outside, &mass, library, counts.clone(), color, seed)
+                })
+                .find(|t| joins(t))
+                .or_else(|| {
+                    (cells.len() <= MAX_EXACT_CELLS)
+                        .then(|| {
+                            best_tiling(&cells, &outside, library, counts.clone(), SEARCH_BUDGET, color)
+                        })
+                        .flatten()
+                        .filter(|t| joins(t))
+                })
+        };
+        // Within the quantities first. A layout already short of bricks may
+        // go shorter still to become one piece: a sculpture that falls
+        // apart is worse than a longer shopping list.
+        let mut limits = vec![(counts.clone(), true)];
+        if excess > 0 {
+            limits.push((counts.unlimited(), false));
+        }
+        for (limit, strict) in limits {
+            let Some(t) = search(&limit) else { continue };
             let keys: Vec<u32> = t.bricks.iter().map(|b| index.insert(*b)).collect();
-            if labels(index).1 < at.count && TypeCounts::of(index, library).excess() <= excess {
+            if labels(index).1 < at.count
+                && (!strict || TypeCounts::of(index, library).excess() <= excess)
+            {
                 return true;
             }
             for k in keys {

@@ -55,6 +55,23 @@ impl TypeCounts {
         self.used[ty as usize] > self.owned[ty as usize]
     }
 
+    /// These counts with every over-used type's quantity raised to its use,
+    /// so that a change may keep a shortfall but never deepen it.
+    pub fn allowing_current_use(&self) -> Self {
+        let mut out = self.clone();
+        for (o, u) in out.owned.iter_mut().zip(&self.used) {
+            *o = (*o).max(*u);
+        }
+        out
+    }
+
+    /// These counts with no limit on any type.
+    pub fn unlimited(&self) -> Self {
+        let mut out = self.clone();
+        out.owned.fill(i64::MAX / 2);
+        out
+    }
+
     /// Bricks beyond the quantities, summed over all types.
     pub fn excess(&self) -> i64 {
         self.used

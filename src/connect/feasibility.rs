@@ -4,17 +4,22 @@
 //! so two necessary conditions hold for every connected layout:
 //! - the voxels are one 6-connected set: parts that touch only along an
 //!   edge or at a corner can never join;
-//! - every voxel's brick must touch, from above or below, a brick that
-//!   leads on to the main body: a part whose only contacts with the body are
-//!   side by side, out of reach of any brick that also has a vertical
-//!   contact on the body's side, touches it only side by side in a layer.
+//! - the brick of every voxel leads, brick by brick through vertical
+//!   contacts, to the rest of the model. `Prover` follows every such chain
+//!   of disjoint library bricks from a voxel; when all of them stay inside
+//!   a small closed set of voxels, that voxel's piece stays inside it in
+//!   every layout. This is where a part touches the rest only side by side
+//!   in a single layer, out of reach of any brick with a vertical contact
+//!   on the far side.
 //!
 //! When either fails, every layout falls apart there.
 
+use super::relayout::labels;
+use crate::brick::{BrickGrid, LayoutIndex};
 use crate::config::BrickLibrary;
 use crate::union_find::UnionFind;
 use bevy::platform::collections::{HashMap, HashSet};
-use glam::IVec3;
+use glam::{IVec3, UVec3};
 use serde::Serialize;
 
 /// Where part of the model can never join the rest.
@@ -22,7 +27,8 @@ use serde::Serialize;
 pub struct Obstacle {
     pub at: [i32; 3],
     pub kind: ObstacleKind,
-    /// Voxels of the part that cannot join.
+    /// Voxels of the part that cannot join: for `SideBySide`, the voxels
+    /// its piece is confined to, whatever the layout.
     pub voxels: usize,
 }
 
@@ -49,19 +55,8 @@ impl ObstacleKind {
     }
 }
 
-/// Every obstacle; empty when neither condition rules a connected layout
-/// out (which does not promise one exists).
-pub fn obstacles(voxels: &[IVec3], library: &BrickLibrary) -> Vec<Obstacle> {
-    let (mut out, main) = disconnected_parts(voxels);
-    if main.len() > 1 && !is_one_brick(&main, library) {
-        let set: HashSet<IVec3> = main.iter().copied().collect();
-        out.extend(unreachable_voxels(&main, &set, library));
-    }
-    out
-}
-
-/// The parts 6-disconnected from the largest one, and the largest one's voxels.
-fn disconnected_parts(voxels: &[IVec3]) -> (Vec<Obstacle>, Vec<IVec3>) {
+/// The parts of the voxels that are not 6-connected to the largest one.
+pub fn obstacles(voxels: &[IVec3]) -> Vec<Obstacle> {
     let index: HashMap<IVec3, usize> = voxels.iter().enumerate().map(|(i, &v)| (v, i)).collect();
     let mut uf = UnionFind::new(voxels.len());
     for (i, v) in voxels.iter().enumerate() {
@@ -73,7 +68,7 @@ fn disconnected_parts(voxels: &[IVec3]) -> (Vec<Obstacle>, Vec<IVec3>) {
     }
     let (labels, n) = uf.labels();
     if n <= 1 {
-        return (Vec::new(), voxels.to_vec());
+        return Vec::new();
     }
     let mut sizes = vec![0usize; n];
     for &l in &labels {
@@ -82,13 +77,7 @@ fn disconnected_parts(voxels: &[IVec3]) -> (Vec<Obstacle>, Vec<IVec3>) {
     let main = (0..n)
         .max_by_key(|&l| (sizes[l], std::cmp::Reverse(l)))
         .expect("parts") as u32;
-    let main_voxels = voxels
-        .iter()
-        .zip(&labels)
-        .filter(|(_, l)| **l == main)
-        .map(|(v, _)| *v)
-        .collect();
-    let parts = (0..n as u32)
+    (0..n as u32)
         .filter(|&l| l != main)
         .map(|part| {
             // The closest contact of this part with the main part.
@@ -125,151 +114,217 @@ fn disconnected_parts(voxels: &[IVec3]) -> (Vec<Obstacle>, Vec<IVec3>) {
                 voxels: sizes[part as usize],
             }
         })
-        .collect();
-    (parts, main_voxels)
-}
-
-/// Whether the whole set is exactly one library brick (which is connected).
-fn is_one_brick(voxels: &[IVec3], library: &BrickLibrary) -> bool {
-    let lo = voxels.iter().fold(IVec3::MAX, |a, v| a.min(*v));
-    let hi = voxels.iter().fold(IVec3::MIN, |a, v| a.max(*v));
-    let dims = (hi - lo + 1).as_uvec3();
-    (dims.x * dims.y * dims.z) as usize == voxels.len() && library.find(dims).is_some()
-}
-
-/// Voxels no chain of bricks can tie to the main body. In any connected
-/// layout, the brick of a voxel touches, from above or below, a brick that
-/// leads to the root, so the voxels that can belong to the root's piece are
-/// found by alternating two moves from the root: any library footprint
-/// through a voxel reached vertically (its brick), then one layer up or down
-/// (the next brick). Whatever this never reaches is stuck, whichever layout
-/// is chosen; the stuck voxels are grouped by 4-connected layer region.
-fn unreachable_voxels(
-    voxels: &[IVec3],
-    set: &HashSet<IVec3>,
-    library: &BrickLibrary,
-) -> Vec<Obstacle> {
-    let footprints: Vec<(i32, i32)> = {
-        let mut f: Vec<(i32, i32)> = library
-            .types
-            .iter()
-            .filter(|t| t.height == 1)
-            .flat_map(|t| {
-                [
-                    (t.width as i32, t.length as i32),
-                    (t.length as i32, t.width as i32),
-                ]
-            })
-            .collect();
-        f.sort_unstable();
-        f.dedup();
-        f
-    };
-    // The root: the bottom of the tallest column, which lies in the body of
-    // the model rather than in an appendix; a second root is tried when the
-    // first one's piece is not most of the model.
-    let mut best: Option<HashSet<IVec3>> = None;
-    let mut tried: HashSet<IVec3> = HashSet::new();
-    for _ in 0..3 {
-        let root = voxels
-            .iter()
-            .copied()
-            .filter(|v| !tried.contains(v) && best.as_ref().is_none_or(|b| !b.contains(v)))
-            .max_by_key(|v| (column_height(set, *v), std::cmp::Reverse((v.y, v.z, v.x))));
-        let Some(root) = root else { break };
-        tried.insert(root);
-        let reached = reach(root, set, &footprints);
-        let done = reached.len() * 2 > voxels.len();
-        if best.as_ref().is_none_or(|b| reached.len() > b.len()) {
-            best = Some(reached);
-        }
-        if done {
-            break;
-        }
-    }
-    let reached = best.unwrap_or_default();
-    let stuck: Vec<IVec3> = voxels
-        .iter()
-        .copied()
-        .filter(|v| !reached.contains(v))
-        .collect();
-    let index: HashMap<IVec3, usize> = stuck.iter().enumerate().map(|(i, &v)| (v, i)).collect();
-    let mut uf = UnionFind::new(stuck.len());
-    for (i, v) in stuck.iter().enumerate() {
-        for d in [IVec3::X, IVec3::Z] {
-            if let Some(&j) = index.get(&(*v + d)) {
-                uf.union(i as u32, j as u32);
-            }
-        }
-    }
-    let (labels, n) = uf.labels();
-    (0..n as u32)
-        .map(|g| {
-            let members: Vec<IVec3> = stuck
-                .iter()
-                .zip(&labels)
-                .filter(|(_, l)| **l == g)
-                .map(|(v, _)| *v)
-                .collect();
-            Obstacle {
-                at: members[0].to_array(),
-                kind: ObstacleKind::SideBySide,
-                voxels: members.len(),
-            }
-        })
         .collect()
 }
 
-/// Voxels in the vertical run through `v` (above and below it).
-fn column_height(set: &HashSet<IVec3>, v: IVec3) -> i32 {
-    let mut n = 1;
-    let mut up = v + IVec3::Y;
-    while set.contains(&up) {
-        n += 1;
-        up += IVec3::Y;
-    }
-    let mut down = v - IVec3::Y;
-    while set.contains(&down) {
-        n += 1;
-        down -= IVec3::Y;
-    }
-    n
+/// Proofs over one voxel set, kept between calls: the voxels shown to be
+/// stuck and those whose chains could not be closed.
+pub struct Prover {
+    space: BrickSpace,
+    stuck: HashSet<IVec3>,
+    open: HashSet<IVec3>,
 }
 
-/// The voxels that can share a piece with `root` (see `unreachable_voxels`).
-fn reach(root: IVec3, set: &HashSet<IVec3>, footprints: &[(i32, i32)]) -> HashSet<IVec3> {
-    // `entered`: reached by a vertical contact (or the root): its brick may
-    // be any footprint through it. `in_brick`: covered by such a brick.
-    let mut entered: HashSet<IVec3> = HashSet::from_iter([root]);
-    let mut in_brick: HashSet<IVec3> = HashSet::new();
-    let mut queue = vec![root];
-    while let Some(v) = queue.pop() {
-        for &(w, l) in footprints {
-            for ox in 0..w {
-                for oz in 0..l {
-                    let origin = v - IVec3::new(ox, 0, oz);
-                    let fits = (0..w)
-                        .all(|x| (0..l).all(|z| set.contains(&(origin + IVec3::new(x, 0, z)))));
-                    if !fits {
-                        continue;
-                    }
-                    for x in 0..w {
-                        for z in 0..l {
-                            let c = origin + IVec3::new(x, 0, z);
-                            if in_brick.insert(c) {
-                                for n in [c + IVec3::Y, c - IVec3::Y] {
-                                    if set.contains(&n) && entered.insert(n) {
-                                        queue.push(n);
-                                    }
-                                }
-                            }
+/// A chain search gives up (proves nothing) past this many voxels reached...
+const MAX_CLOSED_VOXELS: usize = 96;
+/// ...or this many bricks placed.
+const MAX_CHAIN_NODES: usize = 4_000;
+
+/// The voxels and every library brick that fits in them, found per voxel
+/// once and kept.
+struct BrickSpace {
+    set: HashSet<IVec3>,
+    /// Every library size in both orientations.
+    boxes: Vec<UVec3>,
+    through: HashMap<IVec3, Vec<(IVec3, UVec3)>>,
+}
+
+impl BrickSpace {
+    /// Library bricks (pivot, size) that cover `c` and lie inside the set.
+    fn bricks_through(&mut self, c: IVec3) -> Vec<(IVec3, UVec3)> {
+        if let Some(list) = self.through.get(&c) {
+            return list.clone();
+        }
+        let mut out = Vec::new();
+        for &d in &self.boxes {
+            let di = d.as_ivec3();
+            for oy in 0..di.y {
+                for oz in 0..di.z {
+                    for ox in 0..di.x {
+                        let pos = c - IVec3::new(ox, oy, oz);
+                        if cells_of(pos, d).all(|v| self.set.contains(&v)) {
+                            out.push((pos, d));
                         }
                     }
                 }
             }
         }
+        self.through.insert(c, out.clone());
+        out
     }
-    in_brick
+}
+
+impl Prover {
+    pub fn new(voxels: &[IVec3], library: &BrickLibrary) -> Self {
+        let mut boxes: Vec<UVec3> = library
+            .types
+            .iter()
+            .flat_map(|t| {
+                [
+                    UVec3::new(t.width, t.height, t.length),
+                    UVec3::new(t.length, t.height, t.width),
+                ]
+            })
+            .collect();
+        boxes.sort_unstable_by_key(|d| d.to_array());
+        boxes.dedup();
+        Self {
+            space: BrickSpace {
+                set: voxels.iter().copied().collect(),
+                boxes,
+                through: HashMap::new(),
+            },
+            stuck: HashSet::new(),
+            open: HashSet::new(),
+        }
+    }
+
+    /// Whether `c` was shown to be stuck in a part that cannot join the rest.
+    pub fn is_stuck(&self, c: IVec3) -> bool {
+        self.stuck.contains(&c)
+    }
+
+    /// Proofs for the components of `index` other than the largest one
+    /// that hold no voxel shown stuck before.
+    pub fn prove_loose(&mut self, index: &LayoutIndex) -> Vec<Obstacle> {
+        let (labels, count) = labels(index);
+        let mut parts: Vec<Vec<IVec3>> = vec![Vec::new(); count];
+        for (&k, &l) in &labels {
+            parts[l as usize].extend(index.brick(k).cells());
+        }
+        for p in &mut parts {
+            p.sort_unstable_by_key(|c| (c.y, c.z, c.x));
+        }
+        let main = (0..count).max_by_key(|&l| parts[l].len()).unwrap_or(0);
+        parts.sort_unstable_by_key(|p| p.first().map(|c| (c.y, c.z, c.x)));
+        // A part's own voxels are in reach of its chains, so a part too big
+        // to be closed is not tried.
+        let most = MAX_CLOSED_VOXELS.min(self.space.set.len() / 2);
+        let mut out = Vec::new();
+        for (l, part) in parts.iter().enumerate() {
+            if l != main && part.len() <= most && !part.iter().any(|c| self.is_stuck(*c)) {
+                out.extend(self.prove(part));
+            }
+        }
+        out
+    }
+
+    /// Tries each of `cells` in turn; the first whose every brick chain
+    /// stays in a closed set of at most half the model gives the obstacle
+    /// (the half keeps the obstacle on the small side of the split).
+    /// So does one whose brick can never touch another brick, unless the
+    /// whole model is one brick.
+    pub fn prove(&mut self, cells: &[IVec3]) -> Option<Obstacle> {
+        for &c in cells {
+            if self.stuck.contains(&c) || self.open.contains(&c) {
+                continue;
+            }
+            match self.closure(c) {
+                Some((part, linked))
+                    if part.len() * 2 <= self.space.set.len() || !linked && !self.is_one_brick() =>
+                {
+                    let voxels = part.len();
+                    self.stuck.extend(part);
+                    return Some(Obstacle {
+                        at: c.to_array(),
+                        kind: ObstacleKind::SideBySide,
+                        voxels,
+                    });
+                }
+                _ => {
+                    self.open.insert(c);
+                }
+            }
+        }
+        None
+    }
+
+    /// Every voxel some chain of disjoint bricks from `c`'s brick reaches,
+    /// and whether any chain has a second brick; `None` when the search
+    /// gives up.
+    fn closure(&mut self, c: IVec3) -> Option<(HashSet<IVec3>, bool)> {
+        let first = self.space.bricks_through(c);
+        let mut chains = Chains {
+            space: &mut self.space,
+            occupied: HashSet::new(),
+            reached: HashSet::new(),
+            nodes: 0,
+        };
+        for &(pos, dims) in &first {
+            chains.follow(pos, dims).ok()?;
+        }
+        let linked = chains.nodes > first.len();
+        Some((chains.reached, linked))
+    }
+
+    /// Whether the whole set is exactly one library brick.
+    fn is_one_brick(&self) -> bool {
+        let set = &self.space.set;
+        let lo = set.iter().fold(IVec3::MAX, |a, v| a.min(*v));
+        let hi = set.iter().fold(IVec3::MIN, |a, v| a.max(*v));
+        let dims = (hi - lo + 1).as_uvec3();
+        (dims.x * dims.y * dims.z) as usize == set.len() && self.space.boxes.contains(&dims)
+    }
+}
+
+/// A depth-first walk over chains of disjoint bricks.
+struct Chains<'a> {
+    space: &'a mut BrickSpace,
+    occupied: HashSet<IVec3>,
+    reached: HashSet<IVec3>,
+    nodes: usize,
+}
+
+/// The walk gave up: it went past its limits.
+struct GaveUp;
+
+impl Chains<'_> {
+    /// Places the brick, then every brick that can follow it in a chain.
+    fn follow(&mut self, pos: IVec3, dims: UVec3) -> Result<(), GaveUp> {
+        self.nodes += 1;
+        if self.nodes > MAX_CHAIN_NODES {
+            return Err(GaveUp);
+        }
+        self.occupied.extend(cells_of(pos, dims));
+        self.reached.extend(cells_of(pos, dims));
+        if self.reached.len() > MAX_CLOSED_VOXELS {
+            return Err(GaveUp);
+        }
+        let top = pos.y + dims.y as i32;
+        let contacts: Vec<IVec3> = cells_of(pos, dims.with_y(1))
+            .flat_map(|c| [c - IVec3::Y, c.with_y(top)])
+            .filter(|v| self.space.set.contains(v) && !self.occupied.contains(v))
+            .collect();
+        for v in contacts {
+            for (p, d) in self.space.bricks_through(v) {
+                if cells_of(p, d).all(|c| !self.occupied.contains(&c)) {
+                    self.follow(p, d)?;
+                }
+            }
+        }
+        for c in cells_of(pos, dims) {
+            self.occupied.remove(&c);
+        }
+        Ok(())
+    }
+}
+
+/// The voxels of a box.
+fn cells_of(pos: IVec3, dims: UVec3) -> impl Iterator<Item = IVec3> {
+    let d = dims.as_ivec3();
+    (0..d.y).flat_map(move |y| {
+        (0..d.z).flat_map(move |z| (0..d.x).map(move |x| pos + IVec3::new(x, y, z)))
+    })
 }
 
 #[cfg(test)]
@@ -289,44 +344,66 @@ mod tests {
         out
     }
 
+    fn prove_any(v: &[IVec3]) -> Option<Obstacle> {
+        Prover::new(v, &Settings::embedded_default().library).prove(v)
+    }
+
     #[test]
     fn parts_that_cannot_connect_are_found_and_named() {
-        let lib = Settings::embedded_default().library;
         // Two 2x2x2 blocks along one edge.
         let mut v = block([0, 0, 0], [2, 2, 2]);
         v.extend(block([2, 2, 0], [4, 4, 2]));
-        let o = obstacles(&v, &lib);
+        let o = obstacles(&v);
         assert_eq!(o.len(), 1);
         assert_eq!((o[0].kind, o[0].voxels), (ObstacleKind::Edge, 8));
         // Touching at one corner only.
         let mut v = block([0, 0, 0], [1, 1, 1]);
         v.extend(block([1, 1, 1], [2, 2, 2]));
-        assert_eq!(obstacles(&v, &lib)[0].kind, ObstacleKind::Corner);
-        // A flat row sticking out ten studs from a tower: the tip is beyond
-        // the longest brick (1x8) from any supported voxel.
-        let mut v = block([0, 0, 0], [1, 3, 1]);
+        assert_eq!(obstacles(&v)[0].kind, ObstacleKind::Corner);
+        assert!(obstacles(&block([0, 0, 0], [3, 3, 3])).is_empty());
+    }
+
+    #[test]
+    fn chains_that_stay_in_a_closed_part_prove_it_stuck() {
+        let lib = Settings::embedded_default().library;
+        // A flat row sticking out ten studs from a tower: every brick
+        // through the tip lies within the 8 voxels beyond the tower's
+        // reach, and none of them has a vertical contact.
+        let mut v = block([-5, 0, -2], [1, 3, 3]);
         v.extend(block([1, 1, 0], [11, 2, 1]));
-        let o = obstacles(&v, &lib);
-        assert_eq!(o.len(), 1);
-        assert_eq!(
-            (o[0].kind, o[0].voxels, o[0].at),
-            (ObstacleKind::SideBySide, 3, [8, 1, 0])
-        );
-        // A single flat layer of two 2x2 squares cannot be one brick... but a
-        // 2x4 can: so it is not proven impossible.
-        assert!(obstacles(&block([0, 0, 0], [4, 1, 2]), &lib).is_empty());
-        // A flat 3x3 layer can only be several bricks, none touching another.
-        let o = obstacles(&block([0, 0, 0], [3, 1, 3]), &lib);
-        assert_eq!(o[0].kind, ObstacleKind::SideBySide);
-        // A ledge one layer thick beside a tower, with a post on its far
-        // end: the post has vertical contact, but only with the ledge, and
-        // the ledge is out of every brick's reach of the tower.
-        let mut v = block([0, 0, 0], [1, 3, 1]);
-        v.extend(block([1, 1, 0], [11, 2, 1]));
+        let mut p = Prover::new(&v, &lib);
+        assert_eq!(p.prove(&[IVec3::new(1, 1, 0)]), None, "a 1x2 joins it to the tower");
+        let o = p.prove(&[IVec3::new(10, 1, 0)]).expect("the tip is stuck");
+        assert_eq!((o.kind, o.voxels, o.at), (ObstacleKind::SideBySide, 8, [10, 1, 0]));
+        assert!(p.is_stuck(IVec3::new(3, 1, 0)) && !p.is_stuck(IVec3::new(2, 1, 0)));
+        // A post on the far end of the ledge leads back only to the ledge.
         v.extend(block([10, 2, 0], [11, 3, 1]));
-        let o = obstacles(&v, &lib);
-        assert_eq!(o.iter().map(|o| o.voxels).sum::<usize>(), 3 + 1, "{o:?}");
-        // Stacked blocks are fine.
-        assert!(obstacles(&block([0, 0, 0], [3, 3, 3]), &lib).is_empty());
+        let o = Prover::new(&v, &lib).prove(&[IVec3::new(10, 2, 0)]).expect("stuck");
+        assert_eq!(o.voxels, 8 + 1);
+        // A flat 3x3 layer can only be several bricks, none touching
+        // another; a flat 2x4 layer can be one brick.
+        assert!(prove_any(&block([0, 0, 0], [3, 1, 3])).is_some());
+        assert_eq!(prove_any(&block([0, 0, 0], [4, 1, 2])), None);
+        assert_eq!(prove_any(&block([0, 0, 0], [3, 3, 3])), None);
+    }
+
+    #[test]
+    fn a_brick_that_comes_back_to_its_own_layer_is_no_way_out() {
+        // The bunny's ear at resolution 16: a 2x3 overhang in layer 1 beside
+        // a 2x2 on three supports, with two single voxels above it. Voxel by voxel,
+        // (7, 1, 4) reaches the 1x1 at (6, 2, 5) through a 2x3, and that one
+        // leads down to (6, 1, 5), from where a 1x3 reaches the support: but
+        // (6, 1, 5) belongs to the 2x3 already. Chains of disjoint bricks
+        // see that the overhang's corner can never join.
+        let mut v = block([4, 0, 5], [6, 1, 7]);
+        v.retain(|c| *c != IVec3::new(5, 0, 5));
+        v.extend(block([4, 1, 5], [6, 2, 7]));
+        v.extend(block([6, 1, 4], [8, 2, 7]));
+        v.extend([IVec3::new(7, 2, 4), IVec3::new(6, 2, 5)]);
+        v.extend(block([0, -3, 0], [10, 0, 10])); // the head below
+        let mut p = Prover::new(&v, &Settings::embedded_default().library);
+        let o = p.prove(&[IVec3::new(7, 1, 4)]).expect("the corner is stuck");
+        assert_eq!(o.voxels, 6 + 2);
+        assert_eq!(p.prove(&[IVec3::new(6, 1, 6)]), None, "a 1x2 onto (5, 0, 6)");
     }
 }

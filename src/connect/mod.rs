@@ -10,7 +10,7 @@ mod relayout;
 mod weak_points;
 mod window;
 
-pub use feasibility::{Obstacle, ObstacleKind, obstacles};
+pub use feasibility::{Obstacle, ObstacleKind, Prover, obstacles};
 pub use relayout::{RelayoutOutcome, labels, relayout_round};
 pub use weak_points::weak_points;
 
@@ -31,6 +31,10 @@ pub struct ConnectReport {
     /// Why no layout can be one piece, when that is provable.
     pub obstacles: Vec<Obstacle>,
 }
+
+/// The connect stage's proofs over the model's voxels, kept between rounds.
+#[derive(Resource)]
+struct Proofs(Prover);
 
 pub(crate) fn plugin(app: &mut App) {
     app.init_resource::<ConnectReport>()
@@ -57,9 +61,10 @@ fn start_connect(world: &mut World) {
     world.insert_resource(ConnectReport {
         components_before: components,
         components_after: components,
-        obstacles: obstacles(&voxels, &library),
+        obstacles: obstacles(&voxels),
         ..Default::default()
     });
+    world.insert_resource(Proofs(Prover::new(&voxels, &library)));
     world
         .resource_mut::<RunTimes>()
         .0
@@ -71,8 +76,11 @@ fn connect_round(world: &mut World) {
     let start = Instant::now();
     let settings = world.resource::<PipelineRequest>().settings.clone();
     let mut index = world_layout(world);
-    let report = world.resource::<ConnectReport>().clone();
+    let mut report = world.resource::<ConnectReport>().clone();
     let mut outcome = report.outcome;
+    // Loose parts that provably cannot join are named, and left alone.
+    let mut proofs = world.remove_resource::<Proofs>().expect("entered Connect");
+    report.obstacles.extend(proofs.0.prove_loose(&index));
     // Parts proven impossible stay apart, but the rest may still join. The
     // work is bounded by a count of window searches, not by time, so the
     // same config and seed give the same layout on any machine.
@@ -84,13 +92,14 @@ fn connect_round(world: &mut World) {
             &settings.library,
             &mut outcome,
             connect.max_searches as usize,
+            &proofs.0,
         );
+    world.insert_resource(proofs);
     if progressed {
         sync_world(world, &index.layout());
     }
     let layout = index.layout();
     let (_, components) = labels(&index);
-    let mut report = world.resource_mut::<ConnectReport>();
     report.outcome = outcome;
     report.components_after = components;
     if progressed {
@@ -101,6 +110,7 @@ fn connect_round(world: &mut World) {
             .resource_mut::<NextState<PipelineState>>()
             .set(PipelineState::Instruct);
     }
+    world.insert_resource(report);
     let elapsed = start.elapsed();
     let mut times = world.resource_mut::<RunTimes>();
     match times.0.stages.iter_mut().find(|(n, _)| n == "connect") {

@@ -8,6 +8,7 @@
 //! never makes a layout worse.
 
 use super::exact_tiling::best_tiling;
+use super::feasibility::Prover;
 use super::greedy_tiling::greedy_tiling;
 use super::window::{Tiling, outside_labels};
 use crate::automaton::rules::merge_rule::try_merge;
@@ -81,11 +82,13 @@ pub struct RelayoutOutcome {
 /// One round: the first boundary change that lowers the component count.
 /// Returns false when no boundary pair could be joined.
 /// Gives up once `max_searches` window searches have been made in all.
+/// Bricks on voxels the prover has shown stuck are left alone.
 pub fn relayout_round(
     index: &mut LayoutIndex,
     library: &BrickLibrary,
     out: &mut RelayoutOutcome,
     max_searches: usize,
+    prover: &Prover,
 ) -> bool {
     let (labels, count) = labels(index);
     if count <= 1 {
@@ -106,6 +109,9 @@ pub fn relayout_round(
             continue;
         };
         let (ba, bb) = (index.brick(a), index.brick(b));
+        if ba.cells().chain(bb.cells()).any(|c| prover.is_stuck(c)) {
+            continue;
+        }
         if let Ok(merged) = try_merge(&ba, &bb, library) {
             let mut after = counts.clone();
             after.replace(&[ba.dims, bb.dims], &[merged.dims]);

@@ -12,7 +12,7 @@ pub use diagnosis::{Diagnosis, LoosePart, diagnose};
 pub use order::{Step, build_order, group_steps};
 
 use crate::brick::{Brick, Layout, world_layout};
-use crate::connect::{ConnectReport, Obstacle, obstacles, weak_points};
+use crate::connect::{ConnectReport, Obstacle, Prover, obstacles, weak_points};
 use crate::connectivity::{BrickComponents, brick_components};
 use crate::pipeline::{PipelineRequest, PipelineState, RunTimes};
 use crate::refine::TypeCounts;
@@ -40,7 +40,8 @@ pub fn plan(
         .iter()
         .flat_map(|b| b.cells().collect::<Vec<_>>())
         .collect();
-    let proof = obstacles(&voxels, library);
+    let mut proof = obstacles(&voxels);
+    proof.extend(Prover::new(&voxels, library).prove_loose(&layout.index()));
     let weak = weak_points(&layout);
     plan_with(layout, library, bricks_per_step, proof, &weak)
 }

@@ -231,7 +231,8 @@ impl Prover {
             }
             match self.closure(c) {
                 Some((part, linked))
-                    if part.len() * 2 <= self.space.set.len() || !linked && !self.is_one_brick() =>
+                    if part.len() * 2 <= self.space.set.len()
+                        || !linked && !self.is_one_brick() =>
                 {
                     let voxels = part.len();
                     self.stuck.extend(part);
@@ -254,14 +255,17 @@ impl Prover {
     /// gives up.
     fn closure(&mut self, c: IVec3) -> Option<(HashSet<IVec3>, bool)> {
         let first = self.space.bricks_through(c);
+        // Past half the model no proof can come (see `prove`).
+        let most = MAX_CLOSED_VOXELS.min(self.space.set.len() / 2);
         let mut chains = Chains {
             space: &mut self.space,
             occupied: HashSet::new(),
             reached: HashSet::new(),
             nodes: 0,
+            most,
         };
         for &(pos, dims) in &first {
-            chains.follow(pos, dims).ok()?;
+            chains.follow(pos, dims, true).ok()?;
         }
         let linked = chains.nodes > first.len();
         Some((chains.reached, linked))
@@ -283,6 +287,8 @@ struct Chains<'a> {
     occupied: HashSet<IVec3>,
     reached: HashSet<IVec3>,
     nodes: usize,
+    /// Voxels reached past which the walk gives up.
+    most: usize,
 }
 
 /// The walk gave up: it went past its limits.
@@ -290,14 +296,17 @@ struct GaveUp;
 
 impl Chains<'_> {
     /// Places the brick, then every brick that can follow it in a chain.
-    fn follow(&mut self, pos: IVec3, dims: UVec3) -> Result<(), GaveUp> {
+    /// The first bricks (those through the start voxel) are all placed
+    /// before the size limit applies: a voxel whose brick can touch no
+    /// other is proven stuck whatever their size.
+    fn follow(&mut self, pos: IVec3, dims: UVec3, first: bool) -> Result<(), GaveUp> {
         self.nodes += 1;
         if self.nodes > MAX_CHAIN_NODES {
             return Err(GaveUp);
         }
         self.occupied.extend(cells_of(pos, dims));
         self.reached.extend(cells_of(pos, dims));
-        if self.reached.len() > MAX_CLOSED_VOXELS {
+        if !first && self.reached.len() > self.most {
             return Err(GaveUp);
         }
         let top = pos.y + dims.y as i32;
@@ -308,7 +317,7 @@ impl Chains<'_> {
         for v in contacts {
             for (p, d) in self.space.bricks_through(v) {
                 if cells_of(p, d).all(|c| !self.occupied.contains(&c)) {
-                    self.follow(p, d)?;
+                    self.follow(p, d, false)?;
                 }
             }
         }
@@ -372,13 +381,22 @@ mod tests {
         let mut v = block([-5, 0, -2], [1, 3, 3]);
         v.extend(block([1, 1, 0], [11, 2, 1]));
         let mut p = Prover::new(&v, &lib);
-        assert_eq!(p.prove(&[IVec3::new(1, 1, 0)]), None, "a 1x2 joins it to the tower");
+        assert_eq!(
+            p.prove(&[IVec3::new(1, 1, 0)]),
+            None,
+            "a 1x2 joins it to the tower"
+        );
         let o = p.prove(&[IVec3::new(10, 1, 0)]).expect("the tip is stuck");
-        assert_eq!((o.kind, o.voxels, o.at), (ObstacleKind::SideBySide, 8, [10, 1, 0]));
+        assert_eq!(
+            (o.kind, o.voxels, o.at),
+            (ObstacleKind::SideBySide, 8, [10, 1, 0])
+        );
         assert!(p.is_stuck(IVec3::new(3, 1, 0)) && !p.is_stuck(IVec3::new(2, 1, 0)));
         // A post on the far end of the ledge leads back only to the ledge.
         v.extend(block([10, 2, 0], [11, 3, 1]));
-        let o = Prover::new(&v, &lib).prove(&[IVec3::new(10, 2, 0)]).expect("stuck");
+        let o = Prover::new(&v, &lib)
+            .prove(&[IVec3::new(10, 2, 0)])
+            .expect("stuck");
         assert_eq!(o.voxels, 8 + 1);
         // A flat 3x3 layer can only be several bricks, none touching
         // another; a flat 2x4 layer can be one brick.
@@ -402,8 +420,14 @@ mod tests {
         v.extend([IVec3::new(7, 2, 4), IVec3::new(6, 2, 5)]);
         v.extend(block([0, -3, 0], [10, 0, 10])); // the head below
         let mut p = Prover::new(&v, &Settings::embedded_default().library);
-        let o = p.prove(&[IVec3::new(7, 1, 4)]).expect("the corner is stuck");
+        let o = p
+            .prove(&[IVec3::new(7, 1, 4)])
+            .expect("the corner is stuck");
         assert_eq!(o.voxels, 6 + 2);
-        assert_eq!(p.prove(&[IVec3::new(6, 1, 6)]), None, "a 1x2 onto (5, 0, 6)");
+        assert_eq!(
+            p.prove(&[IVec3::new(6, 1, 6)]),
+            None,
+            "a 1x2 onto (5, 0, 6)"
+        );
     }
 }

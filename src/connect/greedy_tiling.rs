@@ -100,7 +100,10 @@ pub fn greedy_tiling(
         if !fits || !counts.has_room(cand.ty) {
             continue;
         }
-        let mut roots: Vec<u32> = under.iter().map(|&p| sets.root((base + p) as u32)).collect();
+        let mut roots: Vec<u32> = under
+            .iter()
+            .map(|&p| sets.root((base + p) as u32))
+            .collect();
         roots.sort_unstable();
         roots.dedup();
         let gain = roots.len() - 1;

@@ -101,7 +101,13 @@ pub fn relayout_round(
         .into_iter()
         .map(|(a, b)| (index.brick(a).pos, index.brick(b).pos))
         .collect();
-    for (pa, pb) in pairs {
+    // Every pair with small exact windows first, then every pair with
+    // greedy windows that grow bigger: the exact search's best tiling
+    // leaves later rounds the most room.
+    for (search, &(pa, pb)) in [Search::Exact, Search::Greedy]
+        .into_iter()
+        .flat_map(|s| pairs.iter().map(move |p| (s, p)))
+    {
         if out.relayouts_tried >= max_searches {
             return false;
         }
@@ -112,7 +118,9 @@ pub fn relayout_round(
         if ba.cells().chain(bb.cells()).any(|c| prover.is_stuck(c)) {
             continue;
         }
-        if let Ok(merged) = try_merge(&ba, &bb, library) {
+        if search == Search::Exact
+            && let Ok(merged) = try_merge(&ba, &bb, library)
+        {
             let mut after = counts.clone();
             after.replace(&[ba.dims, bb.dims], &[merged.dims]);
             if after.excess() <= excess {
@@ -125,6 +133,7 @@ pub fn relayout_round(
         let start = Attempt {
             count,
             counts: &counts,
+            search,
         };
         if try_relayout(index, library, a, b, &start) {
             out.relayouts_kept += 1;
@@ -134,10 +143,20 @@ pub fn relayout_round(
     false
 }
 
-/// The layout's state at the start of a round.
+/// The layout's state at the start of a round, and how to search.
 struct Attempt<'a> {
     count: usize,
     counts: &'a TypeCounts,
+    search: Search,
+}
+
+/// How a window is re-tiled.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Search {
+    /// Exact search, on windows of up to `MAX_EXACT_CELLS`.
+    Exact,
+    /// Greedy restarts, on windows of up to `MAX_WINDOW_CELLS`.
+    Greedy,
 }
 
 /// Re-tiles the neighbourhood of the boundary between `a` and `b` by exact
@@ -176,7 +195,11 @@ fn try_relayout(
             .iter()
             .map(|&k| index.brick(k).volume() as usize)
             .sum();
-        if cells > MAX_WINDOW_CELLS || region.len() == before && before > 2 {
+        let most = match at.search {
+            Search::Exact => MAX_EXACT_CELLS,
+            Search::Greedy => MAX_WINDOW_CELLS,
+        };
+        if cells > most || region.len() == before && before > 2 {
             return false; // too big, or nothing more to grow into
         }
         let saved: Vec<Brick> = region.iter().map(|&k| index.brick(k)).collect();
@@ -203,22 +226,29 @@ fn try_relayout(
             *mass.entry(l).or_default() += index.brick(k).volume();
         }
         let joins = |t: &Tiling| outside_count - touched.len() + t.local_components < at.count;
-        // Greedy restarts first (cheap, any size), the exact search on
-        // windows small enough for it.
-        let search = |counts: &TypeCounts| {
-            (0..GREEDY_RESTARTS)
+        let search = |counts: &TypeCounts| match at.search {
+            Search::Exact => best_tiling(
+                &cells,
+                &outside,
+                library,
+                counts.clone(),
+                SEARCH_BUDGET,
+                color,
+            )
+            .filter(|t| joins(t)),
+            Search::Greedy => (0..restarts(cells.len()))
                 .filter_map(|seed| {
-                    greedy_tiling(&cells, &outside, &mass, library, counts.clone(), color, seed)
+                    greedy_tiling(
+                        &cells,
+                        &outside,
+                        &mass,
+                        library,
+                        counts.clone(),
+                        color,
+                        seed,
+                    )
                 })
-                .find(|t| joins(t))
-                .or_else(|| {
-                    (cells.len() <= MAX_EXACT_CELLS)
-                        .then(|| {
-                            best_tiling(&cells, &outside, library, counts.clone(), SEARCH_BUDGET, color)
-                        })
-                        .flatten()
-                        .filter(|t| joins(t))
-                })
+                .find(|t| joins(t)),
         };
         // Within the quantities first. A layout already short of bricks may
         // go shorter still to become one piece: a sculpture that falls
@@ -250,7 +280,14 @@ const WINDOW_GROWTHS: usize = 6;
 const MAX_WINDOW_CELLS: usize = 600;
 /// The largest window the exact search takes on.
 const MAX_EXACT_CELLS: usize = 48;
-/// Seeds of the greedy re-tiling tried per window.
-const GREEDY_RESTARTS: u64 = 15;
+/// Seeds of the greedy re-tiling tried on a window of `cells` voxels: at
+/// least a few of each order, and more on small windows, where a restart
+/// costs little and the exact search alone has too little room.
+fn restarts(cells: usize) -> u64 {
+    (GREEDY_WORK / cells.max(1) as u64).clamp(15, 400)
+}
+
+/// Voxels re-tiled by the greedy restarts of one window, in all.
+const GREEDY_WORK: u64 = 2_000;
 /// Search nodes per window.
 const SEARCH_BUDGET: usize = 20_000;

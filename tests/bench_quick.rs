@@ -36,6 +36,12 @@ fn the_quick_benchmark_produces_every_row() {
     assert_eq!(doc["runs"].as_array().unwrap().len(), 5);
     assert_eq!(doc["pressure"].as_array().unwrap().len(), 8);
     assert_eq!(doc["connectivity"].as_array().unwrap().len(), 3);
+    // The samples at resolution 16 end in one piece on both quick seeds.
+    let one_piece = doc["one_piece"].as_array().unwrap();
+    assert_eq!(one_piece.len(), 3);
+    for row in one_piece {
+        assert_eq!(row["one_piece"], row["seeds"], "{row}");
+    }
     for run in doc["runs"].as_array().unwrap() {
         assert!(run["bricks"].as_u64().unwrap() > 0);
         assert!(run["voxels"].as_u64().unwrap() >= run["bricks"].as_u64().unwrap());

@@ -29,6 +29,8 @@ pub struct Run {
     pub components_after_refine: usize,
     pub components: usize,
     pub weak_points: usize,
+    /// Proofs that no layout of these voxels is one piece.
+    pub obstacles: usize,
     pub missing_bricks: u32,
     /// Cells the automaton probed, over all steps.
     pub cell_updates: u64,
@@ -87,6 +89,7 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, String> {
         components_after_refine: connect.components_before,
         components: brick_components(&layout).count(),
         weak_points: plan.diagnosis.weak_points.len(),
+        obstacles: plan.diagnosis.obstacles.len(),
         missing_bricks: plan.diagnosis.shortfalls.iter().map(|s| s.missing()).sum(),
         cell_updates,
         seconds: times.stages.clone(),

@@ -171,6 +171,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
 
     let seeds = if options.quick { 2 } else { options.seeds };
     let connectivity = connectivity_table(&mut md, &models, seeds)?;
+    let one_piece = one_piece_table(&mut md, &models, seeds, options.quick)?;
     let pressure = pressure_table(&mut md)?;
     if !options.quick {
         seed_tables(&mut md, &options.model_dirs)?;
@@ -186,6 +187,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
         "command": options.command_line,
         "runs": runs_json,
         "connectivity": connectivity,
+        "one_piece": one_piece,
         "pressure": pressure,
         "scaling": scaling,
     });
@@ -247,6 +249,54 @@ fn connectivity_table(
             seed_numbers(&name)
         );
         out.push(json!({"model": name, "seeds": seeds, "automaton": a, "refinement": b, "connect": c, "improved": improved, "mean_weak_points": mean_weak}));
+    }
+    Ok(json!(out))
+}
+
+/// Issue 7's target: one piece on every seed at resolutions 16, 32 and 64
+/// with the default config, unless a proof shows no layout can be one.
+fn one_piece_table(
+    md: &mut String,
+    models: &[PathBuf],
+    seeds: u64,
+    quick: bool,
+) -> Result<serde_json::Value, String> {
+    let resolutions: &[u32] = if quick { &[16] } else { &[16, 32, 64] };
+    let _ = writeln!(
+        md,
+        "\n## One piece over {seeds} seeds, default config\n\nRuns that end in one piece; runs whose voxels are proven unconnectable (the report names where); mean optimize and connect times.\n"
+    );
+    let _ = writeln!(
+        md,
+        "| model | res | one piece | proven impossible | neither | optimize (ms) | connect (ms) |"
+    );
+    let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---:|");
+    let mut out = Vec::new();
+    for model in models
+        .iter()
+        .filter(|m| m.extension().is_some_and(|e| e == "obj"))
+    {
+        for &r in resolutions {
+            let (mut one, mut proven, mut optimize, mut connect) = (0, 0, 0.0, 0.0);
+            let mut name = String::new();
+            for seed in 1..=seeds {
+                let run = measure(model, &settings(r, seed))
+                    .map_err(|e| format!("{}: {e}", model.display()))?;
+                one += (run.components == 1) as u32;
+                proven += (run.components > 1 && run.obstacles > 0) as u32;
+                optimize += run.stage("optimize") / seeds as f64;
+                connect += run.stage("connect") / seeds as f64;
+                name = run.model;
+            }
+            let neither = seeds as u32 - one - proven;
+            let _ = writeln!(
+                md,
+                "| {name} | {r} | {one} | {proven} | {neither} | {} | {} |",
+                ms(optimize),
+                ms(connect)
+            );
+            out.push(json!({"model": name, "resolution": r, "seeds": seeds, "one_piece": one, "proven_impossible": proven, "optimize_s": optimize, "connect_s": connect}));
+        }
     }
     Ok(json!(out))
 }

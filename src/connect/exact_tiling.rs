@@ -3,6 +3,14 @@
 //! possible. Backtracking over the first uncovered cell (layer, z, x order),
 //! largest bricks first, within a node budget; each complete tiling is
 //! scored on a small union-find over the outside components it touches.
+//!
+//! A branch is cut when even its best completion cannot beat the best
+//! tiling found: every brick still to come adds one component and can take
+//! one away per vertical contact it has, so the count can fall by at most
+//! the contacts left open, less the bricks still needed to cover the rest.
+//! That is what finds the rare layouts of two 1x2 layers that are one
+//! piece: almost every brick must join two pieces, and a branch with a
+//! wasted contact too many is dropped at once.
 
 use super::window::{Tiling, flat_footprints};
 use crate::brick::{Brick, BrickColor};
@@ -19,6 +27,11 @@ struct Search<'a> {
     /// Outside component label of the brick at each outside voxel touching the region.
     outside: &'a HashMap<IVec3, u32>,
     footprints: Vec<(UVec3, u8)>,
+    /// Vertically adjacent voxel pairs with the first in the window and
+    /// the second in it too or outside, each pair once.
+    contacts: Vec<(IVec3, IVec3)>,
+    /// The largest footprint's area.
+    largest: usize,
     counts: TypeCounts,
     placed: Vec<Brick>,
     best: Option<Tiling>,
@@ -41,12 +54,21 @@ pub fn best_tiling(
     let footprints = flat_footprints(library);
     let mut sorted = cells.to_vec();
     sorted.sort_by_key(|c| (c.y, c.z, c.x));
+    let inside: HashSet<IVec3> = sorted.iter().copied().collect();
+    let contacts = sorted
+        .iter()
+        .flat_map(|&c| [(c, c + IVec3::Y), (c, c - IVec3::Y)])
+        .filter(|&(c, v)| outside.contains_key(&v) || v.y > c.y && inside.contains(&v))
+        .collect();
+    let largest = footprints.first().map_or(1, |(d, _)| (d.x * d.z) as usize);
     let mut s = Search {
-        inside: sorted.iter().copied().collect(),
+        inside,
         cells: sorted,
         covered: HashSet::new(),
         outside,
         footprints,
+        contacts,
+        largest,
         counts,
         placed: Vec::new(),
         best: None,
@@ -62,6 +84,11 @@ impl Search<'_> {
     fn recurse(&mut self, from: usize) {
         self.nodes += 1;
         if self.nodes > self.budget || self.best.as_ref().is_some_and(|b| b.local_components == 1) {
+            return;
+        }
+        if let Some(best) = &self.best
+            && self.fewest_possible() >= best.local_components
+        {
             return;
         }
         let Some(i) = (from..self.cells.len()).find(|&i| !self.covered.contains(&self.cells[i]))
@@ -104,6 +131,17 @@ impl Search<'_> {
                 self.covered.remove(&v);
             }
         }
+    }
+
+    /// A lower bound on the components of any completion of this branch.
+    fn fewest_possible(&self) -> usize {
+        let left = self.cells.len() - self.covered.len();
+        let open = self
+            .contacts
+            .iter()
+            .filter(|(c, v)| !self.covered.contains(c) || self.inside.contains(v) && !self.covered.contains(v))
+            .count();
+        (self.score() + left.div_ceil(self.largest)).saturating_sub(open)
     }
 
     /// Components among the placed bricks and the outside parts they touch.

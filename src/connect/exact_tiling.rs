@@ -17,19 +17,33 @@ use crate::brick::{Brick, BrickColor};
 use crate::config::BrickLibrary;
 use crate::refine::TypeCounts;
 use crate::union_find::UnionFind;
-use bevy::platform::collections::{HashMap, HashSet};
+use bevy::platform::collections::HashMap;
 use glam::{IVec3, UVec3};
 
-struct Search<'a> {
+/// The far end of a vertical contact of a window voxel.
+#[derive(Clone, Copy)]
+enum Contact {
+    /// Another window voxel, by index.
+    Inside(usize),
+    /// An outside part, by dense label.
+    Outside(usize),
+}
+
+/// Not yet covered.
+const FREE: usize = usize::MAX;
+
+struct Search {
     cells: Vec<IVec3>,
-    inside: HashSet<IVec3>,
-    covered: HashSet<IVec3>,
-    /// Outside component label of the brick at each outside voxel touching the region.
-    outside: &'a HashMap<IVec3, u32>,
+    /// Placed brick covering each window voxel, or `FREE`.
+    owner: Vec<usize>,
+    free: usize,
+    /// For each voxel and footprint: the voxels it would cover from that
+    /// voxel as its pivot, when it fits in the window.
+    fits: Vec<Vec<Option<Vec<usize>>>>,
     footprints: Vec<(UVec3, u8)>,
-    /// Vertically adjacent voxel pairs with the first in the window and
-    /// the second in it too or outside, each pair once.
-    contacts: Vec<(IVec3, IVec3)>,
+    /// Vertical contacts of window voxels, each pair of window voxels once.
+    contacts: Vec<(usize, Contact)>,
+    labels: usize,
     /// The largest footprint's area.
     largest: usize,
     counts: TypeCounts,
@@ -54,21 +68,46 @@ pub fn best_tiling(
     let footprints = flat_footprints(library);
     let mut sorted = cells.to_vec();
     sorted.sort_by_key(|c| (c.y, c.z, c.x));
-    let inside: HashSet<IVec3> = sorted.iter().copied().collect();
-    let contacts = sorted
+    let index: HashMap<IVec3, usize> = sorted.iter().enumerate().map(|(i, &c)| (c, i)).collect();
+    let mut label_index: HashMap<u32, usize> = HashMap::new();
+    let mut contacts = Vec::new();
+    for (i, &c) in sorted.iter().enumerate() {
+        for v in [c + IVec3::Y, c - IVec3::Y] {
+            if let Some(&j) = index.get(&v) {
+                if v.y > c.y {
+                    contacts.push((i, Contact::Inside(j)));
+                }
+            } else if let Some(l) = outside.get(&v) {
+                let n = label_index.len();
+                contacts.push((i, Contact::Outside(*label_index.entry(*l).or_insert(n))));
+            }
+        }
+    }
+    let fits = sorted
         .iter()
-        .flat_map(|&c| [(c, c + IVec3::Y), (c, c - IVec3::Y)])
-        .filter(|&(c, v)| outside.contains_key(&v) || v.y > c.y && inside.contains(&v))
+        .map(|&c| {
+            footprints
+                .iter()
+                .map(|&(dims, _)| {
+                    let brick = Brick {
+                        pos: c,
+                        dims,
+                        color,
+                    };
+                    brick.cells().map(|v| index.get(&v).copied()).collect()
+                })
+                .collect()
+        })
         .collect();
-    let largest = footprints.first().map_or(1, |(d, _)| (d.x * d.z) as usize);
     let mut s = Search {
-        inside,
+        owner: vec![FREE; sorted.len()],
+        free: sorted.len(),
         cells: sorted,
-        covered: HashSet::new(),
-        outside,
+        fits,
+        largest: footprints.first().map_or(1, |(d, _)| (d.x * d.z) as usize),
         footprints,
         contacts,
-        largest,
+        labels: label_index.len(),
         counts,
         placed: Vec::new(),
         best: None,
@@ -80,7 +119,7 @@ pub fn best_tiling(
     s.best
 }
 
-impl Search<'_> {
+impl Search {
     fn recurse(&mut self, from: usize) {
         self.nodes += 1;
         if self.nodes > self.budget || self.best.as_ref().is_some_and(|b| b.local_components == 1) {
@@ -91,8 +130,7 @@ impl Search<'_> {
         {
             return;
         }
-        let Some(i) = (from..self.cells.len()).find(|&i| !self.covered.contains(&self.cells[i]))
-        else {
+        let Some(i) = (from..self.cells.len()).find(|&i| self.owner[i] == FREE) else {
             let n = self.score();
             if self.best.as_ref().is_none_or(|b| n < b.local_components) {
                 self.best = Some(Tiling {
@@ -102,78 +140,63 @@ impl Search<'_> {
             }
             return;
         };
-        let c = self.cells[i];
         for k in 0..self.footprints.len() {
             let (dims, ty) = self.footprints[k];
-            let brick = Brick {
-                pos: c,
+            let Some(covers) = &self.fits[i][k] else {
+                continue;
+            };
+            if covers.iter().any(|&j| self.owner[j] != FREE) || !self.counts.has_room(ty) {
+                continue;
+            }
+            let covers = covers.clone();
+            let id = self.placed.len();
+            for &j in &covers {
+                self.owner[j] = id;
+            }
+            self.free -= covers.len();
+            self.counts.replace(&[], &[dims]);
+            self.placed.push(Brick {
+                pos: self.cells[i],
                 dims,
                 color: self.color,
-            };
-            if !brick
-                .cells()
-                .all(|v| self.inside.contains(&v) && !self.covered.contains(&v))
-            {
-                continue;
-            }
-            if !self.counts.has_room(ty) {
-                continue;
-            }
-            for v in brick.cells() {
-                self.covered.insert(v);
-            }
-            self.counts.replace(&[], &[dims]);
-            self.placed.push(brick);
+            });
             self.recurse(i + 1);
             self.placed.pop();
             self.counts.replace(&[dims], &[]);
-            for v in brick.cells() {
-                self.covered.remove(&v);
+            self.free += covers.len();
+            for &j in &covers {
+                self.owner[j] = FREE;
             }
         }
     }
 
     /// A lower bound on the components of any completion of this branch.
     fn fewest_possible(&self) -> usize {
-        let left = self.cells.len() - self.covered.len();
         let open = self
             .contacts
             .iter()
-            .filter(|(c, v)| !self.covered.contains(c) || self.inside.contains(v) && !self.covered.contains(v))
+            .filter(|&&(i, to)| {
+                self.owner[i] == FREE || matches!(to, Contact::Inside(j) if self.owner[j] == FREE)
+            })
             .count();
-        (self.score() + left.div_ceil(self.largest)).saturating_sub(open)
+        (self.score() + self.free.div_ceil(self.largest)).saturating_sub(open)
     }
 
     /// Components among the placed bricks and the outside parts they touch.
     fn score(&self) -> usize {
-        let mut label_index: HashMap<u32, usize> = HashMap::new();
-        for l in self.outside.values() {
-            let n = label_index.len();
-            label_index.entry(*l).or_insert(n);
-        }
-        let base = label_index.len();
-        let mut uf = UnionFind::new(base + self.placed.len());
-        let at: HashMap<IVec3, usize> = self
-            .placed
-            .iter()
-            .enumerate()
-            .flat_map(|(i, b)| b.cells().map(move |c| (c, i)))
-            .collect();
-        for (i, b) in self.placed.iter().enumerate() {
-            for y in [b.pos.y - 1, b.end().y] {
-                for c in b.footprint_at(y) {
-                    if let Some(&j) = at.get(&c) {
-                        uf.union((base + i) as u32, (base + j) as u32);
-                    } else if let Some(l) = self.outside.get(&c) {
-                        uf.union((base + i) as u32, label_index[l] as u32);
-                    }
-                }
+        let mut uf = UnionFind::new(self.labels + self.placed.len());
+        let mut sets = self.labels + self.placed.len();
+        for &(i, to) in &self.contacts {
+            let a = self.owner[i];
+            let b = match to {
+                Contact::Inside(j) if self.owner[j] != FREE => self.labels + self.owner[j],
+                Contact::Outside(l) => l,
+                Contact::Inside(_) => continue,
+            };
+            if a != FREE && uf.union((self.labels + a) as u32, b as u32) {
+                sets -= 1;
             }
         }
-        let (labels, _) = uf.labels();
-        let mut distinct: Vec<u32> = labels.clone();
-        distinct.sort_unstable();
-        distinct.dedup();
-        distinct.len()
+        sets
     }
 }

@@ -42,9 +42,16 @@ fn every_connect_round_keeps_the_cover_and_never_adds_components() {
         app.update();
         let state = *app.world().resource::<State<PipelineState>>().get();
         if state == PipelineState::Connect {
-            let voxels = target_voxels(app.world());
+            let mut voxels = target_voxels(app.world());
+            let bridging = &app.world().resource::<ConnectReport>().bridging_voxels;
+            voxels.extend(bridging.iter().copied());
             let layout = layout(&mut app);
             assert_exact_cover(&layout, &voxels, &library);
+            assert!(
+                TypeCounts::of(&layout.index(), &library)
+                    .shortfalls()
+                    .is_empty()
+            );
             assert_occupancy_agrees(app.world_mut());
             let n = brick_components(&layout).count();
             assert!(n <= last, "a round added components: {last} → {n}");
@@ -117,4 +124,72 @@ fn blocks_meeting_along_an_edge_are_proven_impossible() {
     );
     let ldr = std::fs::read_to_string(&out).unwrap();
     assert!(ldr.contains("touches the rest only along an edge"));
+}
+
+/// A solid 6x5x6 box, hollowed to a floor two layers thick, one-voxel
+/// walls and a lid of one layer: with bricks of at most 2x2, none from the
+/// rim reaches the lid's middle.
+fn lidded_box() -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join("legolizer-connect-lid");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut cells = Vec::new();
+    for y in 0..5 {
+        for z in 0..6 {
+            for x in 0..6 {
+                cells.push(format!("[{x}, {y}, {z}]"));
+            }
+        }
+    }
+    let model = dir.join("box.json");
+    std::fs::write(
+        &model,
+        format!(
+            r#"{{"dims": [6, 5, 6], "origin": [0, 0, 0], "voxel_size": [1, 1, 1], "cells": [{}]}}"#,
+            cells.join(",")
+        ),
+    )
+    .unwrap();
+    model
+}
+
+#[test]
+fn hidden_bridging_voxels_hold_up_a_lid_that_cannot_join_otherwise() {
+    let run_box = |seed: u64, bridging: bool| {
+        let mut s = settings(16, seed, &["1x1", "1x2", "2x2"]);
+        s.config.preprocess.shell = legolizer::config::ShellThickness {
+            bottom: 2,
+            ..legolizer::config::ShellThickness::uniform(1)
+        };
+        s.config.connect.bridging = bridging;
+        let library = s.library.clone();
+        let mut app = run(lidded_box(), s);
+        let report = app.world().resource::<ConnectReport>().clone();
+        let voxels = target_voxels(app.world());
+        (layout(&mut app), voxels, report, library)
+    };
+    for seed in 1..=5 {
+        // Without bridging the lid's middle is proven stuck.
+        let (layout, _, report, _) = run_box(seed, false);
+        assert!(brick_components(&layout).count() > 1);
+        assert!(report.bridging_voxels.is_empty());
+        let o = report.obstacles.first().expect("a proof");
+        assert_eq!(o.at[1], 4, "{o:?}");
+        // With it, a hidden column under the lid makes it one piece.
+        let (layout, mut voxels, report, library) = run_box(seed, true);
+        assert_eq!(brick_components(&layout).count(), 1, "{report:?}");
+        assert!(report.obstacles.is_empty(), "{report:?}");
+        assert!(!report.bridging_voxels.is_empty());
+        for v in &report.bridging_voxels {
+            // All six neighbours inside the solid box: never on the surface.
+            assert!((1..5).contains(&v.x) && (1..4).contains(&v.y) && (1..5).contains(&v.z));
+            assert!(!voxels.contains(v), "{v} was in the shell already");
+        }
+        voxels.extend(report.bridging_voxels.iter().copied());
+        assert_exact_cover(&layout, &voxels, &library);
+        assert!(
+            TypeCounts::of(&layout.index(), &library)
+                .shortfalls()
+                .is_empty()
+        );
+    }
 }

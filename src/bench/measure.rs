@@ -69,6 +69,7 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, String> {
         .clone();
     let mut expected: Vec<glam::IVec3> = hollow.occupied().map(|c| c.as_ivec3()).collect();
     expected.extend(refine.voxels_added.iter().copied());
+    expected.extend(connect.bridging_voxels.iter().copied());
     check_cover(&layout, &expected, settings)?;
     let stats = layout_stats(
         &layout,

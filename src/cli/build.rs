@@ -244,11 +244,12 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
     say!("{}", super::voxelize::summary(&args.input, &prepared));
     say!("{}", stats.table(&weights));
     say!(
-        "{} bricks for {} voxels ({:.2} voxels per brick; {} added by refinement), {} steps",
+        "{} bricks for {} voxels ({:.2} voxels per brick; {} added by refinement, {} hidden ones for bridging), {} steps",
         stats.bricks,
         stats.voxels,
         stats.voxels as f64 / stats.bricks.max(1) as f64,
         refine.voxels_added.len(),
+        connect.bridging_voxels.len(),
         plan.steps.len()
     );
     say!(

@@ -200,4 +200,7 @@ pub struct ConnectConfig {
     pub max_rounds: u32,
     /// At most this many window searches in all: bounds the stage's work.
     pub max_searches: u32,
+    /// Where a part provably cannot join, add a column of voxels that
+    /// hollowing removed (never one on the surface) to hold it.
+    pub bridging: bool,
 }

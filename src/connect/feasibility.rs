@@ -117,6 +117,15 @@ pub fn obstacles(voxels: &[IVec3]) -> Vec<Obstacle> {
         .collect()
 }
 
+/// A proof that a part cannot join: where, and the voxels its piece is
+/// confined to.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Proof {
+    pub obstacle: Obstacle,
+    /// Nearest the stuck voxel first.
+    pub part: Vec<IVec3>,
+}
+
 /// Proofs over one voxel set, kept between calls: the voxels shown to be
 /// stuck and those whose chains could not be closed.
 pub struct Prover {
@@ -196,7 +205,7 @@ impl Prover {
 
     /// Proofs for the components of `index` other than the largest one
     /// that hold no voxel shown stuck before.
-    pub fn prove_loose(&mut self, index: &LayoutIndex) -> Vec<Obstacle> {
+    pub fn prove_loose(&mut self, index: &LayoutIndex) -> Vec<Proof> {
         let (labels, count) = labels(index);
         let mut parts: Vec<Vec<IVec3>> = vec![Vec::new(); count];
         for (&k, &l) in &labels {
@@ -224,7 +233,7 @@ impl Prover {
     /// (the half keeps the obstacle on the small side of the split).
     /// So does one whose brick can never touch another brick, unless the
     /// whole model is one brick.
-    pub fn prove(&mut self, cells: &[IVec3]) -> Option<Obstacle> {
+    pub fn prove(&mut self, cells: &[IVec3]) -> Option<Proof> {
         for &c in cells {
             if self.stuck.contains(&c) || self.open.contains(&c) {
                 continue;
@@ -234,12 +243,17 @@ impl Prover {
                     if part.len() * 2 <= self.space.set.len()
                         || !linked && !self.is_one_brick() =>
                 {
-                    let voxels = part.len();
-                    self.stuck.extend(part);
-                    return Some(Obstacle {
-                        at: c.to_array(),
-                        kind: ObstacleKind::SideBySide,
-                        voxels,
+                    // Nearest the stuck voxel first.
+                    let mut part: Vec<IVec3> = part.into_iter().collect();
+                    part.sort_unstable_by_key(|v| ((*v - c).length_squared(), v.y, v.z, v.x));
+                    self.stuck.extend(part.iter().copied());
+                    return Some(Proof {
+                        obstacle: Obstacle {
+                            at: c.to_array(),
+                            kind: ObstacleKind::SideBySide,
+                            voxels: part.len(),
+                        },
+                        part,
                     });
                 }
                 _ => {
@@ -354,7 +368,9 @@ mod tests {
     }
 
     fn prove_any(v: &[IVec3]) -> Option<Obstacle> {
-        Prover::new(v, &Settings::embedded_default().library).prove(v)
+        Prover::new(v, &Settings::embedded_default().library)
+            .prove(v)
+            .map(|p| p.obstacle)
     }
 
     #[test]
@@ -386,7 +402,10 @@ mod tests {
             None,
             "a 1x2 joins it to the tower"
         );
-        let o = p.prove(&[IVec3::new(10, 1, 0)]).expect("the tip is stuck");
+        let o = p
+            .prove(&[IVec3::new(10, 1, 0)])
+            .expect("the tip is stuck")
+            .obstacle;
         assert_eq!(
             (o.kind, o.voxels, o.at),
             (ObstacleKind::SideBySide, 8, [10, 1, 0])
@@ -397,7 +416,7 @@ mod tests {
         let o = Prover::new(&v, &lib)
             .prove(&[IVec3::new(10, 2, 0)])
             .expect("stuck");
-        assert_eq!(o.voxels, 8 + 1);
+        assert_eq!((o.obstacle.voxels, o.part.len()), (8 + 1, 8 + 1));
         // A flat 3x3 layer can only be several bricks, none touching
         // another; a flat 2x4 layer can be one brick.
         assert!(prove_any(&block([0, 0, 0], [3, 1, 3])).is_some());
@@ -422,7 +441,8 @@ mod tests {
         let mut p = Prover::new(&v, &Settings::embedded_default().library);
         let o = p
             .prove(&[IVec3::new(7, 1, 4)])
-            .expect("the corner is stuck");
+            .expect("the corner is stuck")
+            .obstacle;
         assert_eq!(o.voxels, 6 + 2);
         assert_eq!(
             p.prove(&[IVec3::new(6, 1, 6)]),

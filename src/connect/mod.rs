@@ -3,6 +3,7 @@
 //! layout can connect the shape. One re-layout round runs per frame, so a
 //! viewer can watch the pieces join.
 
+mod bridging;
 mod exact_tiling;
 mod feasibility;
 mod greedy_tiling;
@@ -10,12 +11,16 @@ mod relayout;
 mod weak_points;
 mod window;
 
-pub use feasibility::{Obstacle, ObstacleKind, Prover, obstacles};
+pub use bridging::bridge_column;
+pub use feasibility::{Obstacle, ObstacleKind, Proof, Prover, obstacles};
 pub use relayout::{RelayoutOutcome, labels, relayout_round};
 pub use weak_points::weak_points;
 
-use crate::brick::{Brick, sync_world, world_layout};
-use crate::pipeline::{PipelineRequest, PipelineState, RunTimes, not_held};
+use crate::brick::{Brick, BrickColor, BrickGrid, LayoutIndex, sync_world, world_layout};
+use crate::config::BrickLibrary;
+use crate::pipeline::{PipelineRequest, PipelineState, RunTimes, VoxelData, not_held};
+use crate::refine::TypeCounts;
+use crate::voxel::VoxelGrid;
 use bevy::prelude::*;
 use std::time::Instant;
 
@@ -30,6 +35,8 @@ pub struct ConnectReport {
     pub weak_points: Vec<Brick>,
     /// Why no layout can be one piece, when that is provable.
     pub obstacles: Vec<Obstacle>,
+    /// Hidden voxels added to hold up parts that could not join otherwise.
+    pub bridging_voxels: Vec<IVec3>,
 }
 
 /// The connect stage's proofs over the model's voxels, kept between rounds.
@@ -50,12 +57,7 @@ pub(crate) fn plugin(app: &mut App) {
 fn start_connect(world: &mut World) {
     let start = Instant::now();
     let index = world_layout(world);
-    let voxels: Vec<IVec3> = index
-        .layout()
-        .bricks
-        .iter()
-        .flat_map(|b| b.cells().collect::<Vec<_>>())
-        .collect();
+    let voxels = voxels_of(&index);
     let library = world.resource::<PipelineRequest>().settings.library.clone();
     let (_, components) = labels(&index);
     world.insert_resource(ConnectReport {
@@ -71,6 +73,48 @@ fn start_connect(world: &mut World) {
         .record("connect", start.elapsed());
 }
 
+/// Every voxel of the layout.
+fn voxels_of(index: &LayoutIndex) -> Vec<IVec3> {
+    index
+        .keys()
+        .flat_map(|k| index.brick(k).cells().collect::<Vec<_>>())
+        .collect()
+}
+
+/// Adds the first bridge column that one of the proven parts has, as 1x1
+/// bricks, when the library has enough of them to spare.
+fn bridge(
+    index: &mut LayoutIndex,
+    proofs: &[Proof],
+    solid: &VoxelGrid,
+    library: &BrickLibrary,
+    report: &mut ConnectReport,
+) -> bool {
+    let Some(unit) = library.find(UVec3::ONE) else {
+        return false;
+    };
+    let spare = TypeCounts::of(index, library).spare(unit);
+    let (labels, count) = labels(index);
+    let mut sizes = vec![0u32; count];
+    for (&k, &l) in &labels {
+        sizes[l as usize] += index.brick(k).volume();
+    }
+    let main = (0..count).max_by_key(|&l| sizes[l]).unwrap_or(0) as u32;
+    let settled = |v: IVec3| index.key_at(v).is_some_and(|k| labels[&k] == main);
+    let Some(column) = proofs
+        .iter()
+        .filter_map(|p| bridge_column(&p.part, index, solid, settled))
+        .find(|c| c.len() as i64 <= spare)
+    else {
+        return false;
+    };
+    for &v in &column {
+        index.insert(Brick::unit(v, BrickColor::Wildcard));
+    }
+    report.bridging_voxels.extend(column);
+    true
+}
+
 /// One round per frame; the last one records the weak points and moves on.
 fn connect_round(world: &mut World) {
     let start = Instant::now();
@@ -78,22 +122,43 @@ fn connect_round(world: &mut World) {
     let mut index = world_layout(world);
     let mut report = world.resource::<ConnectReport>().clone();
     let mut outcome = report.outcome;
-    // Loose parts that provably cannot join are named, and left alone.
+    let connect = settings.config.connect;
+    let working = connect.enabled && report.rounds < connect.max_rounds as usize;
+    // Loose parts that provably cannot join are named and left alone, or
+    // held up by a bridge of hidden voxels.
     let mut proofs = world.remove_resource::<Proofs>().expect("entered Connect");
-    report.obstacles.extend(proofs.0.prove_loose(&index));
+    let found = proofs.0.prove_loose(&index);
+    let bridged = working
+        && connect.bridging
+        && !found.is_empty()
+        && world
+            .resource::<VoxelData>()
+            .preprocessed
+            .as_ref()
+            .is_some_and(|p| bridge(&mut index, &found, &p.clean, &settings.library, &mut report));
+    if bridged {
+        // The voxels changed: every proof starts over.
+        proofs.0 = Prover::new(&voxels_of(&index), &settings.library);
+        report
+            .obstacles
+            .retain(|o| o.kind != ObstacleKind::SideBySide);
+    } else {
+        report
+            .obstacles
+            .extend(found.into_iter().map(|p| p.obstacle));
+    }
     // Parts proven impossible stay apart, but the rest may still join. The
     // work is bounded by a count of window searches, not by time, so the
     // same config and seed give the same layout on any machine.
-    let connect = settings.config.connect;
-    let progressed = connect.enabled
-        && report.rounds < connect.max_rounds as usize
-        && relayout_round(
-            &mut index,
-            &settings.library,
-            &mut outcome,
-            connect.max_searches as usize,
-            &proofs.0,
-        );
+    let progressed = bridged
+        || working
+            && relayout_round(
+                &mut index,
+                &settings.library,
+                &mut outcome,
+                connect.max_searches as usize,
+                &proofs.0,
+            );
     world.insert_resource(proofs);
     if progressed {
         sync_world(world, &index.layout());

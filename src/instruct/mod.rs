@@ -41,7 +41,12 @@ pub fn plan(
         .flat_map(|b| b.cells().collect::<Vec<_>>())
         .collect();
     let mut proof = obstacles(&voxels);
-    proof.extend(Prover::new(&voxels, library).prove_loose(&layout.index()));
+    proof.extend(
+        Prover::new(&voxels, library)
+            .prove_loose(&layout.index())
+            .into_iter()
+            .map(|p| p.obstacle),
+    );
     let weak = weak_points(&layout);
     plan_with(layout, library, bricks_per_step, proof, &weak)
 }

@@ -51,6 +51,7 @@ pub fn report_json(r: &ReportInput) -> Value {
         "voxels": r.stats.voxels,
         "model_voxels": r.model_voxels,
         "voxels_added_by_refinement": r.refine.voxels_added.len(),
+        "voxels_added_for_bridging": r.connect.bridging_voxels.len(),
         "bricks_per_voxel": r.stats.bricks as f64 / r.stats.voxels.max(1) as f64,
         "per_type": per_type,
         "energy": r.stats.energy,

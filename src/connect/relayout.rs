@@ -290,4 +290,4 @@ fn restarts(cells: usize) -> u64 {
 /// Voxels re-tiled by the greedy restarts of one window, in all.
 const GREEDY_WORK: u64 = 2_000;
 /// Search nodes per window.
-const SEARCH_BUDGET: usize = 20_000;
+const SEARCH_BUDGET: usize = 5_000;

@@ -35,6 +35,9 @@ fn the_quick_benchmark_produces_every_row() {
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(doc["runs"].as_array().unwrap().len(), 5);
     assert_eq!(doc["pressure"].as_array().unwrap().len(), 8);
+    for row in doc["pressure"].as_array().unwrap() {
+        assert_eq!(row["one_piece"], row["seeds"], "{row}");
+    }
     assert_eq!(doc["connectivity"].as_array().unwrap().len(), 3);
     // The samples at resolution 16 end in one piece on both quick seeds.
     let one_piece = doc["one_piece"].as_array().unwrap();

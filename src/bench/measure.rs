@@ -29,6 +29,8 @@ pub struct Run {
     pub components_after_refine: usize,
     pub components: usize,
     pub weak_points: usize,
+    /// Weak points the seed's passes alone left (before the connect stage).
+    pub weak_points_before: usize,
     /// Proofs that no layout of these voxels is one piece.
     pub obstacles: usize,
     pub missing_bricks: u32,
@@ -90,6 +92,7 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, String> {
         components_after_refine: connect.components_before,
         components: brick_components(&layout).count(),
         weak_points: plan.diagnosis.weak_points.len(),
+        weak_points_before: connect.weak_points_before,
         obstacles: plan.diagnosis.obstacles.len(),
         missing_bricks: plan.diagnosis.shortfalls.iter().map(|s| s.missing()).sum(),
         cell_updates,

@@ -172,7 +172,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
     let seeds = if options.quick { 2 } else { options.seeds };
     let connectivity = connectivity_table(&mut md, &models, seeds)?;
     let one_piece = one_piece_table(&mut md, &models, seeds, options.quick)?;
-    let pressure = pressure_table(&mut md)?;
+    let pressure = pressure_table(&mut md, seeds)?;
     if !options.quick {
         seed_tables(&mut md, &options.model_dirs)?;
     }
@@ -211,13 +211,13 @@ fn connectivity_table(
     );
     let _ = writeln!(
         md,
-        "Runs that end in more than one piece after the automaton alone, after the seed's refinement, and after our connect stage; weak points are the mean number of articulation bricks (bricks whose loss splits the sculpture) of the final layout.\n"
+        "Runs that end in more than one piece after the automaton alone, after the seed's refinement, and after our connect stage; weak points are the mean number of articulation bricks (bricks whose loss splits the sculpture) after the seed's refinement and after the connect stage.\n"
     );
     let _ = writeln!(
         md,
-        "| model | disconnected: automaton | + seed's refinement | + connect | runs refinement improved | mean weak points | seed's numbers (automaton / refinement / improved) |"
+        "| model | disconnected: automaton | + seed's refinement | + connect | runs refinement improved | mean weak points: seed's passes | + connect | seed's numbers (automaton / refinement / improved) |"
     );
-    let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---|");
+    let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---:|---|");
     let seed_numbers = |name: &str| match name {
         "heart" => "Heart 5 / 0 / 5",
         "stanford-bunny" => "Bunny 20 / 14 / 20",
@@ -230,6 +230,7 @@ fn connectivity_table(
         .filter(|m| m.extension().is_some_and(|e| e == "obj"))
     {
         let (mut a, mut b, mut c, mut improved, mut weak) = (0, 0, 0, 0, 0usize);
+        let mut weak_before = 0usize;
         let mut name = String::new();
         for seed in 1..=seeds {
             let mut s = settings(16, seed);
@@ -240,15 +241,17 @@ fn connectivity_table(
             c += (run.components > 1) as u32;
             improved += (run.components_after_refine < run.components_after_optimize) as u32;
             weak += run.weak_points;
+            weak_before += run.weak_points_before;
             name = run.model;
         }
         let mean_weak = weak as f64 / seeds as f64;
+        let mean_before = weak_before as f64 / seeds as f64;
         let _ = writeln!(
             md,
-            "| {name} | {a} | {b} | {c} | {improved} | {mean_weak:.1} | {} |",
+            "| {name} | {a} | {b} | {c} | {improved} | {mean_before:.1} | {mean_weak:.1} | {} |",
             seed_numbers(&name)
         );
-        out.push(json!({"model": name, "seeds": seeds, "automaton": a, "refinement": b, "connect": c, "improved": improved, "mean_weak_points": mean_weak}));
+        out.push(json!({"model": name, "seeds": seeds, "automaton": a, "refinement": b, "connect": c, "improved": improved, "mean_weak_points_before": mean_before, "mean_weak_points": mean_weak}));
     }
     Ok(json!(out))
 }
@@ -264,13 +267,13 @@ fn one_piece_table(
     let resolutions: &[u32] = if quick { &[16] } else { &[16, 32, 64] };
     let _ = writeln!(
         md,
-        "\n## One piece over {seeds} seeds, default config\n\nRuns that end in one piece; runs whose voxels are proven unconnectable (the report names where); mean optimize and connect times.\n"
+        "\n## One piece over {seeds} seeds, default config\n\nRuns that end in one piece; runs whose voxels are proven unconnectable (the report names where); the mean number of weak points (bricks whose loss splits the sculpture) after the seed's passes alone and after the connect stage; mean optimize and connect times.\n"
     );
     let _ = writeln!(
         md,
-        "| model | res | one piece | proven impossible | neither | optimize (ms) | connect (ms) |"
+        "| model | res | one piece | proven impossible | neither | weak points: seed's passes | weak points: + connect | optimize (ms) | connect (ms) |"
     );
-    let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     let mut out = Vec::new();
     for model in models
         .iter()
@@ -278,6 +281,7 @@ fn one_piece_table(
     {
         for &r in resolutions {
             let (mut one, mut proven, mut optimize, mut connect) = (0, 0, 0.0, 0.0);
+            let (mut weak_before, mut weak) = (0.0, 0.0);
             let mut name = String::new();
             for seed in 1..=seeds {
                 let run = measure(model, &settings(r, seed))
@@ -285,30 +289,32 @@ fn one_piece_table(
                 one += (run.components == 1) as u32;
                 proven += (run.components > 1 && run.obstacles > 0) as u32;
                 optimize += run.stage("optimize") / seeds as f64;
+                weak_before += run.weak_points_before as f64 / seeds as f64;
+                weak += run.weak_points as f64 / seeds as f64;
                 connect += run.stage("connect") / seeds as f64;
                 name = run.model;
             }
             let neither = seeds as u32 - one - proven;
             let _ = writeln!(
                 md,
-                "| {name} | {r} | {one} | {proven} | {neither} | {} | {} |",
+                "| {name} | {r} | {one} | {proven} | {neither} | {weak_before:.1} | {weak:.1} | {} | {} |",
                 ms(optimize),
                 ms(connect)
             );
-            out.push(json!({"model": name, "resolution": r, "seeds": seeds, "one_piece": one, "proven_impossible": proven, "optimize_s": optimize, "connect_s": connect}));
+            out.push(json!({"model": name, "resolution": r, "seeds": seeds, "one_piece": one, "proven_impossible": proven, "weak_points_before": weak_before, "weak_points": weak, "optimize_s": optimize, "connect_s": connect}));
         }
     }
     Ok(json!(out))
 }
 
 /// The seed's Table 5.1.
-fn pressure_table(md: &mut String) -> Result<serde_json::Value, String> {
-    let _ = writeln!(md, "\n## Pressure test (the seed's Table 5.1), seed 1\n");
+fn pressure_table(md: &mut String, seeds: u64) -> Result<serde_json::Value, String> {
+    let _ = writeln!(md, "\n## Pressure test (the seed's Table 5.1)\n");
     let _ = writeln!(
         md,
-        "| block | bricks | iterations | components: automaton (ours) | seed's automaton | after refinement and connect |"
+        "| block | bricks | iterations | components, seed 1: automaton (ours) | seed's automaton | after refinement and connect | one piece over {seeds} seeds |"
     );
-    let _ = writeln!(md, "|---|---|---:|---:|---:|---:|");
+    let _ = writeln!(md, "|---|---|---:|---:|---:|---:|---:|");
     let seed_counts = [9, 6, 1, 2, 4, 8, 1, 1];
     let mut out = Vec::new();
     let mut i = 0;
@@ -322,15 +328,20 @@ fn pressure_table(md: &mut String) -> Result<serde_json::Value, String> {
                 let input = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
                     .join(format!("assets/models/block-{block}.vox"));
                 let run = measure(&input, &s)?;
+                let mut one = (run.components == 1) as u32;
+                for seed in 2..=seeds {
+                    s.config.optimizer.seed = seed;
+                    one += (measure(&input, &s)?.components == 1) as u32;
+                }
                 let _ = writeln!(
                     md,
-                    "| {block} | {} | {iterations} | {} | {} | {} |",
+                    "| {block} | {} | {iterations} | {} | {} | {} | {one} |",
                     bricks.join(", "),
                     run.components_after_optimize,
                     seed_counts[i],
                     run.components
                 );
-                out.push(json!({"block": block, "bricks": bricks, "iterations": iterations, "automaton": run.components_after_optimize, "seed": seed_counts[i], "final": run.components}));
+                out.push(json!({"block": block, "bricks": bricks, "iterations": iterations, "automaton": run.components_after_optimize, "seed": seed_counts[i], "final": run.components, "seeds": seeds, "one_piece": one}));
                 i += 1;
             }
         }

@@ -200,6 +200,8 @@ pub struct ConnectConfig {
     pub max_rounds: u32,
     /// At most this many window searches in all: bounds the stage's work.
     pub max_searches: u32,
+    /// At most this many weak points tried for re-tiling away.
+    pub max_reinforcements: u32,
     /// Where a part provably cannot join, add a column of voxels that
     /// hollowing removed (never one on the surface) to hold it.
     pub bridging: bool,

@@ -48,7 +48,9 @@ struct Search {
     largest: usize,
     counts: TypeCounts,
     placed: Vec<Brick>,
-    best: Option<Tiling>,
+    /// The tilings of the fewest components found, at most `keep`.
+    found: Vec<Tiling>,
+    keep: usize,
     nodes: usize,
     budget: usize,
     color: BrickColor,
@@ -56,15 +58,17 @@ struct Search {
 
 /// Searches tilings of `cells` (the voxels of removed bricks). `outside`
 /// gives the component label of outside bricks at voxels vertically next to
-/// the cells. Only types with bricks to spare in `counts` are used.
-pub fn best_tiling(
+/// the cells. Only types with bricks to spare in `counts` are used. Returns
+/// up to `keep` tilings, all of the fewest components found.
+pub fn best_tilings(
     cells: &[IVec3],
     outside: &HashMap<IVec3, u32>,
     library: &BrickLibrary,
     counts: TypeCounts,
     budget: usize,
     color: BrickColor,
-) -> Option<Tiling> {
+    keep: usize,
+) -> Vec<Tiling> {
     let footprints = flat_footprints(library);
     let mut sorted = cells.to_vec();
     sorted.sort_by_key(|c| (c.y, c.z, c.x));
@@ -110,33 +114,40 @@ pub fn best_tiling(
         labels: label_index.len(),
         counts,
         placed: Vec::new(),
-        best: None,
+        found: Vec::new(),
+        keep,
         nodes: 0,
         budget,
         color,
     };
     s.recurse(0);
-    s.best
+    s.found
 }
 
 impl Search {
     fn recurse(&mut self, from: usize) {
         self.nodes += 1;
-        if self.nodes > self.budget || self.best.as_ref().is_some_and(|b| b.local_components == 1) {
+        let best = self.found.first().map(|t| t.local_components);
+        let full = self.found.len() >= self.keep;
+        if self.nodes > self.budget || best == Some(1) && full {
             return;
         }
-        if let Some(best) = &self.best
-            && self.fewest_possible() >= best.local_components
-        {
-            return;
+        if let Some(best) = best {
+            let fewest = self.fewest_possible();
+            if fewest > best || fewest == best && full {
+                return;
+            }
         }
         let Some(i) = (from..self.cells.len()).find(|&i| self.owner[i] == FREE) else {
             let n = self.score();
-            if self.best.as_ref().is_none_or(|b| n < b.local_components) {
-                self.best = Some(Tiling {
-                    bricks: self.placed.clone(),
-                    local_components: n,
-                });
+            let tiling = Tiling {
+                bricks: self.placed.clone(),
+                local_components: n,
+            };
+            match best {
+                Some(b) if n > b || n == b && full => {}
+                Some(b) if n == b => self.found.push(tiling),
+                _ => self.found = vec![tiling],
             }
             return;
         };

@@ -7,6 +7,7 @@ mod bridging;
 mod exact_tiling;
 mod feasibility;
 mod greedy_tiling;
+mod reinforce;
 mod relayout;
 mod weak_points;
 mod window;
@@ -21,7 +22,9 @@ use crate::config::BrickLibrary;
 use crate::pipeline::{PipelineRequest, PipelineState, RunTimes, VoxelData, not_held};
 use crate::refine::TypeCounts;
 use crate::voxel::VoxelGrid;
+use bevy::platform::collections::HashSet;
 use bevy::prelude::*;
+use reinforce::reinforce_round;
 use std::time::Instant;
 
 /// What the connect stage did and found.
@@ -33,15 +36,21 @@ pub struct ConnectReport {
     pub components_after: usize,
     /// Articulation bricks of the final layout.
     pub weak_points: Vec<Brick>,
+    /// How many the seed's passes alone left.
+    pub weak_points_before: usize,
     /// Why no layout can be one piece, when that is provable.
     pub obstacles: Vec<Obstacle>,
     /// Hidden voxels added to hold up parts that could not join otherwise.
     pub bridging_voxels: Vec<IVec3>,
 }
 
-/// The connect stage's proofs over the model's voxels, kept between rounds.
+/// What the connect stage keeps between rounds: its proofs over the
+/// model's voxels and the weak points it has tried to reinforce.
 #[derive(Resource)]
-struct Proofs(Prover);
+struct ConnectWork {
+    prover: Prover,
+    weak_tried: HashSet<IVec3>,
+}
 
 pub(crate) fn plugin(app: &mut App) {
     app.init_resource::<ConnectReport>()
@@ -63,10 +72,14 @@ fn start_connect(world: &mut World) {
     world.insert_resource(ConnectReport {
         components_before: components,
         components_after: components,
+        weak_points_before: weak_points(&index.layout()).len(),
         obstacles: obstacles(&voxels),
         ..Default::default()
     });
-    world.insert_resource(Proofs(Prover::new(&voxels, &library)));
+    world.insert_resource(ConnectWork {
+        prover: Prover::new(&voxels, &library),
+        weak_tried: HashSet::new(),
+    });
     world
         .resource_mut::<RunTimes>()
         .0
@@ -126,8 +139,10 @@ fn connect_round(world: &mut World) {
     let working = connect.enabled && report.rounds < connect.max_rounds as usize;
     // Loose parts that provably cannot join are named and left alone, or
     // held up by a bridge of hidden voxels.
-    let mut proofs = world.remove_resource::<Proofs>().expect("entered Connect");
-    let found = proofs.0.prove_loose(&index);
+    let mut work = world
+        .remove_resource::<ConnectWork>()
+        .expect("entered Connect");
+    let found = work.prover.prove_loose(&index);
     let bridged = working
         && connect.bridging
         && !found.is_empty()
@@ -138,7 +153,7 @@ fn connect_round(world: &mut World) {
             .is_some_and(|p| bridge(&mut index, &found, &p.clean, &settings.library, &mut report));
     if bridged {
         // The voxels changed: every proof starts over.
-        proofs.0 = Prover::new(&voxels_of(&index), &settings.library);
+        work.prover = Prover::new(&voxels_of(&index), &settings.library);
         report
             .obstacles
             .retain(|o| o.kind != ObstacleKind::SideBySide);
@@ -150,16 +165,26 @@ fn connect_round(world: &mut World) {
     // Parts proven impossible stay apart, but the rest may still join. The
     // work is bounded by a count of window searches, not by time, so the
     // same config and seed give the same layout on any machine.
+    // Once nothing more joins, weak points are re-tiled where that removes
+    // some.
+    let searches = connect.max_searches as usize;
     let progressed = bridged
         || working
-            && relayout_round(
+            && (relayout_round(
                 &mut index,
                 &settings.library,
                 &mut outcome,
-                connect.max_searches as usize,
-                &proofs.0,
-            );
-    world.insert_resource(proofs);
+                searches,
+                &work.prover,
+            ) || reinforce_round(
+                &mut index,
+                &settings.library,
+                &mut outcome,
+                searches,
+                connect.max_reinforcements as usize,
+                &mut work.weak_tried,
+            ));
+    world.insert_resource(work);
     if progressed {
         sync_world(world, &index.layout());
     }

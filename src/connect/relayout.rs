@@ -7,7 +7,7 @@
 //! of components without using more bricks than the user owns, so the stage
 //! never makes a layout worse.
 
-use super::exact_tiling::best_tiling;
+use super::exact_tiling::best_tilings;
 use super::feasibility::Prover;
 use super::greedy_tiling::greedy_tiling;
 use super::window::{Tiling, outside_labels};
@@ -77,6 +77,8 @@ pub struct RelayoutOutcome {
     pub direct_merges: usize,
     pub relayouts_kept: usize,
     pub relayouts_tried: usize,
+    /// Weak points re-tiled away (see `reinforce`).
+    pub reinforcements: usize,
 }
 
 /// One round: the first boundary change that lowers the component count.
@@ -227,15 +229,17 @@ fn try_relayout(
         }
         let joins = |t: &Tiling| outside_count - touched.len() + t.local_components < at.count;
         let search = |counts: &TypeCounts| match at.search {
-            Search::Exact => best_tiling(
+            Search::Exact => best_tilings(
                 &cells,
                 &outside,
                 library,
                 counts.clone(),
                 SEARCH_BUDGET,
                 color,
+                1,
             )
-            .filter(|t| joins(t)),
+            .into_iter()
+            .find(|t| joins(t)),
             Search::Greedy => (0..restarts(cells.len()))
                 .filter_map(|seed| {
                     greedy_tiling(
@@ -279,7 +283,7 @@ const WINDOW_GROWTHS: usize = 6;
 /// The largest window re-tiled at all.
 const MAX_WINDOW_CELLS: usize = 600;
 /// The largest window the exact search takes on.
-const MAX_EXACT_CELLS: usize = 48;
+pub(super) const MAX_EXACT_CELLS: usize = 48;
 /// Seeds of the greedy re-tiling tried on a window of `cells` voxels: at
 /// least a few of each order, and more on small windows, where a restart
 /// costs little and the exact search alone has too little room.
@@ -290,4 +294,4 @@ fn restarts(cells: usize) -> u64 {
 /// Voxels re-tiled by the greedy restarts of one window, in all.
 const GREEDY_WORK: u64 = 2_000;
 /// Search nodes per window.
-const SEARCH_BUDGET: usize = 5_000;
+pub(super) const SEARCH_BUDGET: usize = 5_000;

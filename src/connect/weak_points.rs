@@ -3,24 +3,38 @@
 //! (Hopcroft–Tarjan, iteratively so that tall models cannot overflow the
 //! stack).
 
-use crate::brick::{Brick, BrickGrid, Layout};
+use crate::brick::{Brick, BrickGrid, Layout, LayoutIndex};
+use bevy::platform::collections::HashMap;
 
 /// The articulation bricks of `layout`, in layout order.
 pub fn weak_points(layout: &Layout) -> Vec<Brick> {
-    let index = layout.index();
-    let n = layout.bricks.len();
-    // Keys of a fresh index are the layout positions.
-    let adjacency: Vec<Vec<usize>> = layout
-        .bricks
+    // Keys of a fresh index follow the layout's order.
+    weak_points_in(&layout.index())
+}
+
+/// The articulation bricks of an index, in key order.
+pub fn weak_points_in(index: &LayoutIndex) -> Vec<Brick> {
+    let keys: Vec<u32> = index.keys().collect();
+    let dense: HashMap<u32, usize> = keys.iter().enumerate().map(|(i, &k)| (k, i)).collect();
+    let adjacency: Vec<Vec<usize>> = keys
         .iter()
-        .map(|b| {
+        .map(|&k| {
             index
-                .vertical_neighbours(b)
+                .vertical_neighbours(&index.brick(k))
                 .into_iter()
-                .map(|k| k as usize)
+                .map(|n| dense[&n])
                 .collect()
         })
         .collect();
+    cut_vertices(&adjacency)
+        .into_iter()
+        .map(|i| index.brick(keys[i]))
+        .collect()
+}
+
+/// The cut vertices of a graph, in order.
+fn cut_vertices(adjacency: &[Vec<usize>]) -> Vec<usize> {
+    let n = adjacency.len();
     let mut order = vec![usize::MAX; n];
     let mut low = vec![0usize; n];
     let mut is_cut = vec![false; n];
@@ -61,10 +75,7 @@ pub fn weak_points(layout: &Layout) -> Vec<Brick> {
         }
         is_cut[root] = root_children > 1;
     }
-    (0..n)
-        .filter(|&i| is_cut[i])
-        .map(|i| layout.bricks[i])
-        .collect()
+    (0..n).filter(|&i| is_cut[i]).collect()
 }
 
 #[cfg(test)]

@@ -70,6 +70,8 @@ pub fn report_json(r: &ReportInput) -> Value {
             "direct_merges": r.connect.outcome.direct_merges,
             "relayouts_tried": r.connect.outcome.relayouts_tried,
             "relayouts_kept": r.connect.outcome.relayouts_kept,
+            "reinforcements": r.connect.outcome.reinforcements,
+            "weak_points_before": r.connect.weak_points_before,
         },
         "weak_points": d.weak_points,
         "obstacles": d.obstacles,

@@ -1,0 +1,173 @@
+//! Reinforcing weak points: a brick whose loss would split the sculpture
+//! is re-tiled together with the bricks around it, and a tiling is kept
+//! when the whole layout then has fewer weak points, no more pieces and no
+//! deeper shortfall.
+
+use super::exact_tiling::best_tilings;
+use super::relayout::{MAX_EXACT_CELLS, RelayoutOutcome, SEARCH_BUDGET, labels};
+use super::weak_points::weak_points_in;
+use super::window::Tiling;
+use crate::brick::{Brick, BrickGrid, LayoutIndex};
+use crate::config::BrickLibrary;
+use crate::refine::TypeCounts;
+use crate::union_find::UnionFind;
+use bevy::platform::collections::{HashMap, HashSet};
+use glam::IVec3;
+
+/// Tilings of a window weighed per weak point...
+const CANDIDATES: usize = 8;
+/// ...and how many of them, most contacts first, are checked against the
+/// whole layout.
+const CHECKED: usize = 2;
+
+/// Tries the weak points not in `tried` in layout order until one
+/// re-tiling lowers the count; returns whether one did. Every weak point
+/// tried is added to `tried`; at most `max_tries` are tried in all, and
+/// each try counts as a window search.
+///
+/// The window's search treats every outside brick it touches as a piece of
+/// its own, so the tilings it returns tie together as many of them as
+/// possible; one that ties all of them can never split the layout (every
+/// path through the old window goes through the new one), others are
+/// checked. Of those that tie no fewer than the old bricks and have no
+/// fewer contacts, the ones with the most contacts are checked against the
+/// whole layout's weak points.
+pub fn reinforce_round(
+    index: &mut LayoutIndex,
+    library: &BrickLibrary,
+    out: &mut RelayoutOutcome,
+    max_searches: usize,
+    max_tries: usize,
+    tried: &mut HashSet<IVec3>,
+) -> bool {
+    let weak = weak_points_in(index);
+    let (_, pieces) = labels(index);
+    let excess = TypeCounts::of(index, library).excess();
+    let counts = TypeCounts::of(index, library);
+    for w in &weak {
+        if tried.len() >= max_tries || out.relayouts_tried >= max_searches {
+            return false;
+        }
+        if !tried.insert(w.pos) {
+            continue;
+        }
+        out.relayouts_tried += 1;
+        let Some(k) = index.key_at(w.pos) else {
+            continue;
+        };
+        let mut region = vec![k];
+        region.extend(index.horizontal_neighbours(w));
+        region.extend(index.vertical_neighbours(w));
+        // Tall bricks stay: the window is re-tiled in single layers.
+        region.retain(|&r| {
+            let b = index.brick(r);
+            b.color == w.color && b.dims.y == 1
+        });
+        if !region.contains(&k) {
+            continue;
+        }
+        region.sort_unstable();
+        region.dedup();
+        let saved: Vec<Brick> = region.iter().map(|&r| index.brick(r)).collect();
+        let cells: Vec<IVec3> = saved
+            .iter()
+            .flat_map(|b| b.cells().collect::<Vec<_>>())
+            .collect();
+        if cells.len() > MAX_EXACT_CELLS {
+            continue;
+        }
+        let before = contacts(index, &region);
+        let pieces_before = local_pieces(index, &region);
+        let mut limit = counts.allowing_current_use();
+        for (&r, b) in region.iter().zip(&saved) {
+            index.remove(r);
+            limit.replace(&[b.dims], &[]);
+        }
+        let outside: HashMap<IVec3, u32> = cells
+            .iter()
+            .flat_map(|&c| [c + IVec3::Y, c - IVec3::Y])
+            .filter_map(|v| index.key_at(v).map(|k| (v, k)))
+            .collect();
+        let tilings = best_tilings(
+            &cells,
+            &outside,
+            library,
+            limit,
+            SEARCH_BUDGET,
+            w.color,
+            CANDIDATES,
+        );
+        let mut ranked: Vec<(usize, Tiling)> = tilings
+            .into_iter()
+            .filter(|t| t.local_components <= pieces_before)
+            .map(|t| {
+                let keys: Vec<u32> = t.bricks.iter().map(|b| index.insert(*b)).collect();
+                let n = contacts(index, &keys);
+                for &k in &keys {
+                    index.remove(k);
+                }
+                (n, t)
+            })
+            .filter(|(n, _)| *n >= before)
+            .collect();
+        ranked.sort_by_key(|(n, _)| std::cmp::Reverse(*n));
+        for (_, t) in ranked.into_iter().take(CHECKED) {
+            let keys: Vec<u32> = t.bricks.iter().map(|b| index.insert(*b)).collect();
+            if TypeCounts::of(index, library).excess() <= excess
+                && (t.local_components == 1 || labels(index).1 <= pieces)
+                && weak_points_in(index).len() < weak.len()
+            {
+                out.reinforcements += 1;
+                return true;
+            }
+            for k in keys {
+                index.remove(k);
+            }
+        }
+        for b in saved {
+            index.insert(b);
+        }
+    }
+    false
+}
+
+/// Pieces among `keys` and the bricks they touch, joined only through
+/// contacts of `keys`: what the window search scores.
+fn local_pieces(index: &LayoutIndex, keys: &[u32]) -> usize {
+    let mut nodes: HashMap<u32, u32> = HashMap::new();
+    let mut edges = Vec::new();
+    for &k in keys {
+        for n in index.vertical_neighbours(&index.brick(k)) {
+            edges.push((k, n));
+        }
+    }
+    for &(a, b) in &edges {
+        for k in [a, b] {
+            let next = nodes.len() as u32;
+            nodes.entry(k).or_insert(next);
+        }
+    }
+    for &k in keys {
+        let next = nodes.len() as u32;
+        nodes.entry(k).or_insert(next);
+    }
+    let mut uf = UnionFind::new(nodes.len());
+    let mut pieces = nodes.len();
+    for (a, b) in edges {
+        if uf.union(nodes[&a], nodes[&b]) {
+            pieces -= 1;
+        }
+    }
+    pieces
+}
+
+/// Distinct pairs of bricks in vertical contact with at least one of `keys`.
+fn contacts(index: &LayoutIndex, keys: &[u32]) -> usize {
+    let mut pairs: HashSet<(u32, u32)> = HashSet::new();
+    for &k in keys {
+        for n in index.vertical_neighbours(&index.brick(k)) {
+            pairs.insert((k.min(n), k.max(n)));
+        }
+    }
+    pairs.len()
+}

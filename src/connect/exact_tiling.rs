@@ -48,6 +48,8 @@ struct Search {
     largest: usize,
     counts: TypeCounts,
     placed: Vec<Brick>,
+    /// Scratch space for scoring.
+    uf: UnionFind,
     /// The tilings of the fewest components found, at most `keep`.
     found: Vec<Tiling>,
     keep: usize,
@@ -114,6 +116,7 @@ pub fn best_tilings(
         labels: label_index.len(),
         counts,
         placed: Vec::new(),
+        uf: UnionFind::new(0),
         found: Vec::new(),
         keep,
         nodes: 0,
@@ -182,7 +185,7 @@ impl Search {
     }
 
     /// A lower bound on the components of any completion of this branch.
-    fn fewest_possible(&self) -> usize {
+    fn fewest_possible(&mut self) -> usize {
         let open = self
             .contacts
             .iter()
@@ -194,9 +197,9 @@ impl Search {
     }
 
     /// Components among the placed bricks and the outside parts they touch.
-    fn score(&self) -> usize {
-        let mut uf = UnionFind::new(self.labels + self.placed.len());
+    fn score(&mut self) -> usize {
         let mut sets = self.labels + self.placed.len();
+        self.uf.reset(sets);
         for &(i, to) in &self.contacts {
             let a = self.owner[i];
             let b = match to {
@@ -204,7 +207,7 @@ impl Search {
                 Contact::Outside(l) => l,
                 Contact::Inside(_) => continue,
             };
-            if a != FREE && uf.union((self.labels + a) as u32, b as u32) {
+            if a != FREE && self.uf.union((self.labels + a) as u32, b as u32) {
                 sets -= 1;
             }
         }

@@ -24,7 +24,7 @@ use crate::refine::TypeCounts;
 use crate::voxel::VoxelGrid;
 use bevy::platform::collections::HashSet;
 use bevy::prelude::*;
-use reinforce::reinforce_round;
+use reinforce::reinforce_pass;
 use std::time::Instant;
 
 /// What the connect stage did and found.
@@ -50,6 +50,9 @@ pub struct ConnectReport {
 struct ConnectWork {
     prover: Prover,
     weak_tried: HashSet<IVec3>,
+    /// No boundary pair could be joined: reinforcing never changes which
+    /// pieces there are, so joining is not tried again until a bridge is.
+    joins_exhausted: bool,
 }
 
 pub(crate) fn plugin(app: &mut App) {
@@ -79,6 +82,7 @@ fn start_connect(world: &mut World) {
     world.insert_resource(ConnectWork {
         prover: Prover::new(&voxels, &library),
         weak_tried: HashSet::new(),
+        joins_exhausted: false,
     });
     world
         .resource_mut::<RunTimes>()
@@ -154,6 +158,7 @@ fn connect_round(world: &mut World) {
     if bridged {
         // The voxels changed: every proof starts over.
         work.prover = Prover::new(&voxels_of(&index), &settings.library);
+        work.joins_exhausted = false;
         report
             .obstacles
             .retain(|o| o.kind != ObstacleKind::SideBySide);
@@ -168,22 +173,27 @@ fn connect_round(world: &mut World) {
     // Once nothing more joins, weak points are re-tiled where that removes
     // some.
     let searches = connect.max_searches as usize;
-    let progressed = bridged
-        || working
-            && (relayout_round(
-                &mut index,
-                &settings.library,
-                &mut outcome,
-                searches,
-                &work.prover,
-            ) || reinforce_round(
-                &mut index,
-                &settings.library,
-                &mut outcome,
-                searches,
-                connect.max_reinforcements as usize,
-                &mut work.weak_tried,
-            ));
+    let mut progressed = bridged;
+    if working && !progressed && !work.joins_exhausted {
+        progressed = relayout_round(
+            &mut index,
+            &settings.library,
+            &mut outcome,
+            searches,
+            &work.prover,
+        );
+        work.joins_exhausted = !progressed;
+    }
+    if working && !progressed {
+        progressed = reinforce_pass(
+            &mut index,
+            &settings.library,
+            &mut outcome,
+            searches,
+            connect.max_reinforcements as usize,
+            &mut work.weak_tried,
+        );
+    }
     world.insert_resource(work);
     if progressed {
         sync_world(world, &index.layout());

@@ -4,7 +4,7 @@
 //! deeper shortfall.
 
 use super::exact_tiling::best_tilings;
-use super::relayout::{MAX_EXACT_CELLS, RelayoutOutcome, SEARCH_BUDGET, labels};
+use super::relayout::{MAX_EXACT_CELLS, RelayoutOutcome, labels};
 use super::weak_points::weak_points_in;
 use super::window::Tiling;
 use crate::brick::{Brick, BrickGrid, LayoutIndex};
@@ -14,16 +14,20 @@ use crate::union_find::UnionFind;
 use bevy::platform::collections::{HashMap, HashSet};
 use glam::IVec3;
 
+/// Search nodes per reinforcing window: a quick look, since most weak
+/// points are where the shape itself is thin and no tiling helps.
+const REINFORCE_BUDGET: usize = 500;
 /// Tilings of a window weighed per weak point...
-const CANDIDATES: usize = 8;
+const CANDIDATES: usize = 4;
 /// ...and how many of them, most contacts first, are checked against the
 /// whole layout.
 const CHECKED: usize = 2;
 
-/// Tries the weak points not in `tried` in layout order until one
-/// re-tiling lowers the count; returns whether one did. Every weak point
-/// tried is added to `tried`; at most `max_tries` are tried in all, and
-/// each try counts as a window search.
+/// One pass over the weak points not in `tried`, in layout order, keeping
+/// every re-tiling that lowers the count; returns whether one did. Every
+/// weak point tried is added to `tried`; at most `max_tries` are tried in
+/// all, and each try counts as a window search. A tiling never uses more
+/// of a type than the user owns or than the layout used already.
 ///
 /// The window's search treats every outside brick it touches as a piece of
 /// its own, so the tilings it returns tie together as many of them as
@@ -32,7 +36,7 @@ const CHECKED: usize = 2;
 /// checked. Of those that tie no fewer than the old bricks and have no
 /// fewer contacts, the ones with the most contacts are checked against the
 /// whole layout's weak points.
-pub fn reinforce_round(
+pub fn reinforce_pass(
     index: &mut LayoutIndex,
     library: &BrickLibrary,
     out: &mut RelayoutOutcome,
@@ -41,18 +45,20 @@ pub fn reinforce_round(
     tried: &mut HashSet<IVec3>,
 ) -> bool {
     let weak = weak_points_in(index);
+    let mut current = weak.len();
     let (_, pieces) = labels(index);
-    let excess = TypeCounts::of(index, library).excess();
-    let counts = TypeCounts::of(index, library);
-    for w in &weak {
+    let mut counts = TypeCounts::of(index, library);
+    let mut any = false;
+    'points: for w in &weak {
         if tried.len() >= max_tries || out.relayouts_tried >= max_searches {
-            return false;
+            break;
         }
         if !tried.insert(w.pos) {
             continue;
         }
         out.relayouts_tried += 1;
-        let Some(k) = index.key_at(w.pos) else {
+        // An earlier re-tiling of this pass may have taken it away.
+        let Some(k) = index.key_at(w.pos).filter(|&k| index.brick(k) == *w) else {
             continue;
         };
         let mut region = vec![k];
@@ -93,7 +99,7 @@ pub fn reinforce_round(
             &outside,
             library,
             limit,
-            SEARCH_BUDGET,
+            REINFORCE_BUDGET,
             w.color,
             CANDIDATES,
         );
@@ -113,12 +119,15 @@ pub fn reinforce_round(
         ranked.sort_by_key(|(n, _)| std::cmp::Reverse(*n));
         for (_, t) in ranked.into_iter().take(CHECKED) {
             let keys: Vec<u32> = t.bricks.iter().map(|b| index.insert(*b)).collect();
-            if TypeCounts::of(index, library).excess() <= excess
-                && (t.local_components == 1 || labels(index).1 <= pieces)
-                && weak_points_in(index).len() < weak.len()
-            {
-                out.reinforcements += 1;
-                return true;
+            if t.local_components == 1 || labels(index).1 <= pieces {
+                let now = weak_points_in(index).len();
+                if now < current {
+                    current = now;
+                    counts = TypeCounts::of(index, library);
+                    out.reinforcements += 1;
+                    any = true;
+                    continue 'points;
+                }
             }
             for k in keys {
                 index.remove(k);
@@ -128,7 +137,7 @@ pub fn reinforce_round(
             index.insert(b);
         }
     }
-    false
+    any
 }
 
 /// Pieces among `keys` and the bricks they touch, joined only through

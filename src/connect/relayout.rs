@@ -98,6 +98,10 @@ pub fn relayout_round(
     }
     let counts = TypeCounts::of(index, library);
     let excess = counts.excess();
+    // Greedy windows stay within a quarter of the model: past that, the
+    // window is mostly bricks that were never in question.
+    let voxels: usize = index.keys().map(|k| index.brick(k).volume() as usize).sum();
+    let greedy_cells = (voxels / 4).clamp(MAX_EXACT_CELLS, MAX_WINDOW_CELLS);
     // Pairs by pivot: a failed attempt puts its bricks back under new keys.
     let pairs: Vec<_> = boundary_pairs(index, &labels, 6)
         .into_iter()
@@ -136,6 +140,7 @@ pub fn relayout_round(
             count,
             counts: &counts,
             search,
+            greedy_cells,
         };
         if try_relayout(index, library, a, b, &start) {
             out.relayouts_kept += 1;
@@ -150,6 +155,8 @@ struct Attempt<'a> {
     count: usize,
     counts: &'a TypeCounts,
     search: Search,
+    /// The largest greedy window.
+    greedy_cells: usize,
 }
 
 /// How a window is re-tiled.
@@ -157,7 +164,7 @@ struct Attempt<'a> {
 enum Search {
     /// Exact search, on windows of up to `MAX_EXACT_CELLS`.
     Exact,
-    /// Greedy restarts, on windows of up to `MAX_WINDOW_CELLS`.
+    /// Greedy restarts, on windows of up to `Attempt::greedy_cells`.
     Greedy,
 }
 
@@ -199,7 +206,7 @@ fn try_relayout(
             .sum();
         let most = match at.search {
             Search::Exact => MAX_EXACT_CELLS,
-            Search::Greedy => MAX_WINDOW_CELLS,
+            Search::Greedy => at.greedy_cells,
         };
         if cells > most || region.len() == before && before > 2 {
             return false; // too big, or nothing more to grow into

@@ -86,9 +86,11 @@ pub fn stage_line(world: &World) -> String {
         PipelineState::Connect => {
             let r = world.resource::<ConnectReport>();
             format!(
-                "connect: round {}, {} components",
+                "connect: round {}, {} components, {} weak points reinforced, {} bridging voxels",
                 r.rounds + 1,
-                r.components_after
+                r.components_after,
+                r.outcome.reinforcements,
+                r.bridging_voxels.len()
             )
         }
         PipelineState::Instruct => "order".into(),

@@ -69,28 +69,11 @@ fn every_connect_round_keeps_the_cover_and_never_adds_components() {
 
 #[test]
 fn blocks_meeting_along_an_edge_are_proven_impossible() {
-    let dir = std::env::temp_dir().join("legolizer-connect-edge");
-    std::fs::create_dir_all(&dir).unwrap();
     // Two 2x2x2 blocks that share only the edge x = 2, y = 2.
-    let mut cells = Vec::new();
-    for (ox, oy) in [(0, 0), (2, 2)] {
-        for y in 0..2 {
-            for z in 0..2 {
-                for x in 0..2 {
-                    cells.push(format!("[{}, {}, {z}]", ox + x, oy + y));
-                }
-            }
-        }
-    }
-    let model = dir.join("edge.json");
-    std::fs::write(
-        &model,
-        format!(
-            r#"{{"dims": [4, 4, 2], "origin": [0, 0, 0], "voxel_size": [1, 1, 1], "cells": [{}]}}"#,
-            cells.join(",")
-        ),
-    )
-    .unwrap();
+    let mut cells = block([0, 0, 0], [2, 2, 2]);
+    cells.extend(block([2, 2, 0], [4, 4, 2]));
+    let model = voxel_model("edge", [4, 4, 2], &cells);
+    let dir = model.parent().unwrap().to_path_buf();
     let config = dir.join("keep.ron");
     let text = include_str!("../config/default.ron")
         .replace("remove_isolated: true", "remove_isolated: false")
@@ -126,30 +109,39 @@ fn blocks_meeting_along_an_edge_are_proven_impossible() {
     assert!(ldr.contains("touches the rest only along an edge"));
 }
 
+/// The voxels of the box from `lo` to `hi` (exclusive).
+fn block(lo: [i32; 3], hi: [i32; 3]) -> Vec<[i32; 3]> {
+    let mut out = Vec::new();
+    for y in lo[1]..hi[1] {
+        for z in lo[2]..hi[2] {
+            for x in lo[0]..hi[0] {
+                out.push([x, y, z]);
+            }
+        }
+    }
+    out
+}
+
+/// Writes a JSON voxel model into its own temporary folder.
+fn voxel_model(name: &str, dims: [u32; 3], cells: &[[i32; 3]]) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("legolizer-connect-{name}"));
+    std::fs::create_dir_all(&dir).unwrap();
+    let model = dir.join(format!("{name}.json"));
+    let doc = serde_json::json!({
+        "dims": dims,
+        "origin": [0, 0, 0],
+        "voxel_size": [1, 1, 1],
+        "cells": cells,
+    });
+    std::fs::write(&model, doc.to_string()).unwrap();
+    model
+}
+
 /// A solid 6x5x6 box, hollowed to a floor two layers thick, one-voxel
 /// walls and a lid of one layer: with bricks of at most 2x2, none from the
 /// rim reaches the lid's middle.
 fn lidded_box() -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join("legolizer-connect-lid");
-    std::fs::create_dir_all(&dir).unwrap();
-    let mut cells = Vec::new();
-    for y in 0..5 {
-        for z in 0..6 {
-            for x in 0..6 {
-                cells.push(format!("[{x}, {y}, {z}]"));
-            }
-        }
-    }
-    let model = dir.join("box.json");
-    std::fs::write(
-        &model,
-        format!(
-            r#"{{"dims": [6, 5, 6], "origin": [0, 0, 0], "voxel_size": [1, 1, 1], "cells": [{}]}}"#,
-            cells.join(",")
-        ),
-    )
-    .unwrap();
-    model
+    voxel_model("lid", [6, 5, 6], &block([0, 0, 0], [6, 5, 6]))
 }
 
 #[test]

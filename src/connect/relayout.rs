@@ -2,10 +2,11 @@
 //! 2013). Two bricks side by side in different components are joined by
 //! merging them when their sizes allow; otherwise the bricks around their
 //! shared boundary, in its layer and the layers just above and below, are
-//! taken out and the window re-tiled by exact search for the tiling that
-//! joins the most. A round keeps its change only when it lowers the number
-//! of components without using more bricks than the user owns, so the stage
-//! never makes a layout worse.
+//! taken out and the window re-tiled, by exact search for the tiling that
+//! joins the most on small windows, by greedy restarts on bigger ones. A
+//! round keeps its change only when it lowers the number of components
+//! without deepening a shortfall, so the stage never makes a layout worse
+//! (a layout already short of bricks may go shorter to become one piece).
 
 use super::exact_tiling::best_tilings;
 use super::feasibility::Prover;
@@ -168,10 +169,11 @@ enum Search {
     Greedy,
 }
 
-/// Re-tiles the neighbourhood of the boundary between `a` and `b` by exact
-/// search; keeps the result only if the layout then has fewer components
-/// and no more bricks beyond the quantities than before. The window grows
-/// by one ring of bricks when it fails.
+/// Re-tiles the neighbourhood of the boundary between `a` and `b` the way
+/// `at.search` says; keeps the result only if the layout then has fewer
+/// components and, unless it was short of bricks already, no more bricks
+/// beyond the quantities than before. The window grows by one ring of
+/// bricks when it fails.
 ///
 /// The search scores tilings against the components of the layout without
 /// the window; a tiling that promises fewer components is checked exactly.

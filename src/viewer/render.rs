@@ -79,8 +79,10 @@ fn attach_meshes(
 ) {
     let a = aspect(&request);
     let grey = assets.material([160, 165, 169], &mut materials);
+    // `try_insert`: a connect round later this frame may already have
+    // replaced the brick.
     for (e, pos, dims) in &added {
-        commands.entity(e).insert((
+        commands.entity(e).try_insert((
             Mesh3d(assets.mesh(dims.0, a, &mut meshes)),
             MeshMaterial3d(grey.clone()),
             Transform::from_translation(brick_center(pos.0, dims.0, a)),

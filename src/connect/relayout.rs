@@ -109,11 +109,16 @@ pub fn relayout_round(
         .map(|(a, b)| (index.brick(a).pos, index.brick(b).pos))
         .collect();
     // Every pair with small exact windows first, then every pair with
-    // greedy windows that grow bigger: the exact search's best tiling
-    // leaves later rounds the most room.
-    for (search, &(pa, pb)) in [Search::Exact, Search::Greedy]
-        .into_iter()
-        .flat_map(|s| pairs.iter().map(move |p| (s, p)))
+    // greedy windows that grow bigger, then every pair with a longer exact
+    // search: the exact search's best tiling leaves later rounds the most
+    // room, and most joins need only a quick one.
+    for (search, &(pa, pb)) in [
+        Search::Exact(QUICK_BUDGET),
+        Search::Greedy,
+        Search::Exact(SEARCH_BUDGET),
+    ]
+    .into_iter()
+    .flat_map(|s| pairs.iter().map(move |p| (s, p)))
     {
         if out.relayouts_tried >= max_searches {
             return false;
@@ -125,7 +130,7 @@ pub fn relayout_round(
         if ba.cells().chain(bb.cells()).any(|c| prover.is_stuck(c)) {
             continue;
         }
-        if search == Search::Exact
+        if search == Search::Exact(QUICK_BUDGET)
             && let Ok(merged) = try_merge(&ba, &bb, library)
         {
             let mut after = counts.clone();
@@ -163,8 +168,9 @@ struct Attempt<'a> {
 /// How a window is re-tiled.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Search {
-    /// Exact search, on windows of up to `MAX_EXACT_CELLS`.
-    Exact,
+    /// Exact search within this many nodes, on windows of up to
+    /// `MAX_EXACT_CELLS`.
+    Exact(usize),
     /// Greedy restarts, on windows of up to `Attempt::greedy_cells`.
     Greedy,
 }
@@ -207,7 +213,7 @@ fn try_relayout(
             .map(|&k| index.brick(k).volume() as usize)
             .sum();
         let most = match at.search {
-            Search::Exact => MAX_EXACT_CELLS,
+            Search::Exact(_) => MAX_EXACT_CELLS,
             Search::Greedy => at.greedy_cells,
         };
         if cells > most || region.len() == before && before > 2 {
@@ -238,17 +244,11 @@ fn try_relayout(
         }
         let joins = |t: &Tiling| outside_count - touched.len() + t.local_components < at.count;
         let search = |counts: &TypeCounts| match at.search {
-            Search::Exact => best_tilings(
-                &cells,
-                &outside,
-                library,
-                counts.clone(),
-                SEARCH_BUDGET,
-                color,
-                1,
-            )
-            .into_iter()
-            .find(|t| joins(t)),
+            Search::Exact(budget) => {
+                best_tilings(&cells, &outside, library, counts.clone(), budget, color, 1)
+                    .into_iter()
+                    .find(|t| joins(t))
+            }
             Search::Greedy => (0..restarts(cells.len()))
                 .filter_map(|seed| {
                     greedy_tiling(
@@ -302,5 +302,7 @@ fn restarts(cells: usize) -> u64 {
 
 /// Voxels re-tiled by the greedy restarts of one window, in all.
 const GREEDY_WORK: u64 = 2_000;
-/// Search nodes per window.
-pub(super) const SEARCH_BUDGET: usize = 5_000;
+/// Search nodes per exact window: a quick look at every pair first, the
+/// full search when nothing else has joined any.
+const QUICK_BUDGET: usize = 1_000;
+const SEARCH_BUDGET: usize = 5_000;

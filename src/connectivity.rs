@@ -60,27 +60,19 @@ pub fn brick_components(layout: &Layout) -> BrickComponents {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::brick::{Brick, BrickColor};
-    use glam::{IVec3, UVec3};
-
-    fn b(pos: [i32; 3], dims: [u32; 3]) -> Brick {
-        Brick {
-            pos: IVec3::from_array(pos),
-            dims: UVec3::from_array(dims),
-            color: BrickColor::Wildcard,
-        }
-    }
+    use crate::brick::Brick;
+    use glam::UVec3;
 
     #[test]
     fn only_vertical_contact_connects() {
         let layout = Layout {
             dims: UVec3::new(6, 3, 2),
             bricks: vec![
-                b([0, 0, 0], [2, 1, 1]), // 0: bottom left
-                b([2, 0, 0], [2, 1, 1]), // 1: beside it: not connected by itself
-                b([1, 1, 0], [2, 1, 1]), // 2: bridges 0 and 1 from above
-                b([5, 0, 0], [1, 1, 1]), // 3: alone
-                b([5, 2, 1], [1, 1, 1]), // 4: above 3 but a layer apart
+                Brick::wildcard([0, 0, 0], [2, 1, 1]), // 0: bottom left
+                Brick::wildcard([2, 0, 0], [2, 1, 1]), // 1: beside it: not connected by itself
+                Brick::wildcard([1, 1, 0], [2, 1, 1]), // 2: bridges 0 and 1 from above
+                Brick::wildcard([5, 0, 0], [1, 1, 1]), // 3: alone
+                Brick::wildcard([5, 2, 1], [1, 1, 1]), // 4: above 3 but a layer apart
             ],
         };
         let c = brick_components(&layout);

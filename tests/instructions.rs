@@ -11,14 +11,6 @@ use legolizer::instruct::ldraw::{LdrawDoc, to_ldraw};
 use legolizer::instruct::parts::{part_counts, to_bricklink_xml, to_csv};
 use legolizer::instruct::{BuildPlan, build_order, group_steps, plan};
 
-fn b(pos: [i32; 3], dims: [u32; 3]) -> Brick {
-    Brick {
-        pos: IVec3::from_array(pos),
-        dims: UVec3::from_array(dims),
-        color: BrickColor::Wildcard,
-    }
-}
-
 fn library() -> BrickLibrary {
     Settings::embedded_default().library
 }
@@ -98,9 +90,9 @@ fn a_chiral_model_keeps_its_handedness() {
     let layout = Layout {
         dims: UVec3::new(4, 2, 4),
         bricks: vec![
-            b([0, 0, 0], [4, 1, 1]),
-            b([0, 0, 1], [1, 1, 3]),
-            b([0, 1, 3], [1, 1, 1]),
+            Brick::wildcard([0, 0, 0], [4, 1, 1]),
+            Brick::wildcard([0, 0, 1], [1, 1, 3]),
+            Brick::wildcard([0, 1, 3], [1, 1, 1]),
         ],
     }
     .sorted();
@@ -185,13 +177,13 @@ fn legs_are_finished_before_the_order_climbs() {
     // reached from the bar, and is built down right after it, before the
     // tower above the bar.
     let mut bricks = vec![
-        b([0, 3, 0], [4, 1, 1]),
-        b([0, 4, 0], [1, 1, 1]),
-        b([0, 5, 0], [1, 1, 1]),
+        Brick::wildcard([0, 3, 0], [4, 1, 1]),
+        Brick::wildcard([0, 4, 0], [1, 1, 1]),
+        Brick::wildcard([0, 5, 0], [1, 1, 1]),
     ];
     for y in 0..3 {
-        bricks.push(b([0, y, 0], [1, 1, 1]));
-        bricks.push(b([3, y, 0], [1, 1, 1]));
+        bricks.push(Brick::wildcard([0, y, 0], [1, 1, 1]));
+        bricks.push(Brick::wildcard([3, y, 0], [1, 1, 1]));
     }
     let layout = Layout {
         dims: UVec3::new(4, 6, 1),

@@ -12,14 +12,6 @@ use legolizer::refine::{
     split_hanging,
 };
 
-fn b(pos: [i32; 3], dims: [u32; 3]) -> Brick {
-    Brick {
-        pos: IVec3::from_array(pos),
-        dims: UVec3::from_array(dims),
-        color: BrickColor::Wildcard,
-    }
-}
-
 fn index(dims: [u32; 3], bricks: Vec<Brick>) -> LayoutIndex {
     Layout {
         dims: UVec3::from_array(dims),
@@ -53,9 +45,9 @@ fn a_hanging_brick_and_its_neighbours_are_split() {
     let mut idx = index(
         [6, 2, 2],
         vec![
-            b([0, 0, 0], [4, 1, 1]),
-            b([0, 1, 0], [4, 1, 1]),
-            b([0, 1, 1], [2, 1, 1]),
+            Brick::wildcard([0, 0, 0], [4, 1, 1]),
+            Brick::wildcard([0, 1, 0], [4, 1, 1]),
+            Brick::wildcard([0, 1, 1], [2, 1, 1]),
         ],
     );
     assert_eq!(
@@ -73,13 +65,18 @@ fn a_hanging_brick_and_its_neighbours_are_split() {
         6
     );
     assert!(
-        layout.bricks.contains(&b([0, 0, 0], [4, 1, 1])),
+        layout
+            .bricks
+            .contains(&Brick::wildcard([0, 0, 0], [4, 1, 1])),
         "the bottom brick is not touched"
     );
     // Connected layouts are left alone.
     let mut idx = index(
         [4, 2, 1],
-        vec![b([0, 0, 0], [4, 1, 1]), b([0, 1, 0], [2, 1, 1])],
+        vec![
+            Brick::wildcard([0, 0, 0], [4, 1, 1]),
+            Brick::wildcard([0, 1, 0], [2, 1, 1]),
+        ],
     );
     assert_eq!(split_hanging(&mut idx), 0);
 }
@@ -88,9 +85,9 @@ fn a_hanging_brick_and_its_neighbours_are_split() {
 fn an_l_conflict_gets_a_voxel_in_its_corner() {
     // Three lone 1x1s in an L around the empty (1, 0, 0).
     let bricks = vec![
-        b([0, 0, 0], [1, 1, 1]),
-        b([0, 0, 1], [1, 1, 1]),
-        b([1, 0, 1], [1, 1, 1]),
+        Brick::wildcard([0, 0, 0], [1, 1, 1]),
+        Brick::wildcard([0, 0, 1], [1, 1, 1]),
+        Brick::wildcard([1, 0, 1], [1, 1, 1]),
     ];
     let mut idx = index([2, 1, 2], bricks.clone());
     assert_eq!(
@@ -107,9 +104,9 @@ fn an_l_conflict_gets_a_voxel_in_its_corner() {
     let mut idx = index(
         [2, 2, 2],
         vec![
-            b([0, 0, 0], [1, 1, 2]),
-            b([1, 0, 1], [1, 1, 1]),
-            b([0, 1, 0], [2, 1, 2]),
+            Brick::wildcard([0, 0, 0], [1, 1, 2]),
+            Brick::wildcard([1, 0, 1], [1, 1, 1]),
+            Brick::wildcard([0, 1, 0], [2, 1, 2]),
         ],
     );
     assert!(fill_l_conflicts(&mut idx, |_| true).is_empty());
@@ -157,7 +154,10 @@ fn feasible_quantities_are_met() {
     let lib = library(&[(1, 1, 10), (1, 2, 10), (1, 4, 1)]);
     let mut idx = index(
         [4, 2, 1],
-        vec![b([0, 0, 0], [4, 1, 1]), b([0, 1, 0], [4, 1, 1])],
+        vec![
+            Brick::wildcard([0, 0, 0], [4, 1, 1]),
+            Brick::wildcard([0, 1, 0], [4, 1, 1]),
+        ],
     );
     let fit = fit_quantities(&mut idx, &lib);
     assert!(fit.shortfalls.is_empty(), "{:?}", fit.shortfalls);
@@ -171,7 +171,12 @@ fn feasible_quantities_are_met() {
 fn infeasible_quantities_are_reported_exactly() {
     // A column of three 1x1s with two owned: nothing else fits.
     let lib = library(&[(1, 1, 2), (1, 2, 10)]);
-    let mut idx = index([1, 3, 1], (0..3).map(|y| b([0, y, 0], [1, 1, 1])).collect());
+    let mut idx = index(
+        [1, 3, 1],
+        (0..3)
+            .map(|y| Brick::wildcard([0, y, 0], [1, 1, 1]))
+            .collect(),
+    );
     let fit = fit_quantities(&mut idx, &lib);
     assert_eq!(
         fit.shortfalls,
@@ -192,9 +197,9 @@ fn quantity_fitting_never_disconnects() {
     let mut idx = index(
         [4, 2, 1],
         vec![
-            b([0, 0, 0], [1, 1, 1]),
-            b([3, 0, 0], [1, 1, 1]),
-            b([0, 1, 0], [4, 1, 1]),
+            Brick::wildcard([0, 0, 0], [1, 1, 1]),
+            Brick::wildcard([3, 0, 0], [1, 1, 1]),
+            Brick::wildcard([0, 1, 0], [4, 1, 1]),
         ],
     );
     let fit = fit_quantities(&mut idx, &lib);

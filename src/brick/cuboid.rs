@@ -20,6 +20,16 @@ pub enum Axis {
 }
 
 impl Brick {
+    /// A brick of no particular colour from plain coordinates: the
+    /// shorthand for layouts written out by hand.
+    pub fn wildcard(pos: [i32; 3], dims: [u32; 3]) -> Self {
+        Self {
+            pos: IVec3::from_array(pos),
+            dims: UVec3::from_array(dims),
+            color: BrickColor::Wildcard,
+        }
+    }
+
     pub fn unit(pos: IVec3, color: BrickColor) -> Self {
         Self {
             pos,

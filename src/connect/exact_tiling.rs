@@ -214,3 +214,46 @@ impl Search {
         sets
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::brick::Layout;
+    use crate::config::Settings;
+
+    #[test]
+    fn the_fewest_pieces_win_and_only_they_are_kept() {
+        // Four voxels in a row; below the first and the last, two pieces.
+        let cells: Vec<IVec3> = (0..4).map(|x| IVec3::new(x, 1, 0)).collect();
+        let outside = HashMap::from_iter([(IVec3::new(0, 0, 0), 7), (IVec3::new(3, 0, 0), 9)]);
+        let lib = Settings::embedded_default().library;
+        let counts = TypeCounts::of(&Layout::default().index(), &lib);
+        let found = best_tilings(
+            &cells,
+            &outside,
+            &lib,
+            counts.clone(),
+            5_000,
+            BrickColor::Wildcard,
+            3,
+        );
+        // Only a 1x4 joins both pieces.
+        assert_eq!(found.len(), 1);
+        assert_eq!(found[0].local_components, 1);
+        assert_eq!(found[0].bricks[0].dims, UVec3::new(4, 1, 1));
+        // Without it the best is two pieces, and there are several ways.
+        let short = lib.restricted_to(&["1x1".to_string(), "1x2".to_string(), "1x3".to_string()]);
+        let counts = TypeCounts::of(&Layout::default().index(), &short);
+        let found = best_tilings(
+            &cells,
+            &outside,
+            &short,
+            counts,
+            5_000,
+            BrickColor::Wildcard,
+            3,
+        );
+        assert_eq!(found.len(), 3);
+        assert!(found.iter().all(|t| t.local_components == 2));
+    }
+}

@@ -1,16 +1,18 @@
 //! Greedy re-tiling of a window, for windows too big for the exact search:
 //! the window's cells start as 1x1 pieces and are merged into library
-//! footprints, always taking the footprint that joins the most distinct
-//! components next (the boundary re-merge of Testuz, Schwartzburg & Pauly,
-//! 2013, whose score rewards a brick for every component it joins).
+//! footprints, always taking next the footprint that joins components best
+//! (the boundary re-merge of Testuz, Schwartzburg & Pauly, 2013, whose
+//! score rewards a brick for every component it joins). What "best" means
+//! differs between restarts (see `priority`): joining the most, joining
+//! onto the biggest piece, or the biggest loose piece first.
 //!
 //! Merging never loses a connection (the merged brick touches everything
 //! its parts touched), so the component count only falls as the merges go
 //! on. Every footprint that can ever be placed is a valid candidate at the
-//! start, when all pieces are 1x1, and a candidate's gain only falls as
-//! components join, so a max-heap with lazy re-scoring gives the exact
-//! greedy order. Ties are broken by area (fewer bricks), then by a seeded
-//! hash: each seed is one reproducible restart.
+//! start, when all pieces are 1x1; the heap holds them all and re-scores a
+//! candidate lazily when it comes out, putting it back if its score
+//! changed. Ties are broken by area (fewer bricks), then by a seeded hash:
+//! each seed is one reproducible restart.
 
 use super::window::{Tiling, flat_footprints};
 use crate::brick::{Brick, BrickColor};
@@ -22,10 +24,11 @@ use glam::{IVec3, UVec3};
 use std::collections::BinaryHeap;
 
 /// Tiles `cells` greedily with the library's one-layer footprints, the
-/// result scored like `exact_tiling::best_tiling`'s. `outside` gives the
+/// result scored like `exact_tiling::best_tilings`'s. `outside` gives the
 /// component label of the outside brick at voxels vertically next to the
-/// cells; only types with bricks to spare in `counts` are used. `None`
-/// when the pieces cannot all end as library bricks within the counts.
+/// cells, `outside_mass` the voxels of each such component; only types
+/// with bricks to spare in `counts` are used. `None` when the pieces
+/// cannot all end as library bricks within the counts.
 pub fn greedy_tiling(
     cells: &[IVec3],
     outside: &HashMap<IVec3, u32>,
@@ -235,4 +238,64 @@ fn mix(seed: u64, pos: IVec3, dims: UVec3) -> u64 {
         z ^= z >> 31;
     }
     z
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::brick::Layout;
+    use crate::config::Settings;
+
+    fn none_used(library: &BrickLibrary) -> TypeCounts {
+        TypeCounts::of(&Layout::default().index(), library)
+    }
+
+    #[test]
+    fn a_row_over_two_pieces_is_tiled_to_join_them() {
+        // Three voxels in a row; below the ends, two different pieces.
+        let cells: Vec<IVec3> = (0..3).map(|x| IVec3::new(x, 1, 0)).collect();
+        let outside = HashMap::from_iter([(IVec3::new(0, 0, 0), 7), (IVec3::new(2, 0, 0), 9)]);
+        let mass = HashMap::from_iter([(7, 10), (9, 3)]);
+        let lib = Settings::embedded_default().library;
+        let counts = none_used(&lib);
+        for seed in 0..5 {
+            let t = greedy_tiling(
+                &cells,
+                &outside,
+                &mass,
+                &lib,
+                counts.clone(),
+                BrickColor::Wildcard,
+                seed,
+            )
+            .expect("a tiling");
+            assert_eq!(t.local_components, 1, "seed {seed}");
+            assert_eq!(t.bricks.len(), 1, "one 1x3 over both");
+        }
+        // Without 1x3 bricks no tiling joins them.
+        let short = lib.restricted_to(&["1x1".to_string(), "1x2".to_string()]);
+        let t = greedy_tiling(
+            &cells,
+            &outside,
+            &mass,
+            &short,
+            none_used(&short),
+            BrickColor::Wildcard,
+            0,
+        )
+        .expect("a tiling");
+        assert_eq!(t.local_components, 2);
+        // Without 1x1 bricks a row of three cannot be tiled by 1x2 alone.
+        let pairs = lib.restricted_to(&["1x2".to_string()]);
+        let none = greedy_tiling(
+            &cells,
+            &outside,
+            &mass,
+            &pairs,
+            none_used(&pairs),
+            BrickColor::Wildcard,
+            0,
+        );
+        assert!(none.is_none());
+    }
 }

@@ -1,7 +1,8 @@
 //! The connect stage, beyond the seed: join the components the refinement
-//! left, find the bricks the sculpture hangs by, and prove it when no
-//! layout can connect the shape. One re-layout round runs per frame, so a
-//! viewer can watch the pieces join.
+//! left, prove it when no layout can connect the shape (and, if allowed,
+//! hold such a part up with hidden voxels), then re-tile around the bricks
+//! the sculpture hangs by. One round runs per frame, so a viewer can watch
+//! the pieces join.
 
 mod bridging;
 mod exact_tiling;
@@ -12,7 +13,6 @@ mod relayout;
 mod weak_points;
 mod window;
 
-pub use bridging::bridge_column;
 pub use feasibility::{Obstacle, ObstacleKind, Proof, Prover, obstacles};
 pub use relayout::{RelayoutOutcome, labels, relayout_round};
 pub use weak_points::weak_points;
@@ -24,6 +24,7 @@ use crate::refine::TypeCounts;
 use crate::voxel::VoxelGrid;
 use bevy::platform::collections::HashSet;
 use bevy::prelude::*;
+use bridging::bridge_column;
 use reinforce::reinforce_pass;
 use std::time::Instant;
 

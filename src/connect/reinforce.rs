@@ -180,3 +180,42 @@ fn contacts(index: &LayoutIndex, keys: &[u32]) -> usize {
     }
     pairs.len()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::brick::Layout;
+    use crate::config::Settings;
+    use glam::UVec3;
+
+    #[test]
+    fn a_bridge_of_one_brick_is_re_tiled_into_a_ring() {
+        // Two 2x2 below; above them a 2x2 across the middle and a 1x2 at
+        // each end: the middle brick and both lower ones are weak points.
+        let layout = Layout {
+            dims: UVec3::new(4, 2, 2),
+            bricks: vec![
+                Brick::wildcard([0, 0, 0], [2, 1, 2]),
+                Brick::wildcard([2, 0, 0], [2, 1, 2]),
+                Brick::wildcard([0, 1, 0], [1, 1, 2]),
+                Brick::wildcard([1, 1, 0], [2, 1, 2]),
+                Brick::wildcard([3, 1, 0], [1, 1, 2]),
+            ],
+        };
+        let mut index = layout.index();
+        assert_eq!(weak_points_in(&index).len(), 3);
+        let library = Settings::embedded_default().library;
+        let mut out = RelayoutOutcome::default();
+        let mut tried = HashSet::new();
+        assert!(reinforce_pass(
+            &mut index, &library, &mut out, 100, 100, &mut tried
+        ));
+        assert!(out.reinforcements >= 1);
+        let after = index.layout();
+        assert!(weak_points_in(&index).len() < 3, "{after:?}");
+        assert_eq!(labels(&index).1, 1);
+        let cells: usize = after.bricks.iter().map(|b| b.volume() as usize).sum();
+        assert_eq!(cells, 16);
+        assert!(after.bricks.iter().all(|b| library.find(b.dims).is_some()));
+    }
+}

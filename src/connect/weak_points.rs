@@ -81,22 +81,15 @@ fn cut_vertices(adjacency: &[Vec<usize>]) -> Vec<usize> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::brick::BrickColor;
-    use glam::{IVec3, UVec3};
-
-    fn b(pos: [i32; 3], dims: [u32; 3]) -> Brick {
-        Brick {
-            pos: IVec3::from_array(pos),
-            dims: UVec3::from_array(dims),
-            color: BrickColor::Wildcard,
-        }
-    }
+    use glam::UVec3;
 
     #[test]
     fn a_column_hangs_by_its_middle_bricks_and_a_ring_by_none() {
         let column = Layout {
             dims: UVec3::new(1, 4, 1),
-            bricks: (0..4).map(|y| b([0, y, 0], [1, 1, 1])).collect(),
+            bricks: (0..4)
+                .map(|y| Brick::wildcard([0, y, 0], [1, 1, 1]))
+                .collect(),
         };
         let cut: Vec<i32> = weak_points(&column).iter().map(|b| b.pos.y).collect();
         assert_eq!(cut, vec![1, 2]);
@@ -105,10 +98,10 @@ mod tests {
         let ring = Layout {
             dims: UVec3::new(4, 2, 2),
             bricks: vec![
-                b([0, 0, 0], [2, 1, 2]),
-                b([2, 0, 0], [2, 1, 2]),
-                b([1, 1, 0], [2, 1, 1]),
-                b([1, 1, 1], [2, 1, 1]),
+                Brick::wildcard([0, 0, 0], [2, 1, 2]),
+                Brick::wildcard([2, 0, 0], [2, 1, 2]),
+                Brick::wildcard([1, 1, 0], [2, 1, 1]),
+                Brick::wildcard([1, 1, 1], [2, 1, 1]),
             ],
         };
         assert!(weak_points(&ring).is_empty());

@@ -105,6 +105,10 @@ fn blocks_meeting_along_an_edge_are_proven_impossible() {
         stdout.contains("no layout can connect it: the part of 8 voxels at (x 2, y 2, z 0) touches the rest only along an edge"),
         "{stdout}"
     );
+    assert!(
+        stdout.contains("fix: the voxels themselves cannot be one piece"),
+        "{stdout}"
+    );
     let ldr = std::fs::read_to_string(&out).unwrap();
     assert!(ldr.contains("touches the rest only along an edge"));
 }

@@ -265,6 +265,16 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
         say!("wrote {}", path.display());
     }
     say!("{}", plan.diagnosis.summary());
+    if !plan.diagnosis.obstacles.is_empty() {
+        say!(
+            "  fix: the voxels themselves cannot be one piece; another --resolution or --up gives other voxels{}",
+            if settings.config.connect.bridging {
+                ""
+            } else {
+                ", and connect.bridging can hold parts up from inside the model"
+            }
+        );
+    }
     Ok(if plan.diagnosis.buildable {
         Outcome::Success
     } else {

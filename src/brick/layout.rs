@@ -78,6 +78,12 @@ impl LayoutIndex {
         brick
     }
 
+    /// One past the largest key handed out so far: the length of a table
+    /// indexed by key.
+    pub fn key_bound(&self) -> usize {
+        self.slots.len()
+    }
+
     pub fn keys(&self) -> impl Iterator<Item = u32> + '_ {
         self.slots
             .iter()

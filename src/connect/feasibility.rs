@@ -208,8 +208,8 @@ impl Prover {
     pub fn prove_loose(&mut self, index: &LayoutIndex) -> Vec<Proof> {
         let (labels, count) = labels(index);
         let mut parts: Vec<Vec<IVec3>> = vec![Vec::new(); count];
-        for (&k, &l) in &labels {
-            parts[l as usize].extend(index.brick(k).cells());
+        for k in index.keys() {
+            parts[labels[k as usize] as usize].extend(index.brick(k).cells());
         }
         for p in &mut parts {
             p.sort_unstable_by_key(|c| (c.y, c.z, c.x));

@@ -26,13 +26,13 @@ use std::collections::BinaryHeap;
 /// Tiles `cells` greedily with the library's one-layer footprints, the
 /// result scored like `exact_tiling::best_tilings`'s. `outside` gives the
 /// component label of the outside brick at voxels vertically next to the
-/// cells, `outside_mass` the voxels of each such component; only types
+/// cells, `outside_mass` the voxels of each component by label; only types
 /// with bricks to spare in `counts` are used. `None` when the pieces
 /// cannot all end as library bricks within the counts.
 pub fn greedy_tiling(
     cells: &[IVec3],
     outside: &HashMap<IVec3, u32>,
-    outside_mass: &HashMap<u32, u32>,
+    outside_mass: &[u32],
     library: &BrickLibrary,
     mut counts: TypeCounts,
     color: BrickColor,
@@ -51,7 +51,7 @@ pub fn greedy_tiling(
     let base = outside_node.len();
     let mut sets = Sets::new(base + 2 * cells.len());
     for (l, &n) in &outside_node {
-        sets.mass[n as usize] = outside_mass.get(l).copied().unwrap_or(1) as u64;
+        sets.mass[n as usize] = outside_mass.get(*l as usize).copied().unwrap_or(1) as u64;
     }
     let mut pieces: Vec<Option<(Brick, Option<u8>)>> = Vec::with_capacity(2 * cells.len());
     let mut piece_at: HashMap<IVec3, usize> = HashMap::new();
@@ -255,7 +255,8 @@ mod tests {
         // Three voxels in a row; below the ends, two different pieces.
         let cells: Vec<IVec3> = (0..3).map(|x| IVec3::new(x, 1, 0)).collect();
         let outside = HashMap::from_iter([(IVec3::new(0, 0, 0), 7), (IVec3::new(2, 0, 0), 9)]);
-        let mass = HashMap::from_iter([(7, 10), (9, 3)]);
+        let mut mass = vec![0; 10];
+        (mass[7], mass[9]) = (10, 3);
         let lib = Settings::embedded_default().library;
         let counts = none_used(&lib);
         for seed in 0..5 {

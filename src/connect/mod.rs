@@ -114,11 +114,11 @@ fn bridge(
     let spare = TypeCounts::of(index, library).spare(unit);
     let (labels, count) = labels(index);
     let mut sizes = vec![0u32; count];
-    for (&k, &l) in &labels {
-        sizes[l as usize] += index.brick(k).volume();
+    for k in index.keys() {
+        sizes[labels[k as usize] as usize] += index.brick(k).volume();
     }
     let main = (0..count).max_by_key(|&l| sizes[l]).unwrap_or(0) as u32;
-    let settled = |v: IVec3| index.key_at(v).is_some_and(|k| labels[&k] == main);
+    let settled = |v: IVec3| index.key_at(v).is_some_and(|k| labels[k as usize] == main);
     let Some(column) = proofs
         .iter()
         .filter_map(|p| bridge_column(&p.part, index, solid, settled))

@@ -20,34 +20,36 @@ use crate::union_find::UnionFind;
 use bevy::platform::collections::{HashMap, HashSet};
 use glam::IVec3;
 
-/// Component label of every live brick, and how many components there are.
-pub fn labels(index: &LayoutIndex) -> (HashMap<u32, u32>, usize) {
-    let keys: Vec<u32> = index.keys().collect();
-    let pos: HashMap<u32, u32> = keys
-        .iter()
-        .enumerate()
-        .map(|(i, &k)| (k, i as u32))
-        .collect();
-    let mut uf = UnionFind::new(keys.len());
-    for (i, &k) in keys.iter().enumerate() {
+/// The component label of every live brick, indexed by key (`u32::MAX` for
+/// removed ones), numbered in key order; and how many components there are.
+pub fn labels(index: &LayoutIndex) -> (Vec<u32>, usize) {
+    let n = index.key_bound();
+    let mut uf = UnionFind::new(n);
+    for k in index.keys() {
         let b = index.brick(k);
         for c in b.footprint_at(b.end().y) {
-            if let Some(n) = index.key_at(c) {
-                uf.union(i as u32, pos[&n]);
+            if let Some(above) = index.key_at(c) {
+                uf.union(k, above);
             }
         }
     }
-    let (l, n) = uf.labels();
-    (keys.into_iter().zip(l).collect(), n)
+    let mut label = vec![u32::MAX; n];
+    let mut of_root = vec![u32::MAX; n];
+    let mut count = 0;
+    for k in index.keys() {
+        let r = uf.find(k) as usize;
+        if of_root[r] == u32::MAX {
+            of_root[r] = count;
+            count += 1;
+        }
+        label[k as usize] = of_root[r];
+    }
+    (label, count as usize)
 }
 
 /// Pairs of bricks side by side in different components, at most
 /// `per_pair` for each pair of components, in layout order.
-fn boundary_pairs(
-    index: &LayoutIndex,
-    labels: &HashMap<u32, u32>,
-    per_pair: usize,
-) -> Vec<(u32, u32)> {
+fn boundary_pairs(index: &LayoutIndex, labels: &[u32], per_pair: usize) -> Vec<(u32, u32)> {
     let mut keys: Vec<u32> = index.keys().collect();
     keys.sort_by_key(|&k| {
         let p = index.brick(k).pos;
@@ -58,7 +60,7 @@ fn boundary_pairs(
     for a in keys {
         let ba = index.brick(a);
         for b in index.horizontal_neighbours(&ba) {
-            let (la, lb) = (labels[&a], labels[&b]);
+            let (la, lb) = (labels[a as usize], labels[b as usize]);
             if la == lb || a > b {
                 continue; // same component, or met already from b's side
             }
@@ -232,15 +234,11 @@ fn try_relayout(
         }
         // Components without the window: the search joins what is left.
         let (without, outside_count) = labels(index);
-        let by_pivot: HashMap<IVec3, u32> = without
-            .iter()
-            .map(|(&k, &l)| (index.brick(k).pos, l))
-            .collect();
-        let outside = outside_labels(index, &cells, &by_pivot);
+        let outside = outside_labels(index, &cells, &without);
         let touched: HashSet<u32> = outside.values().copied().collect();
-        let mut mass: HashMap<u32, u32> = HashMap::new();
-        for (&k, &l) in &without {
-            *mass.entry(l).or_default() += index.brick(k).volume();
+        let mut mass = vec![0u32; outside_count];
+        for k in index.keys() {
+            mass[without[k as usize] as usize] += index.brick(k).volume();
         }
         let joins = |t: &Tiling| outside_count - touched.len() + t.local_components < at.count;
         let search = |counts: &TypeCounts| match at.search {

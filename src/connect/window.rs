@@ -35,12 +35,9 @@ pub fn flat_footprints(library: &BrickLibrary) -> Vec<(UVec3, u8)> {
     footprints
 }
 
-/// Outside labels (by brick pivot) at the voxels directly above and below `cells`.
-pub fn outside_labels(
-    index: &LayoutIndex,
-    cells: &[IVec3],
-    labels: &HashMap<IVec3, u32>,
-) -> HashMap<IVec3, u32> {
+/// The labels (indexed by brick key) of the outside bricks at the voxels
+/// directly above and below `cells`.
+pub fn outside_labels(index: &LayoutIndex, cells: &[IVec3], labels: &[u32]) -> HashMap<IVec3, u32> {
     let inside: HashSet<IVec3> = cells.iter().copied().collect();
     let mut out = HashMap::new();
     for c in cells {
@@ -50,7 +47,7 @@ pub fn outside_labels(
                 continue;
             }
             if let Some(k) = index.key_at(v) {
-                out.insert(v, labels[&index.brick(k).pos]);
+                out.insert(v, labels[k as usize]);
             }
         }
     }

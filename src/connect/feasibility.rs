@@ -214,14 +214,18 @@ impl Prover {
         for p in &mut parts {
             p.sort_unstable_by_key(|c| (c.y, c.z, c.x));
         }
+        // The largest part stays; the others are tried from the lowest up.
         let main = (0..count).max_by_key(|&l| parts[l].len()).unwrap_or(0);
+        if count > 0 {
+            parts.swap_remove(main);
+        }
         parts.sort_unstable_by_key(|p| p.first().map(|c| (c.y, c.z, c.x)));
         // A part's own voxels are in reach of its chains, so a part too big
         // to be closed is not tried.
         let most = MAX_CLOSED_VOXELS.min(self.space.set.len() / 2);
         let mut out = Vec::new();
-        for (l, part) in parts.iter().enumerate() {
-            if l != main && part.len() <= most && !part.iter().any(|c| self.is_stuck(*c)) {
+        for part in &parts {
+            if part.len() <= most && !part.iter().any(|c| self.is_stuck(*c)) {
                 out.extend(self.prove(part));
             }
         }
@@ -422,6 +426,30 @@ mod tests {
         assert!(prove_any(&block([0, 0, 0], [3, 1, 3])).is_some());
         assert_eq!(prove_any(&block([0, 0, 0], [4, 1, 2])), None);
         assert_eq!(prove_any(&block([0, 0, 0], [3, 3, 3])), None);
+    }
+
+    #[test]
+    fn loose_parts_are_proven_whatever_the_order_of_their_bricks() {
+        use crate::brick::{Brick, Layout};
+        // A tower of three 2x2 bricks listed first, so its piece gets the
+        // first label, and a lone 1x1 below its lowest layer.
+        let mut bricks: Vec<Brick> = (1..4)
+            .map(|y| Brick::wildcard([0, y, 0], [2, 1, 2]))
+            .collect();
+        bricks.push(Brick::wildcard([5, 0, 0], [1, 1, 1]));
+        let layout = Layout {
+            dims: glam::UVec3::new(6, 4, 2),
+            bricks,
+        };
+        let voxels: Vec<IVec3> = layout
+            .bricks
+            .iter()
+            .flat_map(|b| b.cells().collect::<Vec<_>>())
+            .collect();
+        let proofs = Prover::new(&voxels, &Settings::embedded_default().library)
+            .prove_loose(&layout.index());
+        assert_eq!(proofs.len(), 1);
+        assert_eq!(proofs[0].obstacle.at, [5, 0, 0]);
     }
 
     #[test]

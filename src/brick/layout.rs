@@ -27,13 +27,18 @@ impl Layout {
     }
 }
 
+/// No brick at this voxel.
+const EMPTY: u32 = u32::MAX;
+
 /// A layout with a voxel → brick index, implementing the automaton's grid
 /// traits. Removed bricks leave `None` slots so keys stay stable.
 #[derive(Debug, Clone)]
 pub struct LayoutIndex {
     dims: UVec3,
     slots: Vec<Option<(Brick, u32)>>,
-    cells: Vec<Option<u32>>,
+    /// The key covering each voxel, or `EMPTY`: four bytes a voxel, since
+    /// a grid at resolution 256 has ten million of them.
+    cells: Vec<u32>,
 }
 
 impl LayoutIndex {
@@ -42,7 +47,7 @@ impl LayoutIndex {
         let mut index = Self {
             dims: d,
             slots: Vec::with_capacity(layout.bricks.len()),
-            cells: vec![None; (d.x * d.y * d.z) as usize],
+            cells: vec![EMPTY; (d.x * d.y * d.z) as usize],
         };
         for b in layout.bricks {
             index.insert(b);
@@ -62,8 +67,8 @@ impl LayoutIndex {
         let key = self.slots.len() as u32;
         for c in brick.cells() {
             let i = self.cell(c).expect("brick inside the grid");
-            assert!(self.cells[i].is_none(), "bricks overlap at {c}");
-            self.cells[i] = Some(key);
+            assert!(self.cells[i] == EMPTY, "bricks overlap at {c}");
+            self.cells[i] = key;
         }
         self.slots.push(Some((brick, 0)));
         key
@@ -73,7 +78,7 @@ impl LayoutIndex {
         let (brick, _) = self.slots[key as usize].take().expect("live brick");
         for c in brick.cells() {
             let i = self.cell(c).expect("inside");
-            self.cells[i] = None;
+            self.cells[i] = EMPTY;
         }
         brick
     }
@@ -122,7 +127,7 @@ impl BrickGrid for LayoutIndex {
     type Key = u32;
 
     fn key_at(&self, c: IVec3) -> Option<u32> {
-        self.cell(c).and_then(|i| self.cells[i])
+        self.cell(c).map(|i| self.cells[i]).filter(|&k| k != EMPTY)
     }
 
     fn brick(&self, key: u32) -> Brick {

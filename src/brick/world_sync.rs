@@ -22,7 +22,8 @@ pub fn world_layout(world: &mut World) -> LayoutIndex {
 
 /// Makes the world hold exactly `layout`'s bricks: unchanged bricks keep
 /// their entities (and components), the rest are despawned or spawned, and
-/// the pointer matrix is rebuilt. Returns how many entities changed.
+/// the pointer matrix is updated where they were. Returns how many entities
+/// changed.
 pub fn sync_world(world: &mut World, layout: &Layout) -> usize {
     let mut query = world.query::<(Entity, &GridPos, &BrickDims, &BrickColor)>();
     let mut existing: HashMap<Brick, Entity> = query
@@ -38,21 +39,34 @@ pub fn sync_world(world: &mut World, layout: &Layout) -> usize {
             )
         })
         .collect();
-    let mut occupancy = Occupancy::new(layout.dims);
-    let mut changed = 0;
+    let mut kept = Vec::new();
+    let mut spawned = Vec::new();
     for brick in &layout.bricks {
-        let entity = match existing.remove(brick) {
-            Some(e) => e,
-            None => {
-                changed += 1;
-                world.spawn(BrickBundle::new(*brick)).id()
-            }
-        };
-        occupancy.fill(brick.cells(), Some(entity));
+        match existing.remove(brick) {
+            Some(e) => kept.push((*brick, e)),
+            None => spawned.push((*brick, world.spawn(BrickBundle::new(*brick)).id())),
+        }
     }
-    for (_, entity) in existing {
-        changed += 1;
+    let changed = spawned.len() + existing.len();
+    // The pointer matrix changes only under the bricks that changed, so a
+    // round that re-tiles a few bricks does not rebuild a grid of millions;
+    // it is built whole only when there is none of the layout's size.
+    let mut occupancy = match world.remove_resource::<Occupancy>() {
+        Some(o) if o.dims() == layout.dims => o,
+        _ => {
+            let mut o = Occupancy::new(layout.dims);
+            for (brick, entity) in &kept {
+                o.fill(brick.cells(), Some(*entity));
+            }
+            o
+        }
+    };
+    for (brick, entity) in existing {
+        occupancy.fill(brick.cells(), None);
         world.despawn(entity);
+    }
+    for (brick, entity) in spawned {
+        occupancy.fill(brick.cells(), Some(entity));
     }
     world.insert_resource(occupancy);
     changed

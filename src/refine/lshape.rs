@@ -25,30 +25,35 @@ pub fn fill_l_conflicts(index: &mut LayoutIndex, allowed: impl Fn(IVec3) -> bool
             components.component_of[i]
         })
     };
-    let d = index.dims().as_ivec3();
+    // Only an empty voxel beside a brick can be an L's corner: the grid
+    // holds millions of empty voxels at high resolution, the shell far fewer.
+    let mut corners: Vec<IVec3> = layout
+        .bricks
+        .iter()
+        .flat_map(|b| b.cells().collect::<Vec<_>>())
+        .flat_map(|c| [c + IVec3::X, c - IVec3::X, c + IVec3::Z, c - IVec3::Z])
+        .filter(|&e| index.in_grid(e) && index.key_at(e).is_none())
+        .collect();
+    corners.sort_unstable_by_key(|&e| sort_key(e));
+    corners.dedup();
     let mut added = Vec::new();
-    for y in 0..d.y {
-        for z in 0..d.z {
-            for x in 0..d.x {
-                let e = IVec3::new(x, y, z);
-                if index.key_at(e).is_some() || !allowed(e) {
-                    continue;
+    for e in corners {
+        if !allowed(e) {
+            continue;
+        }
+        let conflict = [(-1, -1), (-1, 1), (1, -1), (1, 1)]
+            .iter()
+            .any(|&(sx, sz)| {
+                let a = component_at(e + IVec3::new(sx, 0, 0));
+                let b = component_at(e + IVec3::new(0, 0, sz));
+                let corner = component_at(e + IVec3::new(sx, 0, sz));
+                match (a, b, corner) {
+                    (Some(a), Some(b), Some(c)) => a != b || a != c,
+                    _ => false,
                 }
-                let conflict = [(-1, -1), (-1, 1), (1, -1), (1, 1)]
-                    .iter()
-                    .any(|&(sx, sz)| {
-                        let a = component_at(e + IVec3::new(sx, 0, 0));
-                        let b = component_at(e + IVec3::new(0, 0, sz));
-                        let corner = component_at(e + IVec3::new(sx, 0, sz));
-                        match (a, b, corner) {
-                            (Some(a), Some(b), Some(c)) => a != b || a != c,
-                            _ => false,
-                        }
-                    });
-                if conflict {
-                    added.push(e);
-                }
-            }
+            });
+        if conflict {
+            added.push(e);
         }
     }
     for &e in &added {

@@ -14,7 +14,7 @@
 //!
 //! When either fails, every layout falls apart there.
 
-use super::relayout::labels;
+use super::relayout::{labels, largest_piece};
 use crate::brick::{BrickGrid, LayoutIndex};
 use crate::config::BrickLibrary;
 use crate::union_find::UnionFind;
@@ -215,9 +215,8 @@ impl Prover {
             p.sort_unstable_by_key(|c| (c.y, c.z, c.x));
         }
         // The largest part stays; the others are tried from the lowest up.
-        let main = (0..count).max_by_key(|&l| parts[l].len()).unwrap_or(0);
         if count > 0 {
-            parts.swap_remove(main);
+            parts.swap_remove(largest_piece(index, &labels, count) as usize);
         }
         parts.sort_unstable_by_key(|p| p.first().map(|c| (c.y, c.z, c.x)));
         // A part's own voxels are in reach of its chains, so a part too big

@@ -15,6 +15,7 @@
 //! each seed is one reproducible restart.
 
 use super::window::{Tiling, flat_footprints};
+use crate::automaton::rules::cell_rng::splitmix;
 use crate::brick::{Brick, BrickColor};
 use crate::config::BrickLibrary;
 use crate::refine::TypeCounts;
@@ -230,14 +231,9 @@ impl PartialOrd for Candidate {
 
 /// A reproducible hash of a placement (SplitMix64 over its coordinates).
 fn mix(seed: u64, pos: IVec3, dims: UVec3) -> u64 {
-    let mut z = seed;
-    for v in [pos.x, pos.y, pos.z, dims.x as i32, dims.z as i32] {
-        z = (z ^ v as u32 as u64).wrapping_add(0x9E37_79B9_7F4A_7C15);
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-    }
-    z
+    [pos.x, pos.y, pos.z, dims.x as i32, dims.z as i32]
+        .into_iter()
+        .fold(seed, |z, v| splitmix(z ^ v as u32 as u64))
 }
 
 #[cfg(test)]

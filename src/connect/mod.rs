@@ -14,8 +14,10 @@ mod weak_points;
 mod window;
 
 pub use feasibility::{Obstacle, ObstacleKind, Proof, Prover, obstacles};
+use relayout::largest_piece;
 pub use relayout::{RelayoutOutcome, labels, relayout_round};
 pub use weak_points::weak_points;
+use weak_points::weak_points_in;
 
 use crate::brick::{Brick, BrickColor, BrickGrid, LayoutIndex, sync_world, world_layout};
 use crate::config::BrickLibrary;
@@ -76,7 +78,7 @@ fn start_connect(world: &mut World) {
     world.insert_resource(ConnectReport {
         components_before: components,
         components_after: components,
-        weak_points_before: weak_points(&index.layout()).len(),
+        weak_points_before: weak_points_in(&index).len(),
         obstacles: obstacles(&voxels),
         ..Default::default()
     });
@@ -113,11 +115,7 @@ fn bridge(
     };
     let spare = TypeCounts::of(index, library).spare(unit);
     let (labels, count) = labels(index);
-    let mut sizes = vec![0u32; count];
-    for k in index.keys() {
-        sizes[labels[k as usize] as usize] += index.brick(k).volume();
-    }
-    let main = (0..count).max_by_key(|&l| sizes[l]).unwrap_or(0) as u32;
+    let main = largest_piece(index, &labels, count);
     let settled = |v: IVec3| index.key_at(v).is_some_and(|k| labels[k as usize] == main);
     let Some(column) = proofs
         .iter()
@@ -196,10 +194,10 @@ fn connect_round(world: &mut World) {
         );
     }
     world.insert_resource(work);
-    if progressed {
-        sync_world(world, &index.layout());
-    }
     let layout = index.layout();
+    if progressed {
+        sync_world(world, &layout);
+    }
     let (_, components) = labels(&index);
     report.outcome = outcome;
     report.components_after = components;

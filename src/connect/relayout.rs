@@ -47,6 +47,16 @@ pub fn labels(index: &LayoutIndex) -> (Vec<u32>, usize) {
     (label, count as usize)
 }
 
+/// The label of the component with the most voxels (the last of equals):
+/// the main piece, which loose parts are to join.
+pub fn largest_piece(index: &LayoutIndex, labels: &[u32], count: usize) -> u32 {
+    let mut voxels = vec![0u32; count];
+    for k in index.keys() {
+        voxels[labels[k as usize] as usize] += index.brick(k).volume();
+    }
+    (0..count).max_by_key(|&l| voxels[l]).unwrap_or(0) as u32
+}
+
 /// Pairs of bricks side by side in different components, at most
 /// `per_pair` for each pair of components, in layout order.
 fn boundary_pairs(index: &LayoutIndex, labels: &[u32], per_pair: usize) -> Vec<(u32, u32)> {

@@ -122,14 +122,14 @@ pub fn remerge_keys(
     let mut current: HashMap<u32, f64> = HashMap::new();
     let mut heap = BinaryHeap::new();
     for key in keys {
-        let b = index.brick(key);
-        let r = risk(index, library, counts.as_deref(), &b);
-        current.insert(key, r);
-        heap.push(Entry {
-            risk: r,
-            pivot: b.pos,
+        enqueue(
+            index,
+            library,
+            counts.as_deref(),
+            &mut current,
+            &mut heap,
             key,
-        });
+        );
     }
     let mut merges = 0;
     while let Some(Entry { risk: r, key, .. }) = heap.pop() {
@@ -175,17 +175,36 @@ pub fn remerge_keys(
             if k != new_key && !current.contains_key(&k) {
                 continue; // already left the queue
             }
-            let b = index.brick(k);
-            let r = risk(index, library, counts.as_deref(), &b);
-            current.insert(k, r);
-            heap.push(Entry {
-                risk: r,
-                pivot: b.pos,
-                key: k,
-            });
+            enqueue(
+                index,
+                library,
+                counts.as_deref(),
+                &mut current,
+                &mut heap,
+                k,
+            );
         }
     }
     merges
+}
+
+/// Queues `key` at its present risk; an older entry for it goes stale.
+fn enqueue(
+    index: &LayoutIndex,
+    library: &BrickLibrary,
+    counts: Option<&TypeCounts>,
+    current: &mut HashMap<u32, f64>,
+    heap: &mut BinaryHeap<Entry>,
+    key: u32,
+) {
+    let b = index.brick(key);
+    let r = risk(index, library, counts, &b);
+    current.insert(key, r);
+    heap.push(Entry {
+        risk: r,
+        pivot: b.pos,
+        key,
+    });
 }
 
 /// How many rounds of pairwise merges it takes to build every size of the

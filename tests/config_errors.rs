@@ -171,4 +171,16 @@ fn refine_and_connect_fields_are_typed() {
     let bad = DEFAULT.replace("max_searches: 300,", "max_searches: -1,");
     let e = config_error(&bad);
     assert_eq!(e.line, line_of(&bad, "max_searches: -1"));
+    let bad = DEFAULT.replace("max_reinforcements: 100,", "max_reinforcements: -1,");
+    let e = config_error(&bad);
+    assert_eq!(e.line, line_of(&bad, "max_reinforcements: -1"));
+    let bad = DEFAULT.replace("bridging: true,", "bridging: maybe,");
+    let e = config_error(&bad);
+    assert!(e.message.contains("boolean"), "{e}");
+    assert_eq!(e.line, line_of(&bad, "bridging: maybe"));
+    // A config written before the field existed names it and says to add it.
+    let old = DEFAULT.replace("        bridging: true,\n", "");
+    let e = config_error(&old);
+    assert!(e.message.contains("bridging"), "{e}");
+    assert!(e.fix.contains("add the field `bridging`"), "{e}");
 }

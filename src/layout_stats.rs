@@ -12,7 +12,8 @@ pub struct TypeCount {
     pub label: String,
     pub part: String,
     pub used: u32,
-    pub owned: u32,
+    /// What the user owns, all colours together; `None`: unlimited.
+    pub owned: Option<u32>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -49,11 +50,12 @@ pub fn layout_stats(
             .types
             .iter()
             .zip(used)
-            .map(|(t, used)| TypeCount {
+            .enumerate()
+            .map(|(i, (t, used))| TypeCount {
                 label: t.label(),
                 part: t.part.clone(),
                 used,
-                owned: t.quantity,
+                owned: library.owned_total(i as u8),
             })
             .collect(),
         total_energy: energy.total(weights),
@@ -67,7 +69,8 @@ impl LayoutStats {
     pub fn table(&self, weights: &EnergyWeights) -> String {
         let mut out = String::from("type     used  owned\n");
         for t in &self.per_type {
-            out.push_str(&format!("{:<7} {:>5} {:>6}\n", t.label, t.used, t.owned));
+            let owned = t.owned.map_or("-".to_string(), |o| o.to_string());
+            out.push_str(&format!("{:<7} {:>5} {:>6}\n", t.label, t.used, owned));
         }
         out.push_str("energy term          count      cost\n");
         for (name, count, w) in self.energy.weighted(weights) {

@@ -1,10 +1,14 @@
-//! From an input file to the hollow voxel model the optimizer fills: load,
-//! voxelize, preprocess. Each step is a plain function, so the CLI can chain
-//! them directly and the pipeline states can run one per stage.
+//! From an input file to the painted, hollow voxel model the optimizer
+//! fills: load, voxelize, preprocess, paint. Each step is a plain function,
+//! so the CLI can chain them directly and the pipeline states can run one
+//! per stage.
 
+use crate::brick::VoxelColors;
 use crate::config::Settings;
 use crate::input::{self, InputError, ModelInput};
 use crate::mesh;
+use crate::paint::{PaintReport, SurfaceSource, paint_model};
+use crate::pipeline::VoxelData;
 use crate::stage_times::StageTimes;
 use crate::voxel::{self, GridError, GridSpec, Preprocessed, Voxelized};
 use std::path::Path;
@@ -18,11 +22,14 @@ pub struct InputStats {
     pub from_voxels: bool,
 }
 
-/// Every grid from input to hollow shell, with what each step did.
+/// Every grid from input to hollow shell and the colours painted on it,
+/// with what each step did.
 #[derive(Debug, Clone)]
 pub struct Prepared {
     pub voxelized: Voxelized,
     pub preprocessed: Preprocessed,
+    pub colors: VoxelColors,
+    pub paint: PaintReport,
     pub stats: InputStats,
     pub times: StageTimes,
 }
@@ -35,12 +42,13 @@ pub enum PrepareError {
     Grid { path: String, source: GridError },
 }
 
-/// Places the input on the grid and voxelizes it (or repairs voxel input).
+/// Places the input on the grid and voxelizes it (or repairs voxel input);
+/// returns what the model says about its surface colour, for painting.
 pub fn voxelize_input(
     path: &Path,
     input: ModelInput,
     settings: &Settings,
-) -> Result<(Voxelized, InputStats), PrepareError> {
+) -> Result<(Voxelized, InputStats, SurfaceSource), PrepareError> {
     let grid_err = |source| PrepareError::Grid {
         path: path.display().to_string(),
         source,
@@ -58,7 +66,7 @@ pub fn voxelize_input(
                 skipped_triangles: mesh.skipped,
                 from_voxels: false,
             };
-            Ok((v, stats))
+            Ok((v, stats, SurfaceSource::Mesh(mesh)))
         }
         ModelInput::Voxels(model) => {
             let d = model.grid.dims().as_u64vec3();
@@ -77,22 +85,38 @@ pub fn voxelize_input(
                 from_voxels: true,
                 ..Default::default()
             };
-            Ok((voxel::repair_voxel_input(model.spec, model.grid), stats))
+            let colors = SurfaceSource::Voxels(model.colors);
+            Ok((
+                voxel::repair_voxel_input(model.spec, model.grid),
+                stats,
+                colors,
+            ))
         }
     }
 }
 
-/// All three steps, timed.
+/// All four steps, timed.
 pub fn prepare(path: &Path, settings: &Settings) -> Result<Prepared, PrepareError> {
     let mut times = StageTimes::default();
     let input = times.time("load", || input::load(path))?;
-    let (voxelized, stats) = times.time("voxelize", || voxelize_input(path, input, settings))?;
+    let (mut voxelized, stats, source) =
+        times.time("voxelize", || voxelize_input(path, input, settings))?;
     let preprocessed = times.time("preprocess", || {
-        voxel::preprocess(&voxelized.solid, &settings.config.preprocess)
+        let mut pre = voxel::preprocess(&voxelized.solid, &settings.config.preprocess);
+        voxel::ground(&mut voxelized, &mut pre);
+        pre
     });
+    let data = VoxelData {
+        stats,
+        voxelized: Some(voxelized),
+        preprocessed: Some(preprocessed),
+    };
+    let (colors, paint) = times.time("paint", || paint_model(&source, &data, settings));
     Ok(Prepared {
-        voxelized,
-        preprocessed,
+        voxelized: data.voxelized.expect("set above"),
+        preprocessed: data.preprocessed.expect("set above"),
+        colors,
+        paint,
         stats,
         times,
     })

@@ -7,7 +7,7 @@ use legolizer::automaton::rules::energy::{EnergyTerms, brick_terms};
 use legolizer::automaton::rules::merge_rule::{MergeFailure, try_merge};
 use legolizer::automaton::rules::merge_split::merge_cluster;
 use legolizer::automaton::rules::probe::best_merge;
-use legolizer::brick::{Brick, BrickColor, BrickGrid, Layout, LayoutIndex};
+use legolizer::brick::{Brick, BrickColor, BrickGrid, Layout, LayoutIndex, VoxelColors};
 use legolizer::config::{BrickLibrary, Settings};
 use rand::SeedableRng;
 use rand::rngs::Xoshiro256PlusPlus;
@@ -97,11 +97,19 @@ fn distinct_colours_and_the_full_term_set() {
             same_vedge: 9,
             num_conn_bricks: 3,
             area_conn_bricks: 3,
-            num_distinct_color: 2,
+            // Red below; the wildcard above is no colour of its own.
+            num_distinct_color: 1,
         }
     );
     let w = Settings::embedded_default().config.optimizer.weights;
-    assert_eq!(t.total(&w), 7.0 - 4.0 * 3.0 - 3.0 - 2.0 * 2.0);
+    assert_eq!(t.total(&w), 7.0 - 4.0 * 3.0 - 3.0 - 2.0);
+    // A blue brick above instead: two real colours.
+    let g = grid(vec![
+        b([0, 0, 0], [1, 1, 1], RED),
+        b([1, 0, 0], [1, 1, 1], RED),
+        b([0, 2, 0], [1, 1, 1], BrickColor::Ldraw(1)),
+    ]);
+    assert_eq!(brick_terms(&g, &cell).num_distinct_color, 2);
 }
 
 #[test]
@@ -273,7 +281,7 @@ fn deferred_merges_complete_a_cluster() {
         ],
         loners: vec![],
     };
-    let out = merge_cluster(&mut g, &cluster, &lib, 11, |_| 0.0);
+    let out = merge_cluster(&mut g, &cluster, &lib, 11, &VoxelColors::default(), |_| 0.0);
     assert_eq!(out.merges, 2);
     assert_eq!(out.failures, 0);
     assert_eq!(g.layout().bricks, vec![b([0, 0, 0], [2, 1, 2], W)]);
@@ -291,13 +299,13 @@ fn bricks_split_only_past_the_fail_limit_and_with_their_probability() {
     };
     // Eleven failures are allowed; the twelfth may split (1x4: p = 0.6).
     for n in 1..=11 {
-        let out = merge_cluster(&mut g, &cluster, &lib, 11, |_| 0.0);
+        let out = merge_cluster(&mut g, &cluster, &lib, 11, &VoxelColors::default(), |_| 0.0);
         assert_eq!((out.failures, out.splits), (1, 0), "failure {n}");
     }
     // A roll of 0.7 does not pass p = 0.6.
-    let out = merge_cluster(&mut g, &cluster, &lib, 11, |_| 0.7);
+    let out = merge_cluster(&mut g, &cluster, &lib, 11, &VoxelColors::default(), |_| 0.7);
     assert_eq!(out.splits, 0);
-    let out = merge_cluster(&mut g, &cluster, &lib, 11, |_| 0.5);
+    let out = merge_cluster(&mut g, &cluster, &lib, 11, &VoxelColors::default(), |_| 0.5);
     assert_eq!(out.splits, 1);
     let bricks = g.layout().bricks;
     assert_eq!(bricks.len(), 4);

@@ -87,15 +87,21 @@ fn short_of_bricks_is_diagnosed_with_exit_3_and_files_marked() {
     let dir = scratch("short");
     let cfg = dir.join("few.ron");
     let lib = dir.join("few-bricks.ron");
-    let default =
-        include_str!("../config/default.ron").replace("bricks/lego-5623x2.ron", "few-bricks.ron");
+    let default = include_str!("../config/default.ron")
+        .replace("bricks/basic.ron", "few-bricks.ron")
+        .replace("inventory: None,", "inventory: Some(\"few-owned.ron\"),");
     std::fs::write(&cfg, default).unwrap();
     std::fs::write(
         &lib,
         r#"(name: "few", bricks: [
-            (size: (1, 1, 1), quantity: 5, split_probability: 0.0, part: "3005", name: "Brick 1 x 1"),
-            (size: (1, 1, 2), quantity: 3, split_probability: 0.7, part: "3004", name: "Brick 1 x 2"),
+            (size: (1, 1, 1), split_probability: 0.0, part: "3005", name: "Brick 1 x 1"),
+            (size: (1, 1, 2), split_probability: 0.7, part: "3004", name: "Brick 1 x 2"),
         ])"#,
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("few-owned.ron"),
+        r#"(name: "few", bricks: [(part: "3005", quantity: 5), (part: "3004", quantity: 3)])"#,
     )
     .unwrap();
     let out_ldr = dir.join("s.ldr");
@@ -115,7 +121,7 @@ fn short_of_bricks_is_diagnosed_with_exit_3_and_files_marked() {
     let out = String::from_utf8_lossy(&o.stdout);
     assert_eq!(o.status.code(), Some(3), "{out}");
     assert!(out.contains("not buildable: short of "), "{out}");
-    assert!(out.contains("× 1x1") && out.contains("× 1x2"), "{out}");
+    assert!(out.contains("× 1x2 (any colour)"), "{out}");
     let ldr = std::fs::read_to_string(&out_ldr).unwrap();
     assert!(ldr.contains("0 // NOT BUILDABLE"), "{ldr}");
     let r: serde_json::Value =
@@ -133,7 +139,10 @@ fn short_of_bricks_is_diagnosed_with_exit_3_and_files_marked() {
         })
         .collect();
     for (label, n) in short {
-        assert!(out.contains(&format!("{n} × {label}")), "{out}");
+        assert!(
+            out.contains(&format!("{n} × {label} (any colour)")),
+            "{out}"
+        );
     }
 }
 

@@ -4,13 +4,22 @@ use legolizer::config::{ConfigError, Settings};
 use std::path::{Path, PathBuf};
 
 const DEFAULT: &str = include_str!("../config/default.ron");
-const LIBRARY: &str = include_str!("../config/bricks/lego-5623x2.ron");
+const LIBRARY: &str = include_str!("../config/bricks/basic.ron");
+const PALETTE: &str = include_str!("../config/colors/lego-solid.ron");
 
-/// Loads `config` text with `library` text standing in for the brick file.
+/// Loads `config` text with `library` text standing in for the brick file
+/// (and the shipped palette for a palette file).
 fn load(config: &str, library: &str) -> Result<Settings, ConfigError> {
-    let lib = library.to_string();
-    Settings::from_source(Path::new("test.ron"), config, move |_| {
-        Ok((PathBuf::from("lib.ron"), lib))
+    load_with(config, library, PALETTE)
+}
+
+fn load_with(config: &str, library: &str, palette: &str) -> Result<Settings, ConfigError> {
+    Settings::from_source(Path::new("test.ron"), config, &|name: &Path| {
+        if name.to_string_lossy().contains("palette") {
+            Ok((PathBuf::from("palette.ron"), palette.to_string()))
+        } else {
+            Ok((PathBuf::from("lib.ron"), library.to_string()))
+        }
     })
 }
 
@@ -36,9 +45,80 @@ fn the_shipped_config_and_library_are_valid() {
     assert_eq!(settings.config.optimizer.merge_fail_limit, 11);
     assert_eq!(settings.config.optimizer.weights.num_conn_bricks, -4.0);
     assert_eq!(settings.library.types.len(), 11);
-    let quantities: Vec<u32> = settings.library.types.iter().map(|t| t.quantity).collect();
-    assert_eq!(quantities, [128, 280, 40, 32, 20, 14, 212, 76, 76, 14, 8]);
+    // Without an inventory nothing is limited.
+    assert_eq!(settings.library.owned_total(0), None);
+    assert!(settings.palette.colors.len() >= 30);
     assert_eq!(Settings::embedded_default().config, settings.config);
+}
+
+#[test]
+fn the_seed_inventory_holds_table_3_1() {
+    let mut settings = Settings::embedded_default();
+    let inventory =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("config/inventories/lego-5623x2.ron");
+    settings.use_inventory(&inventory).unwrap();
+    let quantities: Vec<u32> = (0..11)
+        .map(|t| settings.library.owned_total(t).unwrap())
+        .collect();
+    assert_eq!(quantities, [128, 280, 40, 32, 20, 14, 212, 76, 76, 14, 8]);
+}
+
+#[test]
+fn a_library_with_quantities_says_where_they_go_now() {
+    let old = LIBRARY.replace(
+        "(size: (1, 1, 2), split_probability",
+        "(size: (1, 1, 2), quantity: 280, split_probability",
+    );
+    let e = library_error(&old);
+    assert_eq!(e.line, line_of(&old, "quantity: 280"));
+    assert!(e.message.contains("brick 2 has a quantity"), "{e}");
+    assert!(e.fix.contains("inventory"), "{e}");
+}
+
+#[test]
+fn a_config_without_colour_or_inventory_fields_still_loads() {
+    let start = DEFAULT.find("    color: (").unwrap();
+    let end = DEFAULT.find("    // The brick family").unwrap();
+    let old =
+        format!("{}{}", &DEFAULT[..start], &DEFAULT[end..]).replace("    inventory: None,\n", "");
+    assert!(!old.contains("inventory:") && !old.contains("dither"));
+    let s = load(&old, LIBRARY).unwrap();
+    assert_eq!(s.config.color, legolizer::config::ColorConfig::default());
+    assert_eq!(s.config.inventory, None);
+}
+
+#[test]
+fn palettes_with_duplicate_or_meta_codes_are_rejected() {
+    let config = DEFAULT.replace("palette: None,", "palette: Some(\"my-palette.ron\"),");
+    let dup = PALETTE.replace("(code: 2, name: \"Green\"", "(code: 1, name: \"Green\"");
+    let e = load_with(&config, LIBRARY, &dup).unwrap_err();
+    assert_eq!(e.file, PathBuf::from("palette.ron"));
+    assert_eq!(e.line, line_of(&dup, "(code: 1, name: \"Green\""));
+    assert!(e.message.contains("like colour 2 (Blue)"), "{e}");
+    let meta = PALETTE.replace("(code: 2, name: \"Green\"", "(code: 16, name: \"Green\"");
+    let e = load_with(&config, LIBRARY, &meta).unwrap_err();
+    assert!(e.message.contains("meta colour"), "{e}");
+    let empty = "(name: \"none\", colors: [])";
+    let e = load_with(&config, LIBRARY, empty).unwrap_err();
+    assert!(e.message.contains("no colours"), "{e}");
+}
+
+#[test]
+fn colour_fields_are_checked_against_the_palette() {
+    let bad = DEFAULT.replace("use_only: [],", "use_only: [4, 9999],");
+    let e = config_error(&bad);
+    assert_eq!(e.line, line_of(&bad, "use_only: [4, 9999]"));
+    assert!(e.message.contains("9999"), "{e}");
+    let bad = DEFAULT.replace("single: None,", "single: Some(9999),");
+    let e = config_error(&bad);
+    assert_eq!(e.line, line_of(&bad, "single: Some(9999)"));
+    let bad = DEFAULT.replace("max_substitution: 10.0,", "max_substitution: -1.0,");
+    let e = config_error(&bad);
+    assert_eq!(e.line, line_of(&bad, "max_substitution: -1.0"));
+    let subset = DEFAULT.replace("use_only: [],", "use_only: [0, 4, 15],");
+    let s = load(&subset, LIBRARY).unwrap();
+    let codes: Vec<u16> = s.palette.colors.iter().map(|c| c.code).collect();
+    assert_eq!(codes, [0, 4, 15]);
 }
 
 #[test]
@@ -140,13 +220,13 @@ fn missing_files_name_the_path() {
     );
     let dir = std::env::temp_dir().join("legolizer-config-test");
     std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(
-        dir.join("c.ron"),
-        DEFAULT.replace("bricks/lego-5623x2.ron", "bricks/none.ron"),
-    )
-    .unwrap();
+    let config = DEFAULT.replace("bricks/basic.ron", "bricks/none.ron");
+    std::fs::write(dir.join("c.ron"), &config).unwrap();
     let e = Settings::load(&dir.join("c.ron")).unwrap_err();
     assert!(e.to_string().contains("none.ron: cannot read"), "{e}");
+    // The error points at the field that names the file.
+    assert_eq!(e.line, line_of(&config, "bricks/none.ron"));
+    assert!(e.fix.contains("bricks/basic.ron"), "{e}");
 }
 
 #[test]

@@ -4,10 +4,10 @@ mod common;
 
 use bevy::prelude::*;
 use common::*;
+use legolizer::brick::TypeCounts;
 use legolizer::connect::ConnectReport;
 use legolizer::connectivity::brick_components;
 use legolizer::pipeline::{PipelineRequest, PipelineState, headless_app};
-use legolizer::refine::TypeCounts;
 use std::process::Command;
 
 #[test]
@@ -78,8 +78,8 @@ fn blocks_meeting_along_an_edge_are_proven_impossible() {
     let text = include_str!("../config/default.ron")
         .replace("remove_isolated: true", "remove_isolated: false")
         .replace(
-            "bricks/lego-5623x2.ron",
-            concat!(env!("CARGO_MANIFEST_DIR"), "/config/bricks/lego-5623x2.ron"),
+            "bricks/basic.ron",
+            concat!(env!("CARGO_MANIFEST_DIR"), "/config/bricks/basic.ron"),
         );
     std::fs::write(&config, text).unwrap();
     let out = dir.join("edge.ldr");

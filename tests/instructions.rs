@@ -18,7 +18,8 @@ fn library() -> BrickLibrary {
 /// Reads type-1 lines back into grid bricks, independently of the writer:
 /// part → footprint from the library, rotation → orientation, then LDraw
 /// (x, −y, −z) back to the grid.
-fn parse_ldraw(text: &str, library: &BrickLibrary) -> Vec<(Brick, [i32; 9])> {
+/// The model is centred on x and z: `dims` (the grid's) undoes that.
+fn parse_ldraw(text: &str, library: &BrickLibrary, dims: UVec3) -> Vec<(Brick, [i32; 9])> {
     text.lines()
         .filter(|l| l.starts_with("1 "))
         .map(|l| {
@@ -38,7 +39,7 @@ fn parse_ldraw(text: &str, library: &BrickLibrary) -> Vec<(Brick, [i32; 9])> {
             } else {
                 (ty.width, ty.length)
             };
-            let (x, y, z) = (n[0], n[1], n[2]);
+            let (x, y, z) = (n[0] + 10 * dims.x as i32, n[1], n[2] - 10 * dims.z as i32);
             let pos = IVec3::new(
                 (2 * x - 20 * ex as i32) / 40,
                 -y / 24 - ty.height as i32,
@@ -71,11 +72,18 @@ fn write(layout: &Layout, plan: &BuildPlan) -> String {
 fn ldraw_reads_back_as_the_same_layout() {
     let mut app = run(asset("heart.obj"), settings(16, 2, &[]));
     let layout = layout(&mut app);
-    let p = plan(layout.clone(), &library(), 8);
+    let p = plan(
+        layout.clone(),
+        &library(),
+        &Settings::embedded_default().palette,
+        8,
+    );
     let text = write(&layout, &p);
     assert!(text.starts_with("0 test\n0 Name: test.ldr\n0 Author: tests\n"));
-    assert_eq!(text.matches("0 STEP").count(), p.steps.len());
-    let mut back: Vec<Brick> = parse_ldraw(&text, &library())
+    // Between steps only: no empty step at the end.
+    assert_eq!(text.matches("0 STEP").count(), p.steps.len() - 1);
+    assert!(text.lines().last().unwrap().starts_with("1 "));
+    let mut back: Vec<Brick> = parse_ldraw(&text, &library(), layout.dims)
         .into_iter()
         .map(|(b, _)| b)
         .collect();
@@ -96,8 +104,13 @@ fn a_chiral_model_keeps_its_handedness() {
         ],
     }
     .sorted();
-    let p = plan(layout.clone(), &library(), 8);
-    let lines = parse_ldraw(&write(&layout, &p), &library());
+    let p = plan(
+        layout.clone(),
+        &library(),
+        &Settings::embedded_default().palette,
+        8,
+    );
+    let lines = parse_ldraw(&write(&layout, &p), &library(), layout.dims);
     let centre = |part: &str| {
         let text = write(&layout, &p);
         let l = text
@@ -222,7 +235,12 @@ fn legs_are_finished_before_the_order_climbs() {
 fn steps_hold_at_most_the_configured_bricks_of_one_layer() {
     let mut app = run(asset("sphere.obj"), settings(16, 1, &[]));
     let layout = layout(&mut app);
-    let p = plan(layout.clone(), &library(), 3);
+    let p = plan(
+        layout.clone(),
+        &library(),
+        &Settings::embedded_default().palette,
+        3,
+    );
     let mut seen = 0;
     for s in &p.steps {
         assert!(!s.bricks.is_empty() && s.bricks.len() <= 3);
@@ -236,10 +254,18 @@ fn steps_hold_at_most_the_configured_bricks_of_one_layer() {
 fn parts_list_and_wanted_list_add_up() {
     let mut app = run(asset("sphere.obj"), settings(16, 1, &[]));
     let layout = layout(&mut app);
-    let parts = part_counts(&layout, &library(), 71);
+    let parts = part_counts(
+        &layout,
+        &library(),
+        &Settings::embedded_default().palette,
+        71,
+    );
     let csv = to_csv(&parts);
     let mut lines = csv.lines();
-    assert_eq!(lines.next(), Some("part,name,color,ldraw_color,quantity"));
+    assert_eq!(
+        lines.next(),
+        Some("part,name,color,ldraw_color,bricklink_color,quantity")
+    );
     let total: u32 = lines
         .map(|l| l.rsplit(',').next().unwrap().parse::<u32>().unwrap())
         .sum();

@@ -100,13 +100,26 @@ fn a_library_with_tall_bricks_merges_along_y() {
     types.push(tall);
     s.library = legolizer::config::BrickLibrary::from_types("with 1x1x2".into(), types);
     let library = s.library.clone();
-    let mut app = run(asset("block-6x3x6.vox"), s);
+    // A block: tall bricks may appear anywhere, and the cover stays exact.
+    let mut app = run(asset("block-6x3x6.vox"), s.clone());
     let voxels = target_voxels(app.world());
-    let layout = layout(&mut app);
-    assert_exact_cover(&layout, &voxels, &library);
+    let block = layout(&mut app);
+    assert_exact_cover(&block, &voxels, &library);
     assert_occupancy_agrees(app.world_mut());
+    // A column one voxel across: the only merges there are along y.
+    let column = std::env::temp_dir().join("legolizer-tall-column.json");
+    std::fs::write(
+        &column,
+        r#"{"dims": [1, 6, 1], "origin": [0, 0, 0], "voxel_size": [1, 1, 1], "cells": [[0,0,0],[0,1,0],[0,2,0],[0,3,0],[0,4,0],[0,5,0]]}"#,
+    )
+    .unwrap();
+    let mut app = run(column, s);
+    let voxels = target_voxels(app.world());
+    let pillar = layout(&mut app);
+    assert_exact_cover(&pillar, &voxels, &library);
     assert!(
-        layout.bricks.iter().any(|b| b.dims.y == 2),
-        "some cells merged into 1x1x2 pillars"
+        pillar.bricks.iter().any(|b| b.dims.y == 2),
+        "cells merged into 1x1x2 pillars: {:?}",
+        pillar.bricks
     );
 }

@@ -4,12 +4,11 @@ mod common;
 
 use common::*;
 use glam::{IVec3, UVec3};
-use legolizer::brick::{Brick, BrickColor, BrickGrid, Layout, LayoutIndex};
-use legolizer::config::{BrickLibrary, BrickType, Settings};
+use legolizer::brick::{Brick, BrickColor, BrickGrid, Layout, LayoutIndex, Shortfall, VoxelColors};
+use legolizer::config::{BrickLibrary, BrickType, Owned, Settings, Stock};
 use legolizer::connectivity::brick_components;
 use legolizer::refine::{
-    RefineReport, Shortfall, fill_l_conflicts, fit_quantities, merge_closure_rounds, remerge,
-    split_hanging,
+    RefineReport, fill_l_conflicts, fit_quantities, merge_closure_rounds, remerge, split_hanging,
 };
 
 fn index(dims: [u32; 3], bricks: Vec<Brick>) -> LayoutIndex {
@@ -20,23 +19,37 @@ fn index(dims: [u32; 3], bricks: Vec<Brick>) -> LayoutIndex {
     .index()
 }
 
-/// A library of (width, length, quantity) bricks, one brick high.
+/// A library of (width, length, quantity) bricks, one brick high, owned
+/// in any colour.
 fn library(types: &[(u32, u32, u32)]) -> BrickLibrary {
-    BrickLibrary::from_types(
+    let lib = BrickLibrary::from_types(
         "test".into(),
         types
             .iter()
-            .map(|&(width, length, quantity)| BrickType {
+            .map(|&(width, length, _)| BrickType {
                 width,
                 height: 1,
                 length,
-                quantity,
                 split_probability: 0.5,
                 part: format!("{width}x{length}"),
                 name: String::new(),
             })
             .collect(),
-    )
+    );
+    let items = types
+        .iter()
+        .enumerate()
+        .map(|(ty, &(_, _, quantity))| Owned {
+            ty: ty as u8,
+            color: None,
+            quantity,
+        })
+        .collect();
+    lib.with_stock(Stock::Owned {
+        name: "test".into(),
+        items,
+        colors: Vec::new(),
+    })
 }
 
 #[test]
@@ -51,7 +64,7 @@ fn a_hanging_brick_and_its_neighbours_are_split() {
         ],
     );
     assert_eq!(
-        split_hanging(&mut idx),
+        split_hanging(&mut idx, &VoxelColors::default()),
         2,
         "the hanging 1x2 and the 1x4 beside it"
     );
@@ -78,7 +91,7 @@ fn a_hanging_brick_and_its_neighbours_are_split() {
             Brick::wildcard([0, 1, 0], [2, 1, 1]),
         ],
     );
-    assert_eq!(split_hanging(&mut idx), 0);
+    assert_eq!(split_hanging(&mut idx, &VoxelColors::default()), 0);
 }
 
 #[test]
@@ -91,13 +104,13 @@ fn an_l_conflict_gets_a_voxel_in_its_corner() {
     ];
     let mut idx = index([2, 1, 2], bricks.clone());
     assert_eq!(
-        fill_l_conflicts(&mut idx, |_| true),
+        fill_l_conflicts(&mut idx, |_| true, &mut VoxelColors::default()),
         vec![IVec3::new(1, 0, 0)]
     );
     assert!(idx.key_at(IVec3::new(1, 0, 0)).is_some());
     let mut idx = index([2, 1, 2], bricks);
     assert!(
-        fill_l_conflicts(&mut idx, |_| false).is_empty(),
+        fill_l_conflicts(&mut idx, |_| false, &mut VoxelColors::default()).is_empty(),
         "not where it is not allowed"
     );
     // An L of one component is no conflict.
@@ -109,7 +122,7 @@ fn an_l_conflict_gets_a_voxel_in_its_corner() {
             Brick::wildcard([0, 1, 0], [2, 1, 2]),
         ],
     );
-    assert!(fill_l_conflicts(&mut idx, |_| true).is_empty());
+    assert!(fill_l_conflicts(&mut idx, |_| true, &mut VoxelColors::default()).is_empty());
 }
 
 #[test]
@@ -182,11 +195,15 @@ fn infeasible_quantities_are_reported_exactly() {
         fit.shortfalls,
         vec![Shortfall {
             label: "1x1".into(),
+            part: "1x1".into(),
+            color: None,
+            color_name: None,
             used: 3,
-            owned: 2
+            owned: 2,
+            missing: 1,
         }]
     );
-    assert_eq!(fit.shortfalls[0].missing(), 1);
+    assert_eq!(fit.shortfalls[0].missing, 1);
 }
 
 #[test]

@@ -11,14 +11,25 @@ fn chiral() -> VoxelModel {
     let mut cells: Vec<UVec3> = (0..4).map(|x| UVec3::new(x, 0, 0)).collect();
     cells.extend((1..5).map(|z| UVec3::new(0, 0, z)));
     cells.extend((1..3).map(|y| UVec3::new(0, y, 4)));
-    VoxelModel {
-        spec: GridSpec {
+    VoxelModel::uncolored(
+        GridSpec {
             dims,
             origin: DVec3::new(-1.0, 0.5, 2.0),
             voxel_size: DVec3::new(0.5, 0.5, 0.5),
         },
-        grid: VoxelGrid::from_cells(dims, cells),
-    }
+        VoxelGrid::from_cells(dims, cells),
+    )
+}
+
+/// The chiral shape with a colour per cell: its x arm red, the rest blue.
+fn painted() -> VoxelModel {
+    let mut m = chiral();
+    m.colors = m
+        .grid
+        .occupied()
+        .map(|c| (c, if c.z == 0 { [200, 0, 0] } else { [0, 0, 200] }))
+        .collect();
+    m
 }
 
 fn roundtrip(model: &VoxelModel, format: VoxelFormat, name: &str) -> VoxelModel {
@@ -32,6 +43,35 @@ fn roundtrip(model: &VoxelModel, format: VoxelFormat, name: &str) -> VoxelModel 
 fn json_round_trips_exactly() {
     let m = chiral();
     assert_eq!(roundtrip(&m, VoxelFormat::Json, "a.json"), m);
+}
+
+#[test]
+fn colours_round_trip_through_json_and_vox() {
+    let m = painted();
+    assert_eq!(roundtrip(&m, VoxelFormat::Json, "c.json"), m);
+    let back = roundtrip(&m, VoxelFormat::MagicaVoxel, "c.vox");
+    assert_eq!(back.grid, m.grid);
+    assert_eq!(back.colors, m.colors);
+}
+
+#[test]
+fn json_colours_must_match_the_cells() {
+    let path = std::env::temp_dir().join("legolizer-io-bad-colours.json");
+    std::fs::write(
+        &path,
+        r#"{"dims": [2, 1, 1], "origin": [0, 0, 0], "voxel_size": [1, 1, 1], "cells": [[0, 0, 0], [1, 0, 0]], "colors": [[1, 2, 3]]}"#,
+    )
+    .unwrap();
+    let e = io::read(&path, VoxelFormat::Json).unwrap_err().to_string();
+    assert!(e.contains("colors has 1 entries but cells has 2"), "{e}");
+    std::fs::write(
+        &path,
+        r#"{"dims": [2, 1, 1], "origin": [0, 0, 0], "voxel_size": [1, 1, 1], "cells": [[0, 0, 0], [1, 0, 0]], "colors": [[1, 2, 3], null]}"#,
+    )
+    .unwrap();
+    let m = io::read(&path, VoxelFormat::Json).unwrap();
+    assert_eq!(m.colors.len(), 1);
+    assert_eq!(m.colors[&UVec3::ZERO], [1, 2, 3]);
 }
 
 #[test]
@@ -63,10 +103,10 @@ fn magicavoxel_round_trips_cells_without_mirroring() {
 
 #[test]
 fn magicavoxel_refuses_grids_over_256() {
-    let m = VoxelModel {
-        spec: GridSpec::unit(UVec3::new(300, 1, 1)),
-        grid: VoxelGrid::new(UVec3::new(300, 1, 1)),
-    };
+    let m = VoxelModel::uncolored(
+        GridSpec::unit(UVec3::new(300, 1, 1)),
+        VoxelGrid::new(UVec3::new(300, 1, 1)),
+    );
     let err = io::encode(&m, VoxelFormat::MagicaVoxel, std::path::Path::new("x.vox")).unwrap_err();
     assert!(err.to_string().contains("256"), "{err}");
 }

@@ -3,7 +3,7 @@
 
 use crate::brick::{
     ActiveLayer, Brick, BrickBundle, BrickColor, BrickDims, BrickGrid, BrickStore, GridPos,
-    MergeFails, Occupancy,
+    MergeFails, Occupancy, VoxelColors,
 };
 use bevy::ecs::system::SystemParam;
 use bevy::platform::collections::HashMap;
@@ -152,11 +152,11 @@ impl BrickStore for EcsStore<'_, '_, '_> {
         self.spawn(merged)
     }
 
-    fn split(&mut self, key: Entity) {
+    fn split(&mut self, key: Entity, colors: &VoxelColors) {
         let brick = self.brick(key);
         self.despawn(key);
         for c in brick.cells() {
-            self.spawn(Brick::unit(c, brick.color));
+            self.spawn(Brick::unit(c, colors.color_at(c)));
         }
     }
 }

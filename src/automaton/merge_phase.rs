@@ -4,6 +4,7 @@ use super::ecs_grid::{BrickEdits, EcsStore};
 use super::rules::cell_rng::{Purpose, cell_rng};
 use super::rules::merge_split::{MergeOutcome, merge_cluster};
 use super::{CaClock, CaConfig, CaPhase, CaStep, Clusters, StepStats};
+use crate::brick::VoxelColors;
 use bevy::prelude::*;
 use rand::RngExt;
 
@@ -16,6 +17,7 @@ fn merge_split(
     clusters: Res<Clusters>,
     config: Res<CaConfig>,
     clock: Res<CaClock>,
+    colors: Res<VoxelColors>,
     mut stats: ResMut<StepStats>,
 ) {
     let opt = &config.optimizer;
@@ -30,6 +32,7 @@ fn merge_split(
             cluster,
             &config.library,
             opt.merge_fail_limit,
+            &colors,
             roll,
         ));
     }

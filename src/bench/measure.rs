@@ -2,7 +2,8 @@
 //! with everything the tables report, and the invariants checked.
 
 use super::memory;
-use crate::brick::{Layout, world_layout};
+use crate::brick::{Layout, VoxelColors, world_layout};
+use crate::color::to_lab;
 use crate::config::Settings;
 use crate::connect::ConnectReport;
 use crate::connectivity::brick_components;
@@ -39,6 +40,16 @@ pub struct Run {
     pub seconds: Vec<(String, f64)>,
     pub total_seconds: f64,
     pub peak_mib: Option<f64>,
+    /// Visible voxels painted with a colour.
+    pub painted: usize,
+    /// Mean CIEDE2000 from the model's colour to the brick's, over the
+    /// painted voxels of the finished sculpture...
+    pub delta_e: f64,
+    /// ...and what matching each voxel to its nearest palette colour alone
+    /// gives.
+    pub nearest_delta_e: f64,
+    /// Distinct LDraw colours of the bricks.
+    pub colors_used: usize,
     #[serde(skip)]
     pub stats: LayoutStats,
 }
@@ -63,6 +74,15 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, String> {
     let plan = world.resource::<BuildPlan>().clone();
     let times: StageTimes = world.resource::<RunTimes>().0.clone();
     let cell_updates = world.resource::<crate::automaton::CaClock>().cell_updates;
+    let colors = world.resource::<VoxelColors>().clone();
+    let default_color = settings.config.instruct.default_color;
+    let fidelity =
+        crate::paint::color_fidelity(&layout, &colors, &settings.full_palette, default_color);
+    let nearest: Vec<f64> = colors
+        .iter()
+        .filter_map(|(c, _)| colors.source_at(c))
+        .map(|rgb| settings.palette.nearest(to_lab(rgb)).1 as f64)
+        .collect();
     let hollow = data
         .preprocessed
         .as_ref()
@@ -94,11 +114,15 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, String> {
         weak_points: plan.diagnosis.weak_points.len(),
         weak_points_before: connect.weak_points_before,
         obstacles: plan.diagnosis.obstacles.len(),
-        missing_bricks: plan.diagnosis.shortfalls.iter().map(|s| s.missing()).sum(),
+        missing_bricks: plan.diagnosis.shortfalls.iter().map(|s| s.missing).sum(),
         cell_updates,
         seconds: times.stages.clone(),
         total_seconds: total,
         peak_mib: peak,
+        painted: colors.len(),
+        delta_e: fidelity.mean_delta_e,
+        nearest_delta_e: nearest.iter().sum::<f64>() / nearest.len().max(1) as f64,
+        colors_used: fidelity.bricks_per_color.len(),
         stats,
     })
 }

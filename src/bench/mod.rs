@@ -65,6 +65,33 @@ fn settings(resolution: u32, seed: u64) -> Settings {
     s
 }
 
+/// The inventory of the seed's evaluation: two boxes of set 5623.
+const SEED_INVENTORY: &str = "config/inventories/lego-5623x2.ron";
+
+/// The default settings limited to the seed's inventory, for the tables
+/// that reproduce the seed's.
+fn seed_settings(resolution: u32, seed: u64) -> Result<Settings, String> {
+    let mut s = settings(resolution, seed);
+    s.use_inventory(&PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(SEED_INVENTORY))
+        .map_err(|e| e.to_string())?;
+    Ok(s)
+}
+
+/// The coloured samples `make-samples` writes.
+fn colored_models() -> Vec<PathBuf> {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/models");
+    [
+        "heart-red.obj",
+        "figure.obj",
+        "color-cube.obj",
+        "rainbow-sphere.obj",
+        "toadstool.vox",
+    ]
+    .iter()
+    .map(|m| dir.join(m))
+    .collect()
+}
+
 fn ms(t: f64) -> String {
     if t < 10.0 {
         format!("{:.1}", t * 1e3)
@@ -173,6 +200,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
     let connectivity = connectivity_table(&mut md, &models, seeds)?;
     let one_piece = one_piece_table(&mut md, &models, seeds, options.quick)?;
     let pressure = pressure_table(&mut md, seeds)?;
+    let color = color_table(&mut md, seeds, options.quick)?;
     if !options.quick {
         seed_tables(&mut md, &options.model_dirs)?;
     }
@@ -189,6 +217,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
         "connectivity": connectivity,
         "one_piece": one_piece,
         "pressure": pressure,
+        "color": color,
         "scaling": scaling,
     });
     Ok(BenchReport {
@@ -207,7 +236,7 @@ fn connectivity_table(
 ) -> Result<serde_json::Value, String> {
     let _ = writeln!(
         md,
-        "\n## Connectivity over {seeds} seeds (the seed's Table 4.5), resolution 16, cubic voxels\n"
+        "\n## Connectivity over {seeds} seeds (the seed's Table 4.5), resolution 16, cubic voxels, inventory `{SEED_INVENTORY}`\n"
     );
     let _ = writeln!(
         md,
@@ -233,7 +262,7 @@ fn connectivity_table(
         let mut weak_before = 0usize;
         let mut name = String::new();
         for seed in 1..=seeds {
-            let mut s = settings(16, seed);
+            let mut s = seed_settings(16, seed)?;
             s.config.grid.voxel_aspect = VoxelAspect::Cube;
             let run = measure(model, &s).map_err(|e| format!("{}: {e}", model.display()))?;
             a += (run.components_after_optimize > 1) as u32;
@@ -307,9 +336,72 @@ fn one_piece_table(
     Ok(json!(out))
 }
 
+/// Issue 11's targets: the coloured samples with colour on and off.
+fn color_table(md: &mut String, seeds: u64, quick: bool) -> Result<serde_json::Value, String> {
+    let resolution = if quick { 16 } else { 32 };
+    let _ = writeln!(
+        md,
+        "\n## Colour: the coloured samples with colour on and off, resolution {resolution}, {seeds} seeds\n\nBricks and time are seed 1's. ΔE is the mean CIEDE2000 from the model's colour to the brick's over the painted voxels of the finished sculpture, beside what matching each voxel to its nearest palette colour alone gives (the target: at most 3 above it). One piece counts the seeds that end in one piece.\n"
+    );
+    let _ = writeln!(
+        md,
+        "| model | painted voxels | colours | bricks: colour | bricks: none | one piece: colour | one piece: none | ΔE | ΔE nearest only | ΔE dithered | total ms: colour | total ms: none | time added |"
+    );
+    let _ = writeln!(
+        md,
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    );
+    let mut out = Vec::new();
+    for model in colored_models() {
+        let measure_with = |seed: u64, source: crate::config::ColorSource, dither: bool| {
+            let mut s = settings(resolution, seed);
+            s.config.color.source = source;
+            s.config.color.dither = dither;
+            measure(&model, &s).map_err(|e| format!("{}: {e}", model.display()))
+        };
+        use crate::config::ColorSource::{Auto, None as NoColor};
+        let on = measure_with(1, Auto, false)?;
+        let off = measure_with(1, NoColor, false)?;
+        let dithered = measure_with(1, Auto, true)?;
+        let (mut one_on, mut one_off) = ((on.components == 1) as u32, (off.components == 1) as u32);
+        for seed in 2..=seeds {
+            one_on += (measure_with(seed, Auto, false)?.components == 1) as u32;
+            one_off += (measure_with(seed, NoColor, false)?.components == 1) as u32;
+        }
+        let added = on.total_seconds / off.total_seconds.max(1e-9) - 1.0;
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {one_on} | {one_off} | {:.2} | {:.2} | {:.2} | {} | {} | {:+.0}% |",
+            on.model,
+            on.painted,
+            on.colors_used,
+            on.bricks,
+            off.bricks,
+            on.delta_e,
+            on.nearest_delta_e,
+            dithered.delta_e,
+            ms(on.total_seconds),
+            ms(off.total_seconds),
+            added * 100.0
+        );
+        out.push(json!({
+            "model": on.model, "resolution": resolution, "seeds": seeds,
+            "painted": on.painted, "colors": on.colors_used,
+            "bricks_color": on.bricks, "bricks_none": off.bricks,
+            "one_piece_color": one_on, "one_piece_none": one_off,
+            "delta_e": on.delta_e, "delta_e_nearest": on.nearest_delta_e, "delta_e_dithered": dithered.delta_e,
+            "seconds_color": on.total_seconds, "seconds_none": off.total_seconds,
+        }));
+    }
+    Ok(json!(out))
+}
+
 /// The seed's Table 5.1.
 fn pressure_table(md: &mut String, seeds: u64) -> Result<serde_json::Value, String> {
-    let _ = writeln!(md, "\n## Pressure test (the seed's Table 5.1)\n");
+    let _ = writeln!(
+        md,
+        "\n## Pressure test (the seed's Table 5.1), inventory `{SEED_INVENTORY}`\n"
+    );
     let _ = writeln!(
         md,
         "| block | bricks | iterations | components, seed 1: automaton (ours) | seed's automaton | after refinement and connect | one piece over {seeds} seeds |"
@@ -321,7 +413,7 @@ fn pressure_table(md: &mut String, seeds: u64) -> Result<serde_json::Value, Stri
     for block in ["6x2x6", "6x3x6"] {
         for bricks in [&["1x1", "1x2"][..], &["1x1", "1x2", "2x2"][..]] {
             for iterations in [98, 198] {
-                let mut s = settings(16, 1);
+                let mut s = seed_settings(16, 1)?;
                 let labels: Vec<String> = bricks.iter().map(|b| b.to_string()).collect();
                 s.library = s.library.restricted_to(&labels);
                 s.config.optimizer.max_iterations = iterations;
@@ -357,12 +449,12 @@ fn seed_tables(md: &mut String, dirs: &[PathBuf]) -> Result<(), String> {
     else {
         return Ok(());
     };
-    let mut s = settings(15, 1);
+    let mut s = seed_settings(15, 1)?;
     s.config.grid.voxel_aspect = VoxelAspect::Cube;
     let run = measure(&bunny, &s)?;
     let _ = writeln!(
         md,
-        "\n## Bunny at the seed's resolution (Table 4.4), cubic voxels, resolution 15, seed 1\n"
+        "\n## Bunny at the seed's resolution (Table 4.4), cubic voxels, resolution 15, seed 1, inventory `{SEED_INVENTORY}`\n"
     );
     let g = run.grid;
     let _ = writeln!(

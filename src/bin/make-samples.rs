@@ -5,41 +5,161 @@
 
 use glam::{DVec3, UVec3};
 use legolizer::atomic_write::write_atomic;
-use legolizer::mesh::{TriangleMesh, shapes, to_obj};
+use legolizer::mesh::{Material, Texture, TriangleMesh, shapes, to_obj, to_obj_with_materials};
 use legolizer::voxel::io::{self, VoxelFormat, VoxelModel};
 use legolizer::voxel::{GridSpec, VoxelGrid};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::Arc;
 
-/// A stick figure of touching (not overlapping) boxes, so ray parity stays
-/// exact; its limbs are thin enough that low resolutions break them.
-fn stick_figure() -> TriangleMesh {
+/// The boxes of a stick figure, touching (not overlapping) so ray parity
+/// stays exact; its limbs are thin enough that low resolutions break them.
+/// Each with its name and colour: a yellow skin, a red shirt, blue trousers.
+fn figure_parts() -> [(TriangleMesh, &'static str, [f32; 3]); 7] {
     let b = |lo: [f64; 3], hi: [f64; 3]| {
         shapes::cuboid(DVec3::from_array(lo), DVec3::from_array(hi), false)
     };
-    let parts = [
-        b([-0.5, 5.0, -0.5], [0.5, 6.0, 0.5]),     // head
-        b([-0.15, 4.7, -0.15], [0.15, 5.0, 0.15]), // neck
-        b([-0.8, 2.6, -0.35], [0.8, 4.7, 0.35]),   // torso
-        b([-2.4, 4.3, -0.15], [-0.8, 4.6, 0.15]),  // left arm
-        b([0.8, 4.3, -0.15], [2.4, 4.6, 0.15]),    // right arm
-        b([-0.7, 0.0, -0.2], [-0.3, 2.6, 0.2]),    // left leg
-        b([0.3, 0.0, -0.2], [0.7, 2.6, 0.2]),      // right leg
-    ];
+    let (skin, shirt, trousers) = ([0.98, 0.78, 0.04], [0.71, 0.0, 0.0], [0.12, 0.35, 0.66]);
+    [
+        (b([-0.5, 5.0, -0.5], [0.5, 6.0, 0.5]), "head", skin),
+        (b([-0.15, 4.7, -0.15], [0.15, 5.0, 0.15]), "neck", skin),
+        (b([-0.8, 2.6, -0.35], [0.8, 4.7, 0.35]), "shirt", shirt),
+        (b([-2.4, 4.3, -0.15], [-0.8, 4.6, 0.15]), "left-arm", skin),
+        (b([0.8, 4.3, -0.15], [2.4, 4.6, 0.15]), "right-arm", skin),
+        (b([-0.7, 0.0, -0.2], [-0.3, 2.6, 0.2]), "left-leg", trousers),
+        (b([0.3, 0.0, -0.2], [0.7, 2.6, 0.2]), "right-leg", trousers),
+    ]
+}
+
+/// The stick figure, each part without (`false`) or with its MTL material.
+fn stick_figure(painted: bool) -> TriangleMesh {
     let mut mesh = TriangleMesh::default();
-    for p in &parts {
-        mesh.append(p);
+    for (part, name, rgb) in figure_parts() {
+        let part = if painted {
+            part.painted(material(name, rgb, None))
+        } else {
+            part
+        };
+        mesh.append(&part);
     }
     mesh
+}
+
+fn material(name: &str, diffuse: [f32; 3], texture: Option<Arc<Texture>>) -> Material {
+    Material {
+        name: name.to_string(),
+        diffuse,
+        texture,
+    }
+}
+
+/// The 3 × 2 atlas of `color_cube`: six colours, each tile framed in white.
+fn cube_atlas() -> Texture {
+    let tiles: [[u8; 3]; 6] = [
+        [180, 0, 0],
+        [0, 133, 43],
+        [30, 90, 168],
+        [250, 200, 10],
+        [214, 121, 35],
+        [103, 31, 129],
+    ];
+    let (tile, width, height) = (64u32, 192u32, 128u32);
+    let mut pixels = Vec::with_capacity((width * height) as usize);
+    for y in 0..height {
+        for x in 0..width {
+            // Image rows run top down; the atlas's bottom row (v < ½) is the
+            // image's lower half.
+            let (tx, ty) = (x / tile, 1 - y / tile);
+            let (lx, ly) = (x % tile, y % tile);
+            let frame = lx < 8 || ly < 8 || lx >= tile - 8 || ly >= tile - 8;
+            pixels.push(if frame {
+                [244, 244, 244]
+            } else {
+                tiles[(ty * 3 + tx) as usize]
+            });
+        }
+    }
+    Texture {
+        width,
+        height,
+        pixels,
+    }
+}
+
+fn png_bytes(t: &Texture) -> Result<Vec<u8>, String> {
+    let flat: Vec<u8> = t.pixels.iter().flatten().copied().collect();
+    let image = image::RgbImage::from_raw(t.width, t.height, flat).ok_or("texture size")?;
+    let mut out = std::io::Cursor::new(Vec::new());
+    image
+        .write_to(&mut out, image::ImageFormat::Png)
+        .map_err(|e| e.to_string())?;
+    Ok(out.into_inner())
+}
+
+/// A sphere whose vertex colours run through the hues from bottom to top.
+fn rainbow_sphere() -> TriangleMesh {
+    let mut mesh = shapes::sphere(DVec3::ZERO, 1.0, 48);
+    mesh.vertex_colors = mesh
+        .positions
+        .iter()
+        .map(|p| {
+            let h = ((p.y + 1.0) / 2.0 * 5.0) as f32; // red .. magenta
+            let (i, f) = (h.floor() as i32, h.fract());
+            let (q, t) = (1.0 - f, f);
+            Some(match i {
+                0 => [1.0, t, 0.0],
+                1 => [q, 1.0, 0.0],
+                2 => [0.0, 1.0, t],
+                3 => [0.0, q, 1.0],
+                4 => [t, 0.0, 1.0],
+                _ => [1.0, 0.0, 1.0],
+            })
+        })
+        .collect();
+    mesh
+}
+
+/// A toadstool as a coloured voxel model: a red cap with white spots on a
+/// cream stem.
+fn toadstool() -> VoxelModel {
+    let dims = UVec3::new(12, 11, 12);
+    let mut grid = VoxelGrid::new(dims);
+    let mut colors = bevy::platform::collections::HashMap::new();
+    let centre = 5.5f32;
+    for y in 0..dims.y {
+        for z in 0..dims.z {
+            for x in 0..dims.x {
+                let (dx, dz) = (x as f32 - centre, z as f32 - centre);
+                let r = (dx * dx + dz * dz).sqrt();
+                let color = if y < 6 {
+                    (r < 2.3).then_some([228, 205, 158])
+                } else {
+                    // A dome: radius 6 at its rim, shrinking toward the top.
+                    let rim = 6.0 * (1.0 - ((y - 6) as f32 / 5.0).powi(2)).sqrt();
+                    (r < rim.max(1.0)).then(|| {
+                        let spot = (x + 2 * z + 3 * y) % 7 == 0;
+                        if spot { [244, 244, 244] } else { [200, 20, 20] }
+                    })
+                };
+                if let Some(rgb) = color {
+                    let c = UVec3::new(x, y, z);
+                    grid.set(c, true);
+                    colors.insert(c, rgb);
+                }
+            }
+        }
+    }
+    VoxelModel {
+        spec: GridSpec::unit(dims),
+        grid,
+        colors,
+    }
 }
 
 fn block(w: u32, h: u32, d: u32) -> VoxelModel {
     let dims = UVec3::new(w, h, d);
     let cells = (0..w * h * d).map(|i| UVec3::new(i % w, i / (w * d), (i / w) % d));
-    VoxelModel {
-        spec: GridSpec::unit(dims),
-        grid: VoxelGrid::from_cells(dims, cells),
-    }
+    VoxelModel::uncolored(GridSpec::unit(dims), VoxelGrid::from_cells(dims, cells))
 }
 
 fn write(path: &Path, bytes: &[u8]) -> Result<(), String> {
@@ -60,7 +180,7 @@ fn run(dir: &Path) -> Result<(), String> {
         ),
         (
             "stick-figure.obj",
-            stick_figure(),
+            stick_figure(false),
             "A stick figure with thin limbs.",
         ),
     ];
@@ -76,6 +196,52 @@ fn run(dir: &Path) -> Result<(), String> {
             .map_err(|e| e.to_string())?;
         write(&path, &bytes)?;
     }
+    // Coloured samples: materials, a texture, vertex colours, a .vox palette.
+    let atlas = Arc::new(cube_atlas());
+    let cube = shapes::textured_cuboid(DVec3::splat(-1.0), DVec3::splat(1.0)).painted(material(
+        "color-cube",
+        [1.0; 3],
+        Some(atlas.clone()),
+    ));
+    let painted = [
+        (
+            "heart-red",
+            shapes::heart(2.0, 48).painted(material("red", [0.71, 0.0, 0.0], None)),
+            "A heart, point down, in red (an MTL material).",
+        ),
+        (
+            "figure",
+            stick_figure(true),
+            "A stick figure in three colours (MTL materials).",
+        ),
+        (
+            "color-cube",
+            cube,
+            "A cube textured from a 3 x 2 atlas: a colour per face.",
+        ),
+        (
+            "rainbow-sphere",
+            rainbow_sphere(),
+            "A sphere with vertex colours, red at the bottom to magenta at the top.",
+        ),
+    ];
+    for (stem, mesh, what) in painted {
+        let files =
+            to_obj_with_materials(&mesh, &format!("{what}\n{note}"), &format!("{stem}.mtl"));
+        write(&dir.join(format!("{stem}.obj")), files.obj.as_bytes())?;
+        if let Some(mtl) = files.mtl {
+            write(&dir.join(format!("{stem}.mtl")), mtl.as_bytes())?;
+        }
+        for m in &mesh.materials {
+            if let Some(t) = &m.texture {
+                write(&dir.join(format!("{}.png", m.name)), &png_bytes(t)?)?;
+            }
+        }
+    }
+    let path = dir.join("toadstool.vox");
+    let bytes =
+        io::encode(&toadstool(), VoxelFormat::MagicaVoxel, &path).map_err(|e| e.to_string())?;
+    write(&path, &bytes)?;
     Ok(())
 }
 

@@ -1,7 +1,7 @@
 //! What the automaton's rules need to see of a layout, so that the same
 //! pure functions run over the ECS world and over plain test layouts.
 
-use super::Brick;
+use super::{Brick, VoxelColors};
 use glam::IVec3;
 use std::hash::Hash;
 
@@ -64,6 +64,7 @@ pub trait BrickStore: BrickGrid {
     fn set_fails(&mut self, key: Self::Key, fails: u32);
     /// Replaces `a` and `b` by `merged`, which covers exactly their voxels.
     fn merge(&mut self, a: Self::Key, b: Self::Key, merged: Brick) -> Self::Key;
-    /// Replaces a brick by 1x1x1 bricks of its colour (Definition 5).
-    fn split(&mut self, key: Self::Key);
+    /// Replaces a brick by 1x1x1 bricks (Definition 5), each in the colour
+    /// its voxel must keep: a hidden voxel is the wildcard again.
+    fn split(&mut self, key: Self::Key, colors: &VoxelColors);
 }

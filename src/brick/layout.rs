@@ -1,8 +1,8 @@
 //! A layout as plain data: what the build command writes, what refinement
 //! and the tests work on, and a voxel index over it.
 
-use super::Brick;
 use super::grid_view::{BrickGrid, BrickStore};
+use super::{Brick, VoxelColors};
 use glam::{IVec3, UVec3};
 use serde::Serialize;
 
@@ -152,10 +152,10 @@ impl BrickStore for LayoutIndex {
         self.insert(merged)
     }
 
-    fn split(&mut self, key: u32) {
+    fn split(&mut self, key: u32, colors: &VoxelColors) {
         let brick = self.remove(key);
         for c in brick.cells() {
-            self.insert(Brick::unit(c, brick.color));
+            self.insert(Brick::unit(c, colors.color_at(c)));
         }
     }
 }

@@ -1,5 +1,6 @@
-//! Bricks: the plain brick value, its colour, the ECS components that make a
-//! brick an entity, the voxel → brick pointer matrix, and plain layouts.
+//! Bricks: the plain brick value, its colour and the colour each voxel must
+//! keep, the ECS components that make a brick an entity, the voxel → brick
+//! pointer matrix, and plain layouts.
 
 mod color;
 mod components;
@@ -7,6 +8,8 @@ mod cuboid;
 mod grid_view;
 mod layout;
 mod occupancy;
+mod type_counts;
+mod voxel_colors;
 mod world_sync;
 
 pub use color::BrickColor;
@@ -15,4 +18,6 @@ pub use cuboid::{Axis, Brick};
 pub use grid_view::{BrickGrid, BrickStore};
 pub use layout::{Layout, LayoutIndex};
 pub use occupancy::Occupancy;
+pub use type_counts::{Shortfall, TypeCounts, name_colors};
+pub use voxel_colors::VoxelColors;
 pub use world_sync::{sync_world, world_layout};

@@ -3,7 +3,7 @@
 use super::{Outcome, Overrides, say};
 use crate::atomic_write::write_atomic;
 use crate::automaton::CaClock;
-use crate::brick::{BrickColor, Layout};
+use crate::brick::{BrickColor, Layout, VoxelColors};
 use crate::config::Settings;
 use crate::connect::ConnectReport;
 use crate::instruct::BuildPlan;
@@ -11,6 +11,7 @@ use crate::instruct::ldraw::plan_to_ldraw;
 use crate::instruct::parts::{part_counts, to_bricklink_xml, to_csv};
 use crate::instruct::report::{ReportInput, report_json};
 use crate::layout_stats::{LayoutStats, layout_stats};
+use crate::paint::{PaintReport, color_fidelity};
 use crate::pipeline::{
     PipelineRequest, PipelineState, RunTimes, VoxelData, headless_app, run_to_end,
 };
@@ -183,6 +184,8 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
     let data = world.resource::<VoxelData>().clone();
     let refine = world.resource::<RefineReport>().clone();
     let connect = world.resource::<ConnectReport>().clone();
+    let paint = world.resource::<PaintReport>().clone();
+    let colors = world.resource::<VoxelColors>().clone();
     let mut times = world.resource::<RunTimes>().0.clone();
     let weights = settings.config.optimizer.weights;
     let stats = layout_stats(&plan.layout, &settings.library, &weights);
@@ -190,16 +193,19 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
     let preprocessed = data.preprocessed.expect("preprocessed");
     let model_voxels = preprocessed.hollow.count();
     let spec = voxelized.spec;
+    let default_color = settings.config.instruct.default_color;
+    let fidelity = color_fidelity(&plan.layout, &colors, &settings.full_palette, default_color);
     let prepared = Prepared {
         voxelized,
         preprocessed,
+        colors,
+        paint: paint.clone(),
         stats: data.stats,
         times: times.clone(),
     };
 
     // Everything is encoded first, then written: a failure to encode never
     // leaves some files written and others not.
-    let default_color = settings.config.instruct.default_color;
     let title = args
         .input
         .file_stem()
@@ -212,7 +218,12 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
         ModelFormat::Ldraw => plan_to_ldraw(&plan, &settings, &title, &file_name),
         ModelFormat::LayoutJson => layout_json(&plan.layout, &spec, &settings, &stats),
     };
-    let parts = part_counts(&plan.layout, &settings.library, default_color);
+    let parts = part_counts(
+        &plan.layout,
+        &settings.library,
+        &settings.full_palette,
+        default_color,
+    );
     let mut files: Vec<(&Path, String)> = vec![(&args.output, model)];
     if let Some(p) = &args.parts {
         files.push((p, to_csv(&parts)));
@@ -233,6 +244,8 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
             stats: &stats,
             refine: &refine,
             connect: &connect,
+            paint: &paint,
+            fidelity: &fidelity,
             model_voxels,
             times: &times,
         });
@@ -241,8 +254,25 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
         files.push((p, String::new()));
     }
 
+    for w in &paint.warnings {
+        eprintln!("warning: {w}");
+    }
     say!("{}", super::voxelize::summary(&args.input, &prepared));
     say!("{}", stats.table(&weights));
+    if fidelity.voxels > 0 {
+        let used: Vec<String> = fidelity
+            .bricks_per_color
+            .iter()
+            .map(|&(code, n)| format!("{n} {}", settings.full_palette.name_of(code)))
+            .collect();
+        say!(
+            "colours: {}; CIEDE2000 to the model's colours over {} visible voxels: mean {:.1}, 95th percentile {:.1}",
+            used.join(", "),
+            fidelity.voxels,
+            fidelity.mean_delta_e,
+            fidelity.p95_delta_e
+        );
+    }
     say!(
         "{} bricks for {} voxels ({:.2} voxels per brick; {} added by refinement, {} hidden ones for bridging), {} steps",
         stats.bricks,

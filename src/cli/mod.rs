@@ -11,7 +11,7 @@ mod build;
 mod view;
 mod voxelize;
 
-use crate::config::{Settings, UpAxis, VoxelMethod};
+use crate::config::{ColorSource, Settings, UpAxis, VoxelMethod};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -97,6 +97,22 @@ pub struct Overrides {
     /// Voxelization method.
     #[arg(long, value_enum, ignore_case = true)]
     pub method: Option<VoxelMethod>,
+    /// Paint the whole sculpture one LDraw colour, e.g. 4 for red.
+    #[arg(long, value_name = "CODE")]
+    pub color: Option<u16>,
+    /// Where colours come from: `auto`, what the model has; `none`, no colour.
+    #[arg(long, value_enum, ignore_case = true)]
+    pub color_source: Option<ColorSource>,
+    /// A palette file (RON) instead of config/colors/lego-solid.ron.
+    #[arg(long, value_name = "FILE")]
+    pub palette: Option<PathBuf>,
+    /// Error diffusion over the surface (deterministic).
+    #[arg(long)]
+    pub dither: bool,
+    /// The bricks you own: RON, a Rebrickable parts CSV or BrickLink XML.
+    /// Without it quantities are unlimited.
+    #[arg(long, value_name = "FILE")]
+    pub inventory: Option<PathBuf>,
 }
 
 impl Overrides {
@@ -119,9 +135,26 @@ impl Overrides {
         if let Some(seed) = self.seed {
             settings.config.optimizer.seed = seed;
         }
+        if let Some(path) = &self.palette {
+            settings.use_palette(path).map_err(|e| e.to_string())?;
+        }
+        let color = &mut settings.config.color;
+        if let Some(code) = self.color {
+            color.single = Some(code);
+        }
+        if let Some(source) = self.color_source {
+            color.source = source;
+        }
+        color.dither |= self.dither;
         settings
             .revalidate("the command line")
             .map_err(|e| e.to_string().replace("resolution", "--resolution"))?;
+        if let Some(path) = &self.inventory {
+            settings.use_inventory(path).map_err(|e| e.to_string())?;
+        }
+        for w in &settings.warnings {
+            eprintln!("warning: {w}");
+        }
         Ok(settings)
     }
 }

@@ -22,15 +22,26 @@ pub(super) fn voxelize(
     })?;
     let settings = overrides.settings()?;
     let mut prepared = prepare(input, &settings).map_err(|e| e.to_string())?;
+    for w in &prepared.paint.warnings {
+        eprintln!("warning: {w}");
+    }
     let grid = match stage {
         VoxelStage::Raw => &prepared.voxelized.raw,
         VoxelStage::Solid => &prepared.voxelized.solid,
         VoxelStage::Clean => &prepared.preprocessed.clean,
         VoxelStage::Hollow => &prepared.preprocessed.hollow,
     };
+    // The model's own colours of the painted (visible) voxels in this grid.
+    let colors = prepared
+        .colors
+        .iter()
+        .filter(|(c, _)| grid.get_signed(*c))
+        .filter_map(|(c, _)| Some((c.as_uvec3(), prepared.colors.source_at(c)?)))
+        .collect();
     let model = VoxelModel {
         spec: prepared.voxelized.spec,
         grid: grid.clone(),
+        colors,
     };
     let bytes = io::encode(&model, format, output).map_err(|e| e.to_string())?;
     prepared
@@ -59,8 +70,27 @@ pub fn summary(input: &Path, p: &Prepared) -> String {
         )
     };
     let pre = &p.preprocessed;
+    let paint = &p.paint;
+    let colour = if paint.stats.painted == 0 {
+        "no colour".to_string()
+    } else {
+        format!(
+            "{} of {} visible voxels painted from {}{}",
+            paint.stats.painted,
+            paint.visible,
+            paint.source,
+            if paint.stats.substitutions > 0 {
+                format!(
+                    " ({} in a substitute colour you own)",
+                    paint.stats.substitutions
+                )
+            } else {
+                String::new()
+            }
+        )
+    };
     format!(
-        "{}: {source}; grid {}x{}x{}; voxels raw {}, solid {} (+{} connectivity, +{} holes), clean {} ({} components, {} removed with {} voxels), hollow {}; {}",
+        "{}: {source}; grid {}x{}x{}; voxels raw {}, solid {} (+{} connectivity, +{} holes), clean {} ({} components, {} removed with {} voxels), hollow {}; {colour}; {}",
         input.display(),
         d.x,
         d.y,

@@ -29,6 +29,25 @@ impl ConfigError {
         }
     }
 
+    /// This error, about a file the config names, moved to the config field
+    /// `key` that names it: the place the user has to change.
+    pub fn at_field(self, config: &Path, source: &str, key: &str) -> Self {
+        Self {
+            file: config.to_path_buf(),
+            line: 0,
+            col: 0,
+            message: format!("{}: {}", self.file.display(), self.message),
+            fix: self.fix,
+        }
+        .positioned(locate(source, key, 0))
+    }
+
+    fn positioned(mut self, (line, col): (usize, usize)) -> Self {
+        self.line = line;
+        self.col = col;
+        self
+    }
+
     /// A RON syntax or schema error, with the position RON reports.
     pub fn from_ron(file: &Path, err: &ron::error::SpannedError) -> Self {
         let fix = match &err.code {

@@ -1,8 +1,10 @@
-//! The brick library: which sizes exist, how many the user owns, how eagerly
-//! each splits, and what LDraw part each one is.
+//! The brick library: which sizes exist, how eagerly each splits, what
+//! LDraw part each one is, and what stock of them the user owns (unlimited
+//! unless an inventory says otherwise).
 
 use glam::UVec3;
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 /// The library file as written in RON.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -18,7 +20,10 @@ pub struct LibraryEntry {
     /// width × height × length in studs and brick heights; 1x2 and 2x1 are
     /// the same type.
     pub size: (u32, u32, u32),
-    pub quantity: u32,
+    /// No longer read: quantities live in an inventory file. Kept in the
+    /// schema only to tell the user of an old library what to change.
+    #[serde(default, skip_serializing)]
+    pub quantity: Option<u32>,
     pub split_probability: f64,
     /// LDraw part number, e.g. "3005".
     pub part: String,
@@ -34,7 +39,6 @@ pub struct BrickType {
     pub width: u32,
     pub height: u32,
     pub length: u32,
-    pub quantity: u32,
     pub split_probability: f64,
     pub part: String,
     pub name: String,
@@ -55,6 +59,32 @@ impl BrickType {
     }
 }
 
+/// How many bricks of one type (in one colour, or in any colour) the user
+/// owns.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Owned {
+    pub ty: BrickTypeId,
+    /// An LDraw colour, or `None` for bricks of any colour.
+    pub color: Option<u16>,
+    pub quantity: u32,
+}
+
+/// What the user owns: everything (the default, so a layout is never
+/// short and the outputs say what to buy), or the bricks of an inventory.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub enum Stock {
+    #[default]
+    Unlimited,
+    /// The inventory's name and its bricks, at most one entry per (type,
+    /// colour); a type without an entry is not owned at all. `colors` are
+    /// the palette's codes, so a shortfall can name any colour.
+    Owned {
+        name: String,
+        items: Vec<Owned>,
+        colors: Vec<u16>,
+    },
+}
+
 /// A validated library with a constant-time lookup from brick dimensions
 /// (in either orientation) to type, which the automaton asks millions of
 /// times per run.
@@ -62,6 +92,9 @@ impl BrickType {
 pub struct BrickLibrary {
     pub name: String,
     pub types: Vec<BrickType>,
+    /// Shared, since every count of bricks against the stock holds it.
+    #[serde(skip)]
+    pub stock: Arc<Stock>,
     #[serde(skip)]
     lookup: Vec<Option<BrickTypeId>>,
     #[serde(skip)]
@@ -69,8 +102,9 @@ pub struct BrickLibrary {
 }
 
 impl BrickLibrary {
-    /// Builds the lookup table; the caller has validated the entries
-    /// (non-zero sizes, no duplicates, at most 255 types).
+    /// Builds the lookup table, with an unlimited stock; the caller has
+    /// validated the entries (non-zero sizes, no duplicates, at most 255
+    /// types).
     pub fn from_types(name: String, types: Vec<BrickType>) -> Self {
         let max_side = types.iter().map(|t| t.length).max().unwrap_or(1);
         let max_height = types.iter().map(|t| t.height).max().unwrap_or(1);
@@ -85,8 +119,38 @@ impl BrickLibrary {
         Self {
             name,
             types,
+            stock: Arc::new(Stock::Unlimited),
             lookup,
             extent,
+        }
+    }
+
+    /// This library with `stock` as what the user owns.
+    pub fn with_stock(mut self, stock: Stock) -> Self {
+        self.stock = Arc::new(stock);
+        self
+    }
+
+    /// The type whose LDraw part number is `part`.
+    pub fn by_part(&self, part: &str) -> Option<BrickTypeId> {
+        self.types
+            .iter()
+            .position(|t| t.part == part)
+            .map(|i| i as BrickTypeId)
+    }
+
+    /// How many of type `ty` the user owns in all colours together, or
+    /// `None` when the stock is unlimited.
+    pub fn owned_total(&self, ty: BrickTypeId) -> Option<u32> {
+        match &*self.stock {
+            Stock::Unlimited => None,
+            Stock::Owned { items, .. } => Some(
+                items
+                    .iter()
+                    .filter(|o| o.ty == ty)
+                    .map(|o| o.quantity)
+                    .sum(),
+            ),
         }
     }
 
@@ -113,16 +177,35 @@ impl BrickLibrary {
         self.types.iter().map(BrickType::area).max().unwrap_or(1)
     }
 
-    /// Keeps only the named types (labels such as `1x2`); the caller checks
-    /// the names exist.
+    /// Keeps only the named types (labels such as `1x2`) and their stock;
+    /// the caller checks the names exist.
     pub fn restricted_to(&self, labels: &[String]) -> Self {
-        let types = self
-            .types
-            .iter()
-            .filter(|t| labels.contains(&t.label()))
-            .cloned()
+        let kept: Vec<usize> = (0..self.types.len())
+            .filter(|&i| labels.contains(&self.types[i].label()))
             .collect();
-        Self::from_types(self.name.clone(), types)
+        let types = kept.iter().map(|&i| self.types[i].clone()).collect();
+        let stock = match &*self.stock {
+            Stock::Unlimited => Stock::Unlimited,
+            Stock::Owned {
+                name,
+                items,
+                colors,
+            } => Stock::Owned {
+                name: name.clone(),
+                colors: colors.clone(),
+                items: items
+                    .iter()
+                    .filter_map(|o| {
+                        let new = kept.iter().position(|&i| i == o.ty as usize)?;
+                        Some(Owned {
+                            ty: new as BrickTypeId,
+                            ..*o
+                        })
+                    })
+                    .collect(),
+            },
+        };
+        Self::from_types(self.name.clone(), types).with_stock(stock)
     }
 }
 
@@ -135,7 +218,6 @@ mod tests {
             width,
             height,
             length,
-            quantity: 1,
             split_probability: 0.5,
             part: String::new(),
             name: String::new(),

@@ -1,70 +1,132 @@
-//! Reading and validating a config file and the brick library it names.
+//! Reading and validating a config file and the files it names: the brick
+//! library, the colour palette and the inventory.
 
 use super::error::ConfigError;
+use super::inventory::load_inventory;
 use super::library::{BrickLibrary, LibraryFile};
 use super::schema::PipelineConfig;
-use super::validate::{check_library, check_pipeline};
+use super::validate::{check_library, check_palette, check_pipeline};
+use crate::color::{DEFAULT_PALETTE_NAME, LegoPalette, PaletteFile};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// The name the built-in default config reports as its file.
 pub const DEFAULT_CONFIG_NAME: &str = "config/default.ron";
 const DEFAULT_CONFIG: &str = include_str!("../../config/default.ron");
-const DEFAULT_LIBRARY_NAME: &str = "bricks/lego-5623x2.ron";
-const DEFAULT_LIBRARY: &str = include_str!("../../config/bricks/lego-5623x2.ron");
+const DEFAULT_LIBRARY_NAME: &str = "bricks/basic.ron";
+const DEFAULT_LIBRARY: &str = include_str!("../../config/bricks/basic.ron");
+const DEFAULT_PALETTE: &str = include_str!("../../config/colors/lego-solid.ron");
 
-/// A validated pipeline config together with its brick library.
+/// A validated pipeline config together with its brick library (and what
+/// the user owns of it) and its colour palette.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Settings {
     pub config: PipelineConfig,
     pub library: BrickLibrary,
+    /// The colours a sculpture may use (`color.use_only` applied).
+    pub palette: LegoPalette,
+    /// Every colour of the palette file, for naming any LDraw code.
+    pub full_palette: LegoPalette,
     pub config_path: PathBuf,
     pub library_path: PathBuf,
+    pub palette_path: PathBuf,
+    pub inventory_path: Option<PathBuf>,
+    /// What loading skipped without failing, for the user to read.
+    pub warnings: Vec<String>,
 }
+
+/// Reads a file a config names: its location and text.
+type ReadNamed<'a> = dyn Fn(&Path) -> Result<(PathBuf, String), ConfigError> + 'a;
 
 impl Settings {
     /// The config shipped in `config/default.ron`, compiled into the binary
     /// so the tool runs from any directory.
     pub fn embedded_default() -> Self {
         let path = Path::new(DEFAULT_CONFIG_NAME);
-        Self::from_source(path, DEFAULT_CONFIG, |lib| {
-            if lib == Path::new(DEFAULT_LIBRARY_NAME) {
+        Self::from_source(path, DEFAULT_CONFIG, &|name: &Path| {
+            if name == Path::new(DEFAULT_LIBRARY_NAME) {
                 Ok((
                     PathBuf::from("config").join(DEFAULT_LIBRARY_NAME),
                     DEFAULT_LIBRARY.to_string(),
                 ))
             } else {
-                read_library(&PathBuf::from("config").join(lib))
+                read_named(&PathBuf::from("config").join(name))
             }
         })
         .expect("the embedded default config is valid")
     }
 
-    /// Loads `path` and the library it names (relative to the config file).
+    /// Loads `path` and the files it names (relative to the config file).
     pub fn load(path: &Path) -> Result<Self, ConfigError> {
         let source = read_text(path)?;
         let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-        Self::from_source(path, &source, |lib| read_library(&dir.join(lib)))
+        Self::from_source(path, &source, &|name: &Path| read_named(&dir.join(name)))
     }
 
-    /// Parses config text; `library` resolves the library path it names to
-    /// its location and text.
-    pub fn from_source(
-        path: &Path,
-        source: &str,
-        library: impl FnOnce(&Path) -> Result<(PathBuf, String), ConfigError>,
-    ) -> Result<Self, ConfigError> {
+    /// Parses config text; `read` resolves the files it names to their
+    /// location and text.
+    pub fn from_source(path: &Path, source: &str, read: &ReadNamed) -> Result<Self, ConfigError> {
         let config: PipelineConfig =
             ron::from_str(source).map_err(|e| ConfigError::from_ron(path, &e))?;
-        check_pipeline(&config, path, source)?;
-        let (library_path, library_source) = library(&config.bricks)?;
+        let (library_path, library_source) = read(&config.bricks).map_err(|mut e| {
+            e.fix = format!(
+                "{}; the shipped library is bricks/basic.ron (what you own goes in an inventory, e.g. inventories/lego-5623x2.ron)",
+                e.fix
+            );
+            e.at_field(path, source, "bricks")
+        })?;
         let library = parse_library(&library_path, &library_source)?;
-        Ok(Self {
+        let (palette_path, full_palette) = match &config.color.palette {
+            None => (
+                PathBuf::from(DEFAULT_PALETTE_NAME),
+                parse_palette(Path::new(DEFAULT_PALETTE_NAME), DEFAULT_PALETTE)?,
+            ),
+            Some(p) => {
+                let (at, text) = read(p).map_err(|e| e.at_field(path, source, "palette"))?;
+                let palette = parse_palette(&at, &text)?;
+                (at, palette)
+            }
+        };
+        check_pipeline(&config, path, source, &full_palette)?;
+        let palette = if config.color.use_only.is_empty() {
+            full_palette.clone()
+        } else {
+            full_palette.restricted_to(&config.color.use_only)
+        };
+        let mut settings = Self {
             config,
             library,
+            palette,
+            full_palette,
             config_path: path.to_path_buf(),
             library_path,
-        })
+            palette_path,
+            inventory_path: None,
+            warnings: Vec::new(),
+        };
+        if let Some(inventory) = settings.config.inventory.clone() {
+            let (at, _) = read(&inventory).map_err(|e| e.at_field(path, source, "inventory"))?;
+            settings.use_inventory(&at)?;
+        }
+        Ok(settings)
+    }
+
+    /// Limits the layout to the bricks of the inventory at `path`.
+    pub fn use_inventory(&mut self, path: &Path) -> Result<(), ConfigError> {
+        let (stock, warnings) = load_inventory(path, &self.library, &self.full_palette)?;
+        self.library = self.library.clone().with_stock(stock);
+        self.inventory_path = Some(path.to_path_buf());
+        self.warnings.extend(warnings);
+        Ok(())
+    }
+
+    /// Replaces the palette with the one at `path`.
+    pub fn use_palette(&mut self, path: &Path) -> Result<(), ConfigError> {
+        let text = read_text(path)?;
+        self.full_palette = parse_palette(path, &text)?;
+        self.palette = self.full_palette.clone();
+        self.palette_path = path.to_path_buf();
+        Ok(())
     }
 
     /// Re-checks the config after command-line overrides, naming the flag
@@ -72,7 +134,7 @@ impl Settings {
     pub fn revalidate(&self, what: &str) -> Result<(), ConfigError> {
         let text = ron::ser::to_string_pretty(&self.config, Default::default())
             .expect("a config always serializes");
-        check_pipeline(&self.config, Path::new(what), &text).map_err(|mut e| {
+        check_pipeline(&self.config, Path::new(what), &text, &self.full_palette).map_err(|mut e| {
             e.line = 0;
             e
         })
@@ -87,23 +149,36 @@ impl Settings {
             .library
             .types
             .iter()
-            .map(|t| {
+            .enumerate()
+            .map(|(i, t)| {
+                let owned = self
+                    .library
+                    .owned_total(i as u8)
+                    .map_or("unlimited".to_string(), |n| n.to_string());
                 format!(
-                    "//   {:<6} part {:<5} quantity {:>4}  split probability {}",
+                    "//   {:<6} part {:<5} owned {:>9}  split probability {}",
                     t.label(),
                     t.part,
-                    t.quantity,
+                    owned,
                     t.split_probability
                 )
             })
             .collect();
+        let inventory = self
+            .inventory_path
+            .as_ref()
+            .map_or("none (unlimited)".to_string(), |p| p.display().to_string());
         format!(
-            "// config: {}\n// library: {} ({}), {} types\n{}\n{}\n",
+            "// config: {}\n// library: {} ({}), {} types\n{}\n// palette: {} ({}), {} colours\n// inventory: {}\n{}\n",
             self.config_path.display(),
             self.library_path.display(),
             self.library.name,
             self.library.types.len(),
             types.join("\n"),
+            self.palette_path.display(),
+            self.palette.name,
+            self.palette.colors.len(),
+            inventory,
             config
         )
     }
@@ -111,21 +186,53 @@ impl Settings {
 
 /// Parses and validates a brick library.
 pub fn parse_library(path: &Path, source: &str) -> Result<BrickLibrary, ConfigError> {
-    let file: LibraryFile = ron::from_str(source).map_err(|e| ConfigError::from_ron(path, &e))?;
+    // Implicit `Some`, so an old library's `quantity: 280` parses and gets
+    // the message that says where quantities go now.
+    let options =
+        ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
+    let file: LibraryFile = options
+        .from_str(source)
+        .map_err(|e| ConfigError::from_ron(path, &e))?;
     check_library(file, path, source)
 }
 
-fn read_library(path: &Path) -> Result<(PathBuf, String), ConfigError> {
+/// Parses and validates a colour palette.
+pub fn parse_palette(path: &Path, source: &str) -> Result<LegoPalette, ConfigError> {
+    let file: PaletteFile = ron::from_str(source).map_err(|e| ConfigError::from_ron(path, &e))?;
+    check_palette(file, path, source)
+}
+
+fn read_named(path: &Path) -> Result<(PathBuf, String), ConfigError> {
     Ok((path.to_path_buf(), read_text(path)?))
 }
 
-fn read_text(path: &Path) -> Result<String, ConfigError> {
-    if path.is_dir() {
+/// The largest config, library, palette or inventory file read.
+const MAX_TEXT_BYTES: u64 = 64 << 20;
+
+/// Reads a text file the user named: a regular file of bounded size.
+pub(crate) fn read_text(path: &Path) -> Result<String, ConfigError> {
+    let meta = std::fs::metadata(path).map_err(|e| {
+        ConfigError::new(
+            path,
+            (0, 0),
+            format!("cannot read: {e}"),
+            "check the path; config/default.ron is a complete example",
+        )
+    })?;
+    if meta.is_dir() {
         return Err(ConfigError::new(
             path,
             (0, 0),
-            "is a directory, not a config file",
-            "pass the path of a .ron file",
+            "is a directory, not a file",
+            "pass the path of a file",
+        ));
+    }
+    if !meta.is_file() || meta.len() > MAX_TEXT_BYTES {
+        return Err(ConfigError::new(
+            path,
+            (0, 0),
+            "is not a regular file of at most 64 MiB",
+            "pass the path of a text file",
         ));
     }
     std::fs::read_to_string(path).map_err(|e| {
@@ -133,7 +240,7 @@ fn read_text(path: &Path) -> Result<String, ConfigError> {
             path,
             (0, 0),
             format!("cannot read: {e}"),
-            "check the path; config/default.ron is a complete example",
+            "check the path and that the file is UTF-8 text",
         )
     })
 }

@@ -4,16 +4,18 @@
 //! fully described by one config file, one library file and a seed.
 
 mod error;
+mod inventory;
 mod library;
 mod load;
 mod schema;
 mod validate;
 
 pub use error::ConfigError;
-pub use library::{BrickLibrary, BrickType, BrickTypeId, LibraryEntry, LibraryFile};
+pub use inventory::load_inventory;
+pub use library::{BrickLibrary, BrickType, BrickTypeId, LibraryEntry, LibraryFile, Owned, Stock};
 pub use load::{DEFAULT_CONFIG_NAME, Settings};
 pub use schema::{
-    ConnectConfig, EnergyWeights, GridConfig, InstructConfig, LConflictFill, OptimizerConfig,
-    PipelineConfig, PreprocessConfig, RefineConfig, ShellThickness, UpAxis, VoxelAspect,
-    VoxelMethod, VoxelizeConfig,
+    ColorConfig, ColorSource, ConnectConfig, EnergyWeights, GridConfig, InstructConfig,
+    LConflictFill, OptimizerConfig, PipelineConfig, PreprocessConfig, RefineConfig, ShellThickness,
+    UpAxis, VoxelAspect, VoxelMethod, VoxelizeConfig,
 };

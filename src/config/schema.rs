@@ -14,8 +14,58 @@ pub struct PipelineConfig {
     pub refine: RefineConfig,
     pub connect: ConnectConfig,
     pub instruct: InstructConfig,
+    /// Painting the sculpture in the model's colours. Configs written
+    /// before colour existed leave it out and get the defaults.
+    #[serde(default)]
+    pub color: ColorConfig,
     /// The brick library file, relative to the config file.
     pub bricks: PathBuf,
+    /// The bricks the user owns (RON, Rebrickable CSV or BrickLink XML),
+    /// relative to the config file; `None`: unlimited, and the outputs say
+    /// what to buy.
+    #[serde(default)]
+    pub inventory: Option<PathBuf>,
+}
+
+/// Where the colours of the sculpture come from and how they are matched.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ColorConfig {
+    pub source: ColorSource,
+    /// Paint every visible voxel this LDraw colour, whatever the model has.
+    pub single: Option<u16>,
+    /// The palette file, relative to the config file; `None`: the built-in
+    /// `config/colors/lego-solid.ron`.
+    pub palette: Option<PathBuf>,
+    /// Use only these LDraw codes of the palette; empty: all of them.
+    pub use_only: Vec<u16>,
+    /// Error diffusion over the surface instead of nearest colours alone.
+    pub dither: bool,
+    /// With an inventory: a colour the user does not own may become the
+    /// nearest owned one when that is at most this far (CIEDE2000).
+    pub max_substitution: f64,
+}
+
+impl Default for ColorConfig {
+    fn default() -> Self {
+        Self {
+            source: ColorSource::Auto,
+            single: None,
+            palette: None,
+            use_only: Vec::new(),
+            dither: false,
+            max_substitution: 10.0,
+        }
+    }
+}
+
+/// Whether the model's own colours are used.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+pub enum ColorSource {
+    /// Whatever the model has: texture, vertex colours, materials, palette.
+    Auto,
+    /// No colour: every brick in `instruct.default_color`.
+    None,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -4,6 +4,7 @@
 use super::error::{ConfigError, locate};
 use super::library::{BrickLibrary, BrickType, LibraryFile};
 use super::schema::PipelineConfig;
+use crate::color::{LegoPalette, PaletteFile};
 use std::path::Path;
 
 /// The largest resolution accepted; beyond this the automaton alone would
@@ -14,6 +15,7 @@ pub fn check_pipeline(
     config: &PipelineConfig,
     file: &Path,
     source: &str,
+    palette: &LegoPalette,
 ) -> Result<(), ConfigError> {
     let at = |key: &str| locate(source, key, 0);
     let grid = &config.grid;
@@ -92,19 +94,57 @@ pub fn check_pipeline(
             "use a handful, e.g. 8",
         ));
     }
-    if crate::instruct::colors::name(instruct.default_color).is_none() {
-        let known: Vec<String> = crate::instruct::colors::PALETTE
-            .iter()
-            .map(|c| c.0.to_string())
-            .collect();
+    let known = || {
+        let codes: Vec<String> = palette.colors.iter().map(|c| c.code.to_string()).collect();
+        format!("use one of the palette's LDraw codes: {}", codes.join(", "))
+    };
+    if palette.get(instruct.default_color).is_none() {
         return Err(ConfigError::new(
             file,
             at("default_color"),
             format!(
-                "default_color {} is not a colour Legolizer knows",
-                instruct.default_color
+                "default_color {} is not a colour of the palette {}",
+                instruct.default_color, palette.name
             ),
-            format!("use one of the LDraw codes {}", known.join(", ")),
+            known(),
+        ));
+    }
+    let color = &config.color;
+    if let Some(code) = color.single
+        && palette.get(code).is_none()
+    {
+        return Err(ConfigError::new(
+            file,
+            at("single"),
+            format!(
+                "colour {code} is not a colour of the palette {}",
+                palette.name
+            ),
+            known(),
+        ));
+    }
+    for code in &color.use_only {
+        if palette.get(*code).is_none() {
+            return Err(ConfigError::new(
+                file,
+                at("use_only"),
+                format!(
+                    "use_only names colour {code}, which the palette {} lacks",
+                    palette.name
+                ),
+                known(),
+            ));
+        }
+    }
+    if !(color.max_substitution.is_finite() && color.max_substitution >= 0.0) {
+        return Err(ConfigError::new(
+            file,
+            at("max_substitution"),
+            format!(
+                "max_substitution is {}, not a difference of 0 or more",
+                color.max_substitution
+            ),
+            "use a CIEDE2000 bound such as 10 (about what a person notices side by side)",
         ));
     }
     Ok(())
@@ -172,6 +212,17 @@ pub fn check_library(
                 "use a probability between 0 and 1",
             ));
         }
+        if entry.quantity.is_some() {
+            return Err(ConfigError::new(
+                file,
+                at("size", i),
+                format!(
+                    "brick {} has a quantity, but libraries no longer hold what you own",
+                    i + 1
+                ),
+                "remove the quantities and list what you own in an inventory (see config/inventories/lego-5623x2.ron), named by `inventory:` in the config or --inventory",
+            ));
+        }
         let (width, length) = (w.min(l), w.max(l));
         if let Some(prev) = types
             .iter()
@@ -192,7 +243,6 @@ pub fn check_library(
             width,
             height: h,
             length,
-            quantity: entry.quantity,
             split_probability: entry.split_probability,
             part: entry.part,
             name: entry.name,
@@ -210,4 +260,50 @@ pub fn check_library(
         ));
     }
     Ok(BrickLibrary::from_types(lib.name, types))
+}
+
+/// The palette's semantic checks: at least one colour, no code twice, and
+/// no LDraw meta colour (16 is "the parent's colour", 24 "edge colour").
+pub fn check_palette(
+    file_data: PaletteFile,
+    file: &Path,
+    source: &str,
+) -> Result<LegoPalette, ConfigError> {
+    if file_data.colors.is_empty() {
+        return Err(ConfigError::new(
+            file,
+            locate(source, "colors", 0),
+            "the palette has no colours",
+            "list at least one colour, e.g. (code: 15, name: \"White\", rgb: (244, 244, 244), bricklink: 1, rebrickable: 15)",
+        ));
+    }
+    for (i, c) in file_data.colors.iter().enumerate() {
+        if let Some(j) = file_data.colors[..i].iter().position(|o| o.code == c.code) {
+            return Err(ConfigError::new(
+                file,
+                locate(source, "code", i),
+                format!(
+                    "colour {} ({}) has LDraw code {}, like colour {} ({})",
+                    i + 1,
+                    c.name,
+                    c.code,
+                    j + 1,
+                    file_data.colors[j].name
+                ),
+                "give every colour its own LDraw code",
+            ));
+        }
+        if matches!(c.code, 16 | 24) {
+            return Err(ConfigError::new(
+                file,
+                locate(source, "code", i),
+                format!(
+                    "LDraw code {} is a meta colour (16: the parent's colour, 24: edge colour), not a brick colour",
+                    c.code
+                ),
+                "use the code of a real colour from the LDraw colour table",
+            ));
+        }
+    }
+    Ok(LegoPalette::from_entries(file_data.name, file_data.colors))
 }

@@ -12,10 +12,9 @@
 //! piece: almost every brick must join two pieces, and a branch with a
 //! wasted contact too many is dropped at once.
 
-use super::window::{Tiling, flat_footprints};
-use crate::brick::{Brick, BrickColor};
+use super::window::{Tiling, flat_footprints, painted};
+use crate::brick::{Brick, TypeCounts, VoxelColors};
 use crate::config::BrickLibrary;
-use crate::refine::TypeCounts;
 use crate::union_find::UnionFind;
 use bevy::platform::collections::HashMap;
 use glam::{IVec3, UVec3};
@@ -37,9 +36,10 @@ struct Search {
     /// Placed brick covering each window voxel, or `FREE`.
     owner: Vec<usize>,
     free: usize,
-    /// For each voxel and footprint: the voxels it would cover from that
-    /// voxel as its pivot, when it fits in the window.
-    fits: Vec<Vec<Option<Vec<usize>>>>,
+    /// For each voxel and footprint: the brick with that voxel as its pivot
+    /// and the voxels it would cover, when it fits in the window and its
+    /// voxels agree on a colour.
+    fits: Vec<Vec<Option<(Brick, Vec<usize>)>>>,
     footprints: Vec<(UVec3, u8)>,
     /// Vertical contacts of window voxels, each pair of window voxels once.
     contacts: Vec<(usize, Contact)>,
@@ -55,20 +55,20 @@ struct Search {
     keep: usize,
     nodes: usize,
     budget: usize,
-    color: BrickColor,
 }
 
-/// Searches tilings of `cells` (the voxels of removed bricks). `outside`
-/// gives the component label of outside bricks at voxels vertically next to
-/// the cells. Only types with bricks to spare in `counts` are used. Returns
-/// up to `keep` tilings, all of the fewest components found.
+/// Searches tilings of `cells` (the voxels of removed bricks), each brick
+/// in the colour its voxels keep (`colors`; no brick spans two colours).
+/// `outside` gives the component label of outside bricks at voxels
+/// vertically next to the cells. Only bricks with room in `counts` are
+/// used. Returns up to `keep` tilings, all of the fewest components found.
 pub fn best_tilings(
     cells: &[IVec3],
     outside: &HashMap<IVec3, u32>,
     library: &BrickLibrary,
     counts: TypeCounts,
     budget: usize,
-    color: BrickColor,
+    colors: &VoxelColors,
     keep: usize,
 ) -> Vec<Tiling> {
     let footprints = flat_footprints(library);
@@ -95,12 +95,10 @@ pub fn best_tilings(
             footprints
                 .iter()
                 .map(|&(dims, _)| {
-                    let brick = Brick {
-                        pos: c,
-                        dims,
-                        color,
-                    };
-                    brick.cells().map(|v| index.get(&v).copied()).collect()
+                    let brick = painted(c, dims, colors)?;
+                    let covers: Option<Vec<usize>> =
+                        brick.cells().map(|v| index.get(&v).copied()).collect();
+                    Some((brick, covers?))
                 })
                 .collect()
         })
@@ -121,7 +119,6 @@ pub fn best_tilings(
         keep,
         nodes: 0,
         budget,
-        color,
     };
     s.recurse(0);
     s.found
@@ -155,28 +152,23 @@ impl Search {
             return;
         };
         for k in 0..self.footprints.len() {
-            let (dims, ty) = self.footprints[k];
-            let Some(covers) = &self.fits[i][k] else {
+            let Some((brick, covers)) = &self.fits[i][k] else {
                 continue;
             };
-            if covers.iter().any(|&j| self.owner[j] != FREE) || !self.counts.has_room(ty) {
+            if covers.iter().any(|&j| self.owner[j] != FREE) || !self.counts.has_room(brick) {
                 continue;
             }
-            let covers = covers.clone();
+            let (brick, covers) = (*brick, covers.clone());
             let id = self.placed.len();
             for &j in &covers {
                 self.owner[j] = id;
             }
             self.free -= covers.len();
-            self.counts.replace(&[], &[dims]);
-            self.placed.push(Brick {
-                pos: self.cells[i],
-                dims,
-                color: self.color,
-            });
+            self.counts.replace(&[], &[brick]);
+            self.placed.push(brick);
             self.recurse(i + 1);
             self.placed.pop();
-            self.counts.replace(&[dims], &[]);
+            self.counts.replace(&[brick], &[]);
             self.free += covers.len();
             for &j in &covers {
                 self.owner[j] = FREE;
@@ -218,7 +210,6 @@ impl Search {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::brick::Layout;
     use crate::config::Settings;
 
     #[test]
@@ -227,33 +218,63 @@ mod tests {
         let cells: Vec<IVec3> = (0..4).map(|x| IVec3::new(x, 1, 0)).collect();
         let outside = HashMap::from_iter([(IVec3::new(0, 0, 0), 7), (IVec3::new(3, 0, 0), 9)]);
         let lib = Settings::embedded_default().library;
-        let counts = TypeCounts::of(&Layout::default().index(), &lib);
-        let found = best_tilings(
-            &cells,
-            &outside,
-            &lib,
-            counts.clone(),
-            5_000,
-            BrickColor::Wildcard,
-            3,
-        );
+        let counts = TypeCounts::empty(&lib);
+        let none = VoxelColors::default();
+        let found = best_tilings(&cells, &outside, &lib, counts.clone(), 5_000, &none, 3);
         // Only a 1x4 joins both pieces.
         assert_eq!(found.len(), 1);
         assert_eq!(found[0].local_components, 1);
         assert_eq!(found[0].bricks[0].dims, UVec3::new(4, 1, 1));
         // Without it the best is two pieces, and there are several ways.
         let short = lib.restricted_to(&["1x1".to_string(), "1x2".to_string(), "1x3".to_string()]);
-        let counts = TypeCounts::of(&Layout::default().index(), &short);
+        let counts = TypeCounts::empty(&short);
+        let found = best_tilings(&cells, &outside, &short, counts, 5_000, &none, 3);
+        assert_eq!(found.len(), 3);
+        assert!(found.iter().all(|t| t.local_components == 2));
+    }
+
+    #[test]
+    fn no_brick_spans_two_colours_and_the_wildcard_joins_either() {
+        // The same row of four, its left half red, its right half blue.
+        let cells: Vec<IVec3> = (0..4).map(|x| IVec3::new(x, 1, 0)).collect();
+        let outside = HashMap::from_iter([(IVec3::new(0, 0, 0), 7), (IVec3::new(3, 0, 0), 9)]);
+        let lib = Settings::embedded_default().library;
+        let mut colors = VoxelColors::default();
+        for x in 0..2 {
+            colors.paint(IVec3::new(x, 1, 0), 4, [200, 0, 0]);
+            colors.paint(IVec3::new(x + 2, 1, 0), 1, [0, 0, 200]);
+        }
         let found = best_tilings(
             &cells,
             &outside,
-            &short,
-            counts,
+            &lib,
+            TypeCounts::empty(&lib),
             5_000,
-            BrickColor::Wildcard,
-            3,
+            &colors,
+            8,
         );
-        assert_eq!(found.len(), 3);
-        assert!(found.iter().all(|t| t.local_components == 2));
+        assert!(
+            found.iter().all(|t| t.local_components == 2),
+            "nothing can join both"
+        );
+        for t in &found {
+            for b in &t.bricks {
+                assert_eq!(Some(b.color), colors.merged(b.cells()), "{b:?}");
+            }
+        }
+        // With the middle two hidden (wildcard), a 1x4 joins them in red.
+        let mut colors = VoxelColors::default();
+        colors.paint(IVec3::new(0, 1, 0), 4, [200, 0, 0]);
+        let found = best_tilings(
+            &cells,
+            &outside,
+            &lib,
+            TypeCounts::empty(&lib),
+            5_000,
+            &colors,
+            1,
+        );
+        assert_eq!(found[0].local_components, 1);
+        assert_eq!(found[0].bricks[0].color, crate::brick::BrickColor::Ldraw(4));
     }
 }

@@ -14,34 +14,34 @@
 //! changed. Ties are broken by area (fewer bricks), then by a seeded hash:
 //! each seed is one reproducible restart.
 
-use super::window::{Tiling, flat_footprints};
+use super::window::{Tiling, flat_footprints, painted};
 use crate::automaton::rules::cell_rng::splitmix;
-use crate::brick::{Brick, BrickColor};
+use crate::brick::{Brick, TypeCounts, VoxelColors};
 use crate::config::BrickLibrary;
-use crate::refine::TypeCounts;
 use crate::union_find::UnionFind;
 use bevy::platform::collections::{HashMap, HashSet};
 use glam::{IVec3, UVec3};
 use std::collections::BinaryHeap;
 
-/// Tiles `cells` greedily with the library's one-layer footprints, the
-/// result scored like `exact_tiling::best_tilings`'s. `outside` gives the
-/// component label of the outside brick at voxels vertically next to the
-/// cells, `outside_mass` the voxels of each component by label; only types
-/// with bricks to spare in `counts` are used. `None` when the pieces
-/// cannot all end as library bricks within the counts.
+/// Tiles `cells` greedily with the library's one-layer footprints, each
+/// brick in the colour its voxels keep (`colors`), the result scored like
+/// `exact_tiling::best_tilings`'s. `outside` gives the component label of
+/// the outside brick at voxels vertically next to the cells,
+/// `outside_mass` the voxels of each component by label; only bricks with
+/// room in `counts` are used. `None` when the pieces cannot all end as
+/// library bricks within the counts.
 pub fn greedy_tiling(
     cells: &[IVec3],
     outside: &HashMap<IVec3, u32>,
     outside_mass: &[u32],
     library: &BrickLibrary,
     mut counts: TypeCounts,
-    color: BrickColor,
+    colors: &VoxelColors,
     seed: u64,
 ) -> Option<Tiling> {
     let inside: HashSet<IVec3> = cells.iter().copied().collect();
     let footprints = flat_footprints(library);
-    let unit = library.find(UVec3::ONE);
+    library.find(UVec3::ONE)?;
     // Union-find nodes: outside labels first, then one per piece ever made
     // (each merge makes one, and there are fewer merges than cells).
     let mut outside_node: HashMap<u32, u32> = HashMap::new();
@@ -58,7 +58,7 @@ pub fn greedy_tiling(
     let mut piece_at: HashMap<IVec3, usize> = HashMap::new();
     for &c in cells {
         piece_at.insert(c, pieces.len());
-        pieces.push(Some((Brick::unit(c, color), None)));
+        pieces.push(Some((Brick::unit(c, colors.color_at(c)), None)));
     }
     for &c in cells {
         let node = (base + piece_at[&c]) as u32;
@@ -73,12 +73,10 @@ pub fn greedy_tiling(
     let mut heap = BinaryHeap::new();
     for &c in cells {
         for &(dims, ty) in &footprints {
-            let f = Brick {
-                pos: c,
-                dims,
-                color,
-            };
-            if f.area() > 1 && f.cells().all(|v| inside.contains(&v)) {
+            if let Some(f) = painted(c, dims, colors)
+                && f.area() > 1
+                && f.cells().all(|v| inside.contains(&v))
+            {
                 heap.push(Candidate {
                     key: (u32::MAX, u32::MAX),
                     area: f.area(),
@@ -101,7 +99,7 @@ pub fn greedy_tiling(
                 let (b, _) = pieces[p].expect("live piece");
                 b.pos.cmpge(lo).all() && b.end().cmple(hi).all()
             });
-        if !fits || !counts.has_room(cand.ty) {
+        if !fits || !counts.has_room(&cand.brick) {
             continue;
         }
         let mut roots: Vec<u32> = under
@@ -123,22 +121,24 @@ pub fn greedy_tiling(
             let (b, ty) = pieces[p].take().expect("live piece");
             sets.join((base + id) as u32, (base + p) as u32);
             if ty.is_some() {
-                counts.replace(&[b.dims], &[]);
+                counts.replace(&[b], &[]);
             }
         }
-        counts.replace(&[], &[cand.brick.dims]);
+        counts.replace(&[], &[cand.brick]);
         for v in cand.brick.cells() {
             piece_at.insert(v, id);
         }
         pieces.push(Some((cand.brick, Some(cand.ty))));
     }
     let bricks: Vec<Brick> = pieces.iter().flatten().map(|(b, _)| *b).collect();
-    let units = bricks.iter().filter(|b| b.area() == 1).count() as i64;
-    if units > 0 {
-        let ty = unit?;
-        if counts.spare(ty) < units {
-            return None;
-        }
+    let units: Vec<Brick> = pieces
+        .iter()
+        .flatten()
+        .filter(|(_, ty)| ty.is_none())
+        .map(|(b, _)| *b)
+        .collect();
+    if !counts.fits(&units) {
+        return None;
     }
     let nodes: Vec<u32> = (0..pieces.len())
         .filter(|&p| pieces[p].is_some())
@@ -239,11 +239,10 @@ fn mix(seed: u64, pos: IVec3, dims: UVec3) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::brick::Layout;
     use crate::config::Settings;
 
     fn none_used(library: &BrickLibrary) -> TypeCounts {
-        TypeCounts::of(&Layout::default().index(), library)
+        TypeCounts::empty(library)
     }
 
     #[test]
@@ -262,7 +261,7 @@ mod tests {
                 &mass,
                 &lib,
                 counts.clone(),
-                BrickColor::Wildcard,
+                &VoxelColors::default(),
                 seed,
             )
             .expect("a tiling");
@@ -277,7 +276,7 @@ mod tests {
             &mass,
             &short,
             none_used(&short),
-            BrickColor::Wildcard,
+            &VoxelColors::default(),
             0,
         )
         .expect("a tiling");
@@ -290,7 +289,7 @@ mod tests {
             &mass,
             &pairs,
             none_used(&pairs),
-            BrickColor::Wildcard,
+            &VoxelColors::default(),
             0,
         );
         assert!(none.is_none());

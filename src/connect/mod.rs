@@ -19,10 +19,11 @@ pub use relayout::{RelayoutOutcome, labels, relayout_round};
 pub use weak_points::weak_points;
 use weak_points::weak_points_in;
 
-use crate::brick::{Brick, BrickColor, BrickGrid, LayoutIndex, sync_world, world_layout};
+use crate::brick::{
+    Brick, BrickColor, BrickGrid, LayoutIndex, TypeCounts, VoxelColors, sync_world, world_layout,
+};
 use crate::config::BrickLibrary;
 use crate::pipeline::{PipelineRequest, PipelineState, RunTimes, VoxelData, not_held};
-use crate::refine::TypeCounts;
 use crate::voxel::VoxelGrid;
 use bevy::platform::collections::HashSet;
 use bevy::prelude::*;
@@ -110,17 +111,22 @@ fn bridge(
     library: &BrickLibrary,
     report: &mut ConnectReport,
 ) -> bool {
-    let Some(unit) = library.find(UVec3::ONE) else {
+    if library.find(UVec3::ONE).is_none() {
         return false;
-    };
-    let spare = TypeCounts::of(index, library).spare(unit);
+    }
+    let counts = TypeCounts::of(index, library);
     let (labels, count) = labels(index);
     let main = largest_piece(index, &labels, count);
     let settled = |v: IVec3| index.key_at(v).is_some_and(|k| labels[k as usize] == main);
+    let units = |c: &Vec<IVec3>| -> Vec<Brick> {
+        c.iter()
+            .map(|&v| Brick::unit(v, BrickColor::Wildcard))
+            .collect()
+    };
     let Some(column) = proofs
         .iter()
         .filter_map(|p| bridge_column(&p.part, index, solid, settled))
-        .find(|c| c.len() as i64 <= spare)
+        .find(|c| counts.fits(&units(c)))
     else {
         return false;
     };
@@ -135,6 +141,7 @@ fn bridge(
 fn connect_round(world: &mut World) {
     let start = Instant::now();
     let settings = world.resource::<PipelineRequest>().settings.clone();
+    let colors = world.resource::<VoxelColors>().clone();
     let mut index = world_layout(world);
     let mut report = world.resource::<ConnectReport>().clone();
     let mut outcome = report.outcome;
@@ -177,6 +184,7 @@ fn connect_round(world: &mut World) {
         progressed = relayout_round(
             &mut index,
             &settings.library,
+            &colors,
             &mut outcome,
             searches,
             &work.prover,
@@ -187,6 +195,7 @@ fn connect_round(world: &mut World) {
         progressed = reinforce_pass(
             &mut index,
             &settings.library,
+            &colors,
             &mut outcome,
             searches,
             connect.max_reinforcements as usize,

@@ -6,10 +6,9 @@
 use super::exact_tiling::best_tilings;
 use super::relayout::{MAX_EXACT_CELLS, RelayoutOutcome, labels};
 use super::weak_points::weak_points_in;
-use super::window::Tiling;
-use crate::brick::{Brick, BrickGrid, LayoutIndex};
+use super::window::{Tiling, Window};
+use crate::brick::{BrickGrid, LayoutIndex, TypeCounts, VoxelColors};
 use crate::config::BrickLibrary;
-use crate::refine::TypeCounts;
 use crate::union_find::UnionFind;
 use bevy::platform::collections::{HashMap, HashSet};
 use glam::IVec3;
@@ -39,6 +38,7 @@ const CHECKED: usize = 2;
 pub fn reinforce_pass(
     index: &mut LayoutIndex,
     library: &BrickLibrary,
+    colors: &VoxelColors,
     out: &mut RelayoutOutcome,
     max_searches: usize,
     max_tries: usize,
@@ -65,60 +65,49 @@ pub fn reinforce_pass(
         region.extend(index.horizontal_neighbours(w));
         region.extend(index.vertical_neighbours(w));
         // Tall bricks stay: the window is re-tiled in single layers.
-        region.retain(|&r| {
-            let b = index.brick(r);
-            b.color == w.color && b.dims.y == 1
-        });
+        region.retain(|&r| index.brick(r).dims.y == 1);
         if !region.contains(&k) {
             continue;
         }
         region.sort_unstable();
         region.dedup();
-        let saved: Vec<Brick> = region.iter().map(|&r| index.brick(r)).collect();
-        let cells: Vec<IVec3> = saved
-            .iter()
-            .flat_map(|b| b.cells().collect::<Vec<_>>())
-            .collect();
-        if cells.len() > MAX_EXACT_CELLS {
+        let cells: u32 = region.iter().map(|&r| index.brick(r).volume()).sum();
+        if cells as usize > MAX_EXACT_CELLS {
             continue;
         }
         let before = contacts(index, &region);
         let pieces_before = local_pieces(index, &region);
-        let mut limit = counts.allowing_current_use();
-        for (&r, b) in region.iter().zip(&saved) {
-            index.remove(r);
-            limit.replace(&[b.dims], &[]);
-        }
-        let outside: HashMap<IVec3, u32> = cells
+        let window = Window::take_out(index, &region);
+        let limit = window.counts_without(&counts.allowing_current_use());
+        let outside: HashMap<IVec3, u32> = window
+            .cells
             .iter()
             .flat_map(|&c| [c + IVec3::Y, c - IVec3::Y])
             .filter_map(|v| index.key_at(v).map(|k| (v, k)))
             .collect();
         let tilings = best_tilings(
-            &cells,
+            &window.cells,
             &outside,
             library,
             limit,
             REINFORCE_BUDGET,
-            w.color,
+            colors,
             CANDIDATES,
         );
         let mut ranked: Vec<(usize, Tiling)> = tilings
             .into_iter()
             .filter(|t| t.local_components <= pieces_before)
             .map(|t| {
-                let keys: Vec<u32> = t.bricks.iter().map(|b| index.insert(*b)).collect();
+                let keys = window.place(index, &t.bricks);
                 let n = contacts(index, &keys);
-                for &k in &keys {
-                    index.remove(k);
-                }
+                window.withdraw(index, keys);
                 (n, t)
             })
             .filter(|(n, _)| *n >= before)
             .collect();
         ranked.sort_by_key(|(n, _)| std::cmp::Reverse(*n));
         for (_, t) in ranked.into_iter().take(CHECKED) {
-            let keys: Vec<u32> = t.bricks.iter().map(|b| index.insert(*b)).collect();
+            let keys = window.place(index, &t.bricks);
             if t.local_components == 1 || labels(index).1 <= pieces {
                 let now = weak_points_in(index).len();
                 if now < current {
@@ -129,13 +118,9 @@ pub fn reinforce_pass(
                     continue 'points;
                 }
             }
-            for k in keys {
-                index.remove(k);
-            }
+            window.withdraw(index, keys);
         }
-        for b in saved {
-            index.insert(b);
-        }
+        window.restore(index);
     }
     any
 }
@@ -184,7 +169,7 @@ fn contacts(index: &LayoutIndex, keys: &[u32]) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::brick::Layout;
+    use crate::brick::{Brick, Layout};
     use crate::config::Settings;
     use glam::UVec3;
 
@@ -207,8 +192,9 @@ mod tests {
         let library = Settings::embedded_default().library;
         let mut out = RelayoutOutcome::default();
         let mut tried = HashSet::new();
+        let colors = VoxelColors::default();
         assert!(reinforce_pass(
-            &mut index, &library, &mut out, 100, 100, &mut tried
+            &mut index, &library, &colors, &mut out, 100, 100, &mut tried
         ));
         assert!(out.reinforcements >= 1);
         let after = index.layout();

@@ -11,14 +11,12 @@
 use super::exact_tiling::best_tilings;
 use super::feasibility::Prover;
 use super::greedy_tiling::greedy_tiling;
-use super::window::{Tiling, outside_labels};
+use super::window::{Tiling, Window, outside_labels};
 use crate::automaton::rules::merge_rule::try_merge;
-use crate::brick::{Brick, BrickGrid, BrickStore, LayoutIndex};
+use crate::brick::{BrickGrid, BrickStore, LayoutIndex, TypeCounts, VoxelColors};
 use crate::config::BrickLibrary;
-use crate::refine::TypeCounts;
 use crate::union_find::UnionFind;
 use bevy::platform::collections::{HashMap, HashSet};
-use glam::IVec3;
 
 /// The component label of every live brick, indexed by key (`u32::MAX` for
 /// removed ones), numbered in key order; and how many components there are.
@@ -97,10 +95,12 @@ pub struct RelayoutOutcome {
 /// One round: the first boundary change that lowers the component count.
 /// Returns false when no boundary pair could be joined.
 /// Gives up once `max_searches` window searches have been made in all.
-/// Bricks on voxels the prover has shown stuck are left alone.
+/// Bricks on voxels the prover has shown stuck only join each other;
+/// every re-tiled voxel keeps its colour (`colors`).
 pub fn relayout_round(
     index: &mut LayoutIndex,
     library: &BrickLibrary,
+    colors: &VoxelColors,
     out: &mut RelayoutOutcome,
     max_searches: usize,
     prover: &Prover,
@@ -139,14 +139,17 @@ pub fn relayout_round(
             continue;
         };
         let (ba, bb) = (index.brick(a), index.brick(b));
-        if ba.cells().chain(bb.cells()).any(|c| prover.is_stuck(c)) {
+        // A part proven stuck never joins the main piece, but the pieces
+        // of a stuck part may still join each other.
+        let stuck = |brick: &crate::brick::Brick| brick.cells().any(|c| prover.is_stuck(c));
+        if stuck(&ba) != stuck(&bb) {
             continue;
         }
         if search == Search::Exact(QUICK_BUDGET)
             && let Ok(merged) = try_merge(&ba, &bb, library)
         {
             let mut after = counts.clone();
-            after.replace(&[ba.dims, bb.dims], &[merged.dims]);
+            after.replace(&[ba, bb], &[merged]);
             if after.excess() <= excess {
                 index.merge(a, b, merged);
                 out.direct_merges += 1;
@@ -159,6 +162,7 @@ pub fn relayout_round(
             counts: &counts,
             search,
             greedy_cells,
+            colors,
         };
         if try_relayout(index, library, a, b, &start) {
             out.relayouts_kept += 1;
@@ -175,6 +179,7 @@ struct Attempt<'a> {
     search: Search,
     /// The largest greedy window.
     greedy_cells: usize,
+    colors: &'a VoxelColors,
 }
 
 /// How a window is re-tiled.
@@ -202,7 +207,6 @@ fn try_relayout(
     b: u32,
     at: &Attempt,
 ) -> bool {
-    let color = index.brick(a).color;
     let excess = at.counts.excess();
     let mut region = vec![a, b];
     for _ in 0..WINDOW_GROWTHS {
@@ -214,7 +218,6 @@ fn try_relayout(
                 n.extend(index.vertical_neighbours(&brick));
                 n
             })
-            .filter(|&k| index.brick(k).color == color)
             .collect();
         let before = region.len();
         region.extend(ring);
@@ -231,41 +234,40 @@ fn try_relayout(
         if cells > most || region.len() == before && before > 2 {
             return false; // too big, or nothing more to grow into
         }
-        let saved: Vec<Brick> = region.iter().map(|&k| index.brick(k)).collect();
-        let cells: Vec<IVec3> = saved
-            .iter()
-            .flat_map(|b| b.cells().collect::<Vec<_>>())
-            .collect();
+        let window = Window::take_out(index, &region);
         // Over-used types may keep their count but not grow it.
-        let mut counts = at.counts.allowing_current_use();
-        for (&k, b) in region.iter().zip(&saved) {
-            index.remove(k);
-            counts.replace(&[b.dims], &[]);
-        }
+        let counts = window.counts_without(&at.counts.allowing_current_use());
         // Components without the window: the search joins what is left.
         let (without, outside_count) = labels(index);
-        let outside = outside_labels(index, &cells, &without);
+        let outside = outside_labels(index, &window.cells, &without);
         let touched: HashSet<u32> = outside.values().copied().collect();
         let mut mass = vec![0u32; outside_count];
         for k in index.keys() {
             mass[without[k as usize] as usize] += index.brick(k).volume();
         }
         let joins = |t: &Tiling| outside_count - touched.len() + t.local_components < at.count;
+        let cells = &window.cells;
         let search = |counts: &TypeCounts| match at.search {
-            Search::Exact(budget) => {
-                best_tilings(&cells, &outside, library, counts.clone(), budget, color, 1)
-                    .into_iter()
-                    .find(|t| joins(t))
-            }
+            Search::Exact(budget) => best_tilings(
+                cells,
+                &outside,
+                library,
+                counts.clone(),
+                budget,
+                at.colors,
+                1,
+            )
+            .into_iter()
+            .find(|t| joins(t)),
             Search::Greedy => (0..restarts(cells.len()))
                 .filter_map(|seed| {
                     greedy_tiling(
-                        &cells,
+                        cells,
                         &outside,
                         &mass,
                         library,
                         counts.clone(),
-                        color,
+                        at.colors,
                         seed,
                     )
                 })
@@ -280,17 +282,15 @@ fn try_relayout(
         }
         for (limit, strict) in limits {
             let Some(t) = search(&limit) else { continue };
-            let keys: Vec<u32> = t.bricks.iter().map(|b| index.insert(*b)).collect();
+            let keys = window.place(index, &t.bricks);
             if labels(index).1 < at.count
                 && (!strict || TypeCounts::of(index, library).excess() <= excess)
             {
                 return true;
             }
-            for k in keys {
-                index.remove(k);
-            }
+            window.withdraw(index, keys);
         }
-        region = saved.into_iter().map(|b| index.insert(b)).collect();
+        region = window.restore(index);
     }
     false
 }

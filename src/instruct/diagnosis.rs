@@ -1,10 +1,9 @@
 //! Whether the sculpture can be built, and if not, exactly why: which brick
 //! types are short and by how many, and which parts hang free where.
 
-use crate::brick::{Brick, Layout};
+use crate::brick::{Brick, Layout, Shortfall};
 use crate::connect::Obstacle;
 use crate::connectivity::BrickComponents;
-use crate::refine::Shortfall;
 use serde::Serialize;
 
 /// A component other than the main one: bricks that are not attached.
@@ -26,6 +25,8 @@ pub struct Diagnosis {
     pub obstacles: Vec<Obstacle>,
     /// Pivots of the bricks whose loss would split the sculpture.
     pub weak_points: Vec<[i32; 3]>,
+    /// Whether the bricks were limited to an inventory.
+    pub within_inventory: bool,
 }
 
 pub fn diagnose(
@@ -49,12 +50,14 @@ pub fn diagnose(
         })
         .collect();
     Diagnosis {
-        buildable: components.count() <= 1 && shortfalls.is_empty(),
+        // A sculpture of no bricks is never buildable.
+        buildable: components.count() == 1 && shortfalls.is_empty(),
         components: components.count(),
         shortfalls,
         loose_parts,
         obstacles,
         weak_points: weak_points.iter().map(|b| b.pos.to_array()).collect(),
+        within_inventory: false,
     }
 }
 
@@ -63,12 +66,11 @@ impl Diagnosis {
     pub fn reasons(&self) -> Vec<String> {
         let mut out = Vec::new();
         if !self.shortfalls.is_empty() {
-            let parts: Vec<String> = self
-                .shortfalls
-                .iter()
-                .map(|s| format!("{} × {}", s.missing(), s.label))
-                .collect();
+            let parts: Vec<String> = self.shortfalls.iter().map(Shortfall::describe).collect();
             out.push(format!("short of {}", join_and(&parts)));
+        }
+        if self.components == 0 {
+            out.push("the sculpture has no bricks".to_string());
         }
         for o in self.obstacles.iter().take(5) {
             out.push(format!(
@@ -115,7 +117,7 @@ impl Diagnosis {
     /// The lines the LDraw header carries: buildable or not, and why.
     pub fn header_notes(&self) -> Vec<String> {
         let mut notes = vec![if self.buildable {
-            "BUILDABLE: one connected piece, within the bricks you own".to_string()
+            format!("BUILDABLE: one connected piece{}", self.owned_note())
         } else {
             "NOT BUILDABLE".to_string()
         }];
@@ -125,9 +127,19 @@ impl Diagnosis {
 
     pub fn summary(&self) -> String {
         if self.buildable {
-            "this builds: one connected piece, within the bricks you own".into()
+            format!("this builds: one connected piece{}", self.owned_note())
         } else {
             format!("not buildable: {}", self.reasons().join("; "))
+        }
+    }
+}
+
+impl Diagnosis {
+    fn owned_note(&self) -> &'static str {
+        if self.within_inventory {
+            ", within the bricks you own"
+        } else {
+            " (the parts list says what to buy)"
         }
     }
 }

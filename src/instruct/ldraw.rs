@@ -3,11 +3,14 @@
 //!
 //! The grid is y-up and right-handed; LDraw is −Y-up and also
 //! right-handed, so grid (x, y, z) maps to (x, −y, −z): a half turn about
-//! X. Mapping to (x, −y, z) would mirror the sculpture.
+//! X. Mapping to (x, −y, z) would mirror the sculpture. The model stands on
+//! y = 0 (its lowest layer is the grid's layer 0) and is centred on x and
+//! z, so it opens in the middle of an editor's view.
 
 use super::order::Step;
 use crate::brick::{Brick, BrickColor, Layout};
 use crate::config::BrickLibrary;
+use glam::UVec3;
 use std::fmt::Write;
 
 pub const LDU_PER_STUD: i32 = 20;
@@ -25,11 +28,11 @@ pub struct LdrawDoc<'a> {
 
 pub fn to_ldraw(doc: &LdrawDoc, layout: &Layout, steps: &[Step], library: &BrickLibrary) -> String {
     let mut out = String::new();
-    let _ = writeln!(out, "0 {}", doc.title);
-    let _ = writeln!(out, "0 Name: {}", doc.file_name);
-    let _ = writeln!(out, "0 Author: {}", doc.author);
+    let _ = writeln!(out, "0 {}", one_line(doc.title));
+    let _ = writeln!(out, "0 Name: {}", one_line(doc.file_name));
+    let _ = writeln!(out, "0 Author: {}", one_line(doc.author));
     for note in doc.notes {
-        let _ = writeln!(out, "0 // {note}");
+        let _ = writeln!(out, "0 // {}", one_line(note));
     }
     for (n, step) in steps.iter().enumerate() {
         if n > 0 {
@@ -39,24 +42,32 @@ pub fn to_ldraw(doc: &LdrawDoc, layout: &Layout, steps: &[Step], library: &Brick
             let _ = writeln!(
                 out,
                 "{}",
-                part_line(&layout.bricks[i], library, doc.default_color)
+                part_line(&layout.bricks[i], layout.dims, library, doc.default_color)
             );
         }
     }
-    let _ = writeln!(out, "0 STEP");
     out
 }
 
-/// The type-1 line of one brick.
-pub fn part_line(b: &Brick, library: &BrickLibrary, default_color: u16) -> String {
+/// Text for one LDraw line: control characters (a newline would start a
+/// line of its own, even a part line) become spaces.
+pub fn one_line(text: &str) -> String {
+    text.chars()
+        .map(|c| if c.is_control() { ' ' } else { c })
+        .collect()
+}
+
+/// The type-1 line of one brick of a grid of `dims` voxels.
+pub fn part_line(b: &Brick, dims: UVec3, library: &BrickLibrary, default_color: u16) -> String {
     let ty = library.get(library.find(b.dims).expect("library size"));
     let color = match b.color {
         BrickColor::Ldraw(c) => c,
         BrickColor::Wildcard => default_color,
     };
-    // Twice the centre, to stay in integers for odd footprints.
-    let x = LDU_PER_STUD * (2 * b.pos.x + b.dims.x as i32) / 2;
-    let z = -LDU_PER_STUD * (2 * b.pos.z + b.dims.z as i32) / 2;
+    // Twice the centre, to stay in integers for odd footprints; the grid's
+    // centre goes to x = z = 0.
+    let x = LDU_PER_STUD * (2 * b.pos.x + b.dims.x as i32 - dims.x as i32) / 2;
+    let z = -LDU_PER_STUD * (2 * b.pos.z + b.dims.z as i32 - dims.z as i32) / 2;
     let y = -LDU_PER_HEIGHT * b.end().y;
     // Parts are modelled along X; one whose long side runs along the grid's
     // z turns a quarter about Y (which maps LDraw X to LDraw Z).

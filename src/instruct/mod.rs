@@ -1,7 +1,6 @@
 //! Building instructions: the build order and its steps, the diagnosis, and
 //! the files a person builds from (LDraw, parts list, wanted list, report).
 
-pub mod colors;
 mod diagnosis;
 pub mod ldraw;
 mod order;
@@ -11,11 +10,12 @@ pub mod report;
 pub use diagnosis::{Diagnosis, LoosePart, diagnose};
 pub use order::{Step, build_order, group_steps};
 
-use crate::brick::{Brick, Layout, world_layout};
+use crate::brick::{Brick, Layout, TypeCounts, name_colors, world_layout};
+use crate::color::LegoPalette;
+use crate::config::Stock;
 use crate::connect::{ConnectReport, Obstacle, Prover, obstacles, weak_points};
 use crate::connectivity::{BrickComponents, brick_components};
 use crate::pipeline::{PipelineRequest, PipelineState, RunTimes};
-use crate::refine::TypeCounts;
 use bevy::prelude::*;
 use std::time::Instant;
 
@@ -33,6 +33,7 @@ pub struct BuildPlan {
 pub fn plan(
     layout: Layout,
     library: &crate::config::BrickLibrary,
+    palette: &LegoPalette,
     bricks_per_step: usize,
 ) -> BuildPlan {
     let voxels: Vec<IVec3> = layout
@@ -48,13 +49,14 @@ pub fn plan(
             .map(|p| p.obstacle),
     );
     let weak = weak_points(&layout);
-    plan_with(layout, library, bricks_per_step, proof, &weak)
+    plan_with(layout, library, palette, bricks_per_step, proof, &weak)
 }
 
 /// The plan when the connect stage has found the obstacles and weak points.
 pub fn plan_with(
     layout: Layout,
     library: &crate::config::BrickLibrary,
+    palette: &LegoPalette,
     bricks_per_step: usize,
     obstacles: Vec<Obstacle>,
     weak: &[Brick],
@@ -62,8 +64,10 @@ pub fn plan_with(
     let components = brick_components(&layout);
     let order = build_order(&layout, &components);
     let steps = group_steps(&layout, &components, &order, bricks_per_step);
-    let shortfalls = TypeCounts::of(&layout.index(), library).shortfalls();
-    let diagnosis = diagnose(&layout, &components, shortfalls, obstacles, weak);
+    let mut shortfalls = TypeCounts::of(&layout.index(), library).shortfalls();
+    name_colors(&mut shortfalls, palette);
+    let mut diagnosis = diagnose(&layout, &components, shortfalls, obstacles, weak);
+    diagnosis.within_inventory = matches!(*library.stock, Stock::Owned { .. });
     BuildPlan {
         layout,
         components,
@@ -85,6 +89,7 @@ fn make_plan(world: &mut World) {
     let plan = plan_with(
         layout,
         &settings.library,
+        &settings.full_palette,
         settings.config.instruct.bricks_per_step as usize,
         connect.obstacles.clone(),
         &connect.weak_points,

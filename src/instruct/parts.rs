@@ -1,7 +1,7 @@
 //! The parts list (CSV) and the BrickLink XML wanted list.
 
-use super::colors;
 use crate::brick::{BrickColor, Layout};
+use crate::color::LegoPalette;
 use crate::config::BrickLibrary;
 use std::collections::BTreeMap;
 use std::fmt::Write;
@@ -12,11 +12,20 @@ pub struct PartCount {
     pub part: String,
     pub name: String,
     pub ldraw_color: u16,
+    pub color_name: String,
+    /// BrickLink's id of the colour (0, "not applicable", if unknown).
+    pub bricklink_color: u32,
     pub quantity: u32,
 }
 
-/// Bricks grouped by part and colour, in library order.
-pub fn part_counts(layout: &Layout, library: &BrickLibrary, default_color: u16) -> Vec<PartCount> {
+/// Bricks grouped by part and colour, in library order; hidden bricks
+/// (the wildcard) count as `default_color`.
+pub fn part_counts(
+    layout: &Layout,
+    library: &BrickLibrary,
+    palette: &LegoPalette,
+    default_color: u16,
+) -> Vec<PartCount> {
     let mut counts: BTreeMap<(u8, u16), u32> = BTreeMap::new();
     for b in &layout.bricks {
         let ty = library.find(b.dims).expect("library size");
@@ -30,10 +39,13 @@ pub fn part_counts(layout: &Layout, library: &BrickLibrary, default_color: u16) 
         .into_iter()
         .map(|((ty, color), quantity)| {
             let t = library.get(ty);
+            let known = palette.get(color);
             PartCount {
                 part: t.part.clone(),
                 name: t.name.clone(),
                 ldraw_color: color,
+                color_name: known.map_or("Unknown".to_string(), |c| c.name.clone()),
+                bricklink_color: known.map_or(0, |c| c.bricklink),
                 quantity,
             }
         })
@@ -49,16 +61,16 @@ fn csv_field(s: &str) -> String {
 }
 
 pub fn to_csv(parts: &[PartCount]) -> String {
-    let mut out = String::from("part,name,color,ldraw_color,quantity\n");
+    let mut out = String::from("part,name,color,ldraw_color,bricklink_color,quantity\n");
     for p in parts {
-        let color = colors::name(p.ldraw_color).unwrap_or("Unknown");
         let _ = writeln!(
             out,
-            "{},{},{},{},{}",
+            "{},{},{},{},{},{}",
             csv_field(&p.part),
             csv_field(&p.name),
-            csv_field(color),
+            csv_field(&p.color_name),
             p.ldraw_color,
+            p.bricklink_color,
             p.quantity
         );
     }
@@ -74,7 +86,7 @@ fn xml_text(s: &str) -> String {
 pub fn to_bricklink_xml(parts: &[PartCount]) -> String {
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<INVENTORY>\n");
     for p in parts {
-        let color = colors::bricklink(p.ldraw_color).unwrap_or(0);
+        let color = p.bricklink_color;
         let _ = writeln!(
             out,
             "  <ITEM>\n    <ITEMTYPE>P</ITEMTYPE>\n    <ITEMID>{}</ITEMID>\n    <COLOR>{color}</COLOR>\n    <MINQTY>{}</MINQTY>\n  </ITEM>",

@@ -5,6 +5,7 @@ use super::BuildPlan;
 use crate::config::Settings;
 use crate::connect::ConnectReport;
 use crate::layout_stats::LayoutStats;
+use crate::paint::{ColorFidelity, PaintReport};
 use crate::refine::RefineReport;
 use crate::stage_times::StageTimes;
 use serde_json::{Value, json};
@@ -17,6 +18,8 @@ pub struct ReportInput<'a> {
     pub stats: &'a LayoutStats,
     pub refine: &'a RefineReport,
     pub connect: &'a ConnectReport,
+    pub paint: &'a PaintReport,
+    pub fidelity: &'a ColorFidelity,
     /// Voxels of the hollow model before refinement.
     pub model_voxels: usize,
     pub times: &'a StageTimes,
@@ -33,11 +36,24 @@ pub fn report_json(r: &ReportInput) -> Value {
                 "part": t.part,
                 "used": t.used,
                 "owned": t.owned,
-                "short": t.used.saturating_sub(t.owned),
             })
         })
         .collect();
     let d = &r.plan.diagnosis;
+    let palette = &r.settings.full_palette;
+    let colors_used: Vec<Value> = r
+        .fidelity
+        .bricks_per_color
+        .iter()
+        .map(|&(code, bricks)| {
+            json!({
+                "ldraw": code,
+                "name": palette.name_of(code),
+                "bricklink": palette.get(code).map(|c| c.bricklink),
+                "bricks": bricks,
+            })
+        })
+        .collect();
     json!({
         "input": r.input.display().to_string(),
         "buildable": d.buildable,
@@ -73,12 +89,24 @@ pub fn report_json(r: &ReportInput) -> Value {
             "reinforcements": r.connect.outcome.reinforcements,
             "weak_points_before": r.connect.weak_points_before,
         },
+        "colors": {
+            "source": r.paint.source,
+            "visible_voxels": r.paint.visible,
+            "painted_voxels": r.paint.stats.painted,
+            "substitutions": r.paint.stats.substitutions,
+            "dither": r.settings.config.color.dither,
+            "palette_file": r.settings.palette_path.display().to_string(),
+            "used": colors_used,
+            "delta_e_mean": r.fidelity.mean_delta_e,
+            "delta_e_p95": r.fidelity.p95_delta_e,
+        },
         "weak_points": d.weak_points,
         "obstacles": d.obstacles,
         "seconds_per_stage": r.times.stages.iter().map(|(n, t)| (n.clone(), json!(t))).collect::<serde_json::Map<_, _>>(),
         "seed": r.settings.config.optimizer.seed,
         "config_file": r.settings.config_path.display().to_string(),
         "library_file": r.settings.library_path.display().to_string(),
+        "inventory_file": r.settings.inventory_path.as_ref().map(|p| p.display().to_string()),
         "config": r.settings.config,
     })
 }

@@ -1,55 +1,81 @@
 //! Triangle meshes: loading OBJ files and placing them on the voxel grid.
 
+mod closest_point;
+mod mtl;
 mod obj;
 mod obj_writer;
 pub mod shapes;
+mod surface;
+mod texture;
 mod up_axis;
 
+pub use closest_point::{SurfaceLookup, closest_point_on_triangle};
 pub use obj::{MeshError, load_obj};
-pub use obj_writer::to_obj;
+pub use obj_writer::{ObjFiles, to_obj, to_obj_with_materials};
+pub use surface::{Material, Rgb8, Texture, to_rgb8};
+pub use texture::{TextureError, load_texture};
 pub use up_axis::to_y_up;
 
 use glam::DVec3;
 
-/// A triangle soup with one optional diffuse colour per triangle, kept for
-/// the colour stage of the pipeline.
+/// A triangle soup with what its surface looks like (materials, texture
+/// coordinates, vertex colours), kept for painting the voxels.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct TriangleMesh {
     pub positions: Vec<DVec3>,
     pub triangles: Vec<[u32; 3]>,
-    pub colors: Vec<Option<[f32; 3]>>,
+    /// Each triangle's index into `materials`.
+    pub material: Vec<Option<u32>>,
+    pub materials: Vec<Material>,
+    /// Texture coordinates per position; empty when the mesh has none.
+    pub texcoords: Vec<Option<[f32; 2]>>,
+    /// Colours (0..1) per position; empty when the mesh has none.
+    pub vertex_colors: Vec<Option<[f32; 3]>>,
     /// Triangles dropped on load because they were degenerate or not finite.
     pub skipped: usize,
+    /// Warnings of the load that lost colour but not shape (a missing
+    /// texture, a broken material file), for the user to see.
+    pub warnings: Vec<String>,
 }
 
 impl TriangleMesh {
     /// Builds a mesh from positions and triangles, dropping (and counting)
     /// triangles with non-finite corners or no area.
     pub fn from_triangles(positions: Vec<DVec3>, triangles: Vec<[u32; 3]>) -> Self {
-        let colors = vec![None; triangles.len()];
-        Self::from_colored_triangles(positions, triangles, colors)
+        let materials = vec![None; triangles.len()];
+        Self::from_painted_triangles(positions, triangles, materials)
     }
 
-    pub fn from_colored_triangles(
+    /// As `from_triangles`, with each triangle's material index; the caller
+    /// sets `materials`, `texcoords` and `vertex_colors`.
+    pub fn from_painted_triangles(
         positions: Vec<DVec3>,
         triangles: Vec<[u32; 3]>,
-        colors: Vec<Option<[f32; 3]>>,
+        materials: Vec<Option<u32>>,
     ) -> Self {
         let mut mesh = TriangleMesh {
             positions,
             ..Default::default()
         };
-        for (tri, color) in triangles.into_iter().zip(colors) {
+        for (tri, material) in triangles.into_iter().zip(materials) {
             let [a, b, c] = tri.map(|i| mesh.positions[i as usize]);
             let finite = a.is_finite() && b.is_finite() && c.is_finite();
             if finite && (b - a).cross(c - a).length_squared() > 0.0 {
                 mesh.triangles.push(tri);
-                mesh.colors.push(color);
+                mesh.material.push(material);
             } else {
                 mesh.skipped += 1;
             }
         }
         mesh
+    }
+
+    /// Gives every triangle `material`, replacing any materials it had: a
+    /// shape painted one colour.
+    pub fn painted(mut self, material: Material) -> Self {
+        self.materials = vec![material];
+        self.material = vec![Some(0); self.triangles.len()];
+        self
     }
 
     pub fn triangle(&self, i: usize) -> [DVec3; 3] {
@@ -67,13 +93,37 @@ impl TriangleMesh {
         Some(used.fold((first, first), |(lo, hi), p| (lo.min(p), hi.max(p))))
     }
 
-    /// Appends another mesh, as when combining test shapes.
+    /// Appends another mesh, as when combining test shapes; per-vertex data
+    /// one of the two lacks is padded with `None`.
     pub fn append(&mut self, other: &TriangleMesh) {
+        fn pad<T: Clone>(
+            own: &mut Vec<Option<T>>,
+            own_len: usize,
+            theirs: &[Option<T>],
+            len: usize,
+        ) {
+            if own.is_empty() && theirs.is_empty() {
+                return;
+            }
+            own.resize(own_len, None);
+            if theirs.is_empty() {
+                own.resize(own_len + len, None);
+            } else {
+                own.extend_from_slice(theirs);
+            }
+        }
         let base = self.positions.len() as u32;
+        let (own_len, len) = (self.positions.len(), other.positions.len());
+        pad(&mut self.texcoords, own_len, &other.texcoords, len);
+        pad(&mut self.vertex_colors, own_len, &other.vertex_colors, len);
         self.positions.extend_from_slice(&other.positions);
         self.triangles
             .extend(other.triangles.iter().map(|t| t.map(|v| v + base)));
-        self.colors.extend_from_slice(&other.colors);
+        let material_base = self.materials.len() as u32;
+        self.materials.extend_from_slice(&other.materials);
+        self.material
+            .extend(other.material.iter().map(|m| m.map(|m| m + material_base)));
         self.skipped += other.skipped;
+        self.warnings.extend_from_slice(&other.warnings);
     }
 }

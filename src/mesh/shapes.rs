@@ -33,6 +33,46 @@ pub fn cuboid(lo: DVec3, hi: DVec3, open_top: bool) -> TriangleMesh {
     TriangleMesh::from_triangles(positions, triangles)
 }
 
+/// An axis-aligned box whose six faces map to the six tiles of a 3 × 2
+/// texture atlas: −x, +x, −y on the bottom row (v 0..½), −z, +z, +y on the
+/// top row, each tile's u running along the face's first axis. Without a
+/// material: the caller paints it.
+pub fn textured_cuboid(lo: DVec3, hi: DVec3) -> TriangleMesh {
+    let corner = |i: u32| {
+        DVec3::new(
+            if i & 1 == 0 { lo.x } else { hi.x },
+            if i & 2 == 0 { lo.y } else { hi.y },
+            if i & 4 == 0 { lo.z } else { hi.z },
+        )
+    };
+    // Quads wound counter-clockwise seen from outside, in tile order.
+    let quads = [
+        [0, 4, 6, 2], // -x
+        [1, 3, 7, 5], // +x
+        [0, 1, 5, 4], // -y
+        [0, 2, 3, 1], // -z
+        [4, 5, 7, 6], // +z
+        [2, 6, 7, 3], // +y
+    ];
+    let mut positions = Vec::new();
+    let mut texcoords = Vec::new();
+    let mut triangles = Vec::new();
+    for (tile, q) in quads.iter().enumerate() {
+        let (tu, tv) = ((tile % 3) as f32 / 3.0, (tile / 3) as f32 / 2.0);
+        let base = positions.len() as u32;
+        for (k, &c) in q.iter().enumerate() {
+            positions.push(corner(c));
+            let (du, dv) = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)][k];
+            texcoords.push(Some([tu + du / 3.0, tv + dv / 2.0]));
+        }
+        triangles.push([base, base + 1, base + 2]);
+        triangles.push([base, base + 2, base + 3]);
+    }
+    let mut mesh = TriangleMesh::from_triangles(positions, triangles);
+    mesh.texcoords = texcoords;
+    mesh
+}
+
 /// A UV sphere with `segments` around and `segments / 2` from pole to pole.
 pub fn sphere(center: DVec3, radius: f64, segments: u32) -> TriangleMesh {
     let rings = (segments / 2).max(2);

@@ -23,6 +23,7 @@ pub enum PipelineState {
     Load,
     Voxelize,
     Preprocess,
+    Paint,
     Optimize,
     Refine,
     Connect,
@@ -84,6 +85,7 @@ impl Plugin for LegolizerPlugin {
         app.add_plugins((
             crate::automaton::plugin,
             prepare_stages::plugin,
+            crate::paint::plugin,
             optimize_stage::plugin,
             crate::refine::plugin,
             crate::connect::plugin,

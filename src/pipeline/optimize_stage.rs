@@ -4,7 +4,7 @@
 use super::{PipelineRequest, PipelineState, RunTimes, StepBudget, VoxelData};
 use crate::automaton::ecs_grid::spawn_brick;
 use crate::automaton::{CaClock, CaConfig, CaStep};
-use crate::brick::{Brick, BrickColor, Occupancy};
+use crate::brick::{Brick, Occupancy, VoxelColors};
 use bevy::prelude::*;
 use std::time::Instant;
 
@@ -13,9 +13,14 @@ pub(super) fn plugin(app: &mut App) {
         .add_systems(Update, drive.run_if(in_state(PipelineState::Optimize)));
 }
 
-/// The seed's initial state: every occupied voxel a 1x1 cell. Interior
-/// voxels carry the wildcard colour.
-fn spawn_unit_bricks(mut commands: Commands, request: Res<PipelineRequest>, data: Res<VoxelData>) {
+/// The seed's initial state: every occupied voxel a 1x1 cell in its
+/// voxel's colour (the wildcard where it is hidden or uncoloured).
+fn spawn_unit_bricks(
+    mut commands: Commands,
+    request: Res<PipelineRequest>,
+    data: Res<VoxelData>,
+    colors: Res<VoxelColors>,
+) {
     let hollow = &data
         .preprocessed
         .as_ref()
@@ -26,7 +31,7 @@ fn spawn_unit_bricks(mut commands: Commands, request: Res<PipelineRequest>, data
         spawn_brick(
             &mut commands,
             &mut occupancy,
-            Brick::unit(c.as_ivec3(), BrickColor::Wildcard),
+            Brick::unit(c.as_ivec3(), colors.color_at(c.as_ivec3())),
         );
     }
     let mut clock = CaClock {

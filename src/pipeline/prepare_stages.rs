@@ -3,6 +3,7 @@
 
 use super::{PipelineFailure, PipelineRequest, PipelineState, RunTimes, VoxelData};
 use crate::input::{self, ModelInput};
+use crate::paint::PaintSource;
 use crate::prepare::voxelize_input;
 use crate::voxel;
 use bevy::prelude::*;
@@ -60,9 +61,10 @@ fn voxelize(
     let input = loaded.0.clone();
     commands.remove_resource::<Loaded>();
     match voxelize_input(&request.input, input, &request.settings) {
-        Ok((voxelized, stats)) => {
+        Ok((voxelized, stats, source)) => {
             data.voxelized = Some(voxelized);
             data.stats = stats;
+            commands.insert_resource(PaintSource(source));
             next.set(PipelineState::Preprocess);
         }
         Err(e) => fail(&mut commands, &mut next, e.to_string()),
@@ -77,15 +79,14 @@ fn preprocess(
     mut next: ResMut<NextState<PipelineState>>,
 ) {
     let start = Instant::now();
-    let solid = &data
+    let data = &mut *data;
+    let voxelized = data
         .voxelized
-        .as_ref()
-        .expect("voxelized before preprocessing")
-        .solid;
-    data.preprocessed = Some(voxel::preprocess(
-        solid,
-        &request.settings.config.preprocess,
-    ));
+        .as_mut()
+        .expect("voxelized before preprocessing");
+    let mut pre = voxel::preprocess(&voxelized.solid, &request.settings.config.preprocess);
+    voxel::ground(voxelized, &mut pre);
+    data.preprocessed = Some(pre);
     times.0.record("preprocess", start.elapsed());
-    next.set(PipelineState::Optimize);
+    next.set(PipelineState::Paint);
 }

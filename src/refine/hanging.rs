@@ -2,11 +2,12 @@
 //! it and its horizontal neighbours back to 1x1 so the re-merge can tie it
 //! in (the seed's first post-optimization procedure).
 
-use crate::brick::{BrickGrid, BrickStore, LayoutIndex};
+use crate::brick::{BrickGrid, BrickStore, LayoutIndex, VoxelColors};
 use crate::connectivity::brick_components;
 
-/// Returns how many bricks were split.
-pub fn split_hanging(index: &mut LayoutIndex) -> usize {
+/// Returns how many bricks were split; the pieces take their voxels'
+/// colours.
+pub fn split_hanging(index: &mut LayoutIndex, colors: &VoxelColors) -> usize {
     let layout = index.layout();
     let components = brick_components(&layout);
     if components.count() <= 1 {
@@ -29,7 +30,7 @@ pub fn split_hanging(index: &mut LayoutIndex) -> usize {
     let mut split = 0;
     for key in to_split {
         if index.brick(key).volume() > 1 {
-            index.split(key);
+            index.split(key, colors);
             split += 1;
         }
     }

@@ -3,13 +3,19 @@
 //! rectangular brick; a 1x1 in the empty corner makes the L a square that
 //! the re-merge can cover (the seed's second procedure). This adds voxels.
 
-use crate::brick::{Brick, BrickColor, BrickGrid, LayoutIndex};
+use crate::brick::{Brick, BrickColor, BrickGrid, LayoutIndex, VoxelColors};
 use crate::connectivity::brick_components;
 use glam::IVec3;
 
 /// Fills the empty corners of L conflicts for which `allowed` holds;
-/// returns the voxels added.
-pub fn fill_l_conflicts(index: &mut LayoutIndex, allowed: impl Fn(IVec3) -> bool) -> Vec<IVec3> {
+/// returns the voxels added. On a painted model a new voxel is on the
+/// surface: it takes the colour of a painted voxel beside it, so no grey
+/// spot shows.
+pub fn fill_l_conflicts(
+    index: &mut LayoutIndex,
+    allowed: impl Fn(IVec3) -> bool,
+    colors: &mut VoxelColors,
+) -> Vec<IVec3> {
     let layout = index.layout();
     let components = brick_components(&layout);
     if components.count() <= 1 {
@@ -57,7 +63,23 @@ pub fn fill_l_conflicts(index: &mut LayoutIndex, allowed: impl Fn(IVec3) -> bool
         }
     }
     for &e in &added {
-        index.insert(Brick::unit(e, BrickColor::Wildcard));
+        let beside = [
+            IVec3::X,
+            IVec3::NEG_X,
+            IVec3::Z,
+            IVec3::NEG_Z,
+            IVec3::Y,
+            IVec3::NEG_Y,
+        ]
+        .into_iter()
+        .find_map(|d| match colors.color_at(e + d) {
+            BrickColor::Ldraw(code) => Some((code, colors.source_at(e + d)?)),
+            BrickColor::Wildcard => None,
+        });
+        if let Some((code, source)) = beside {
+            colors.paint(e, code, source);
+        }
+        index.insert(Brick::unit(e, colors.color_at(e)));
     }
     added
 }

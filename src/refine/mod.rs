@@ -9,15 +9,13 @@ mod hanging;
 mod lshape;
 mod quantity;
 mod remerge;
-mod type_counts;
 
 pub use hanging::split_hanging;
 pub use lshape::fill_l_conflicts;
 pub use quantity::{QuantityFit, fit_quantities};
 pub use remerge::{merge_closure_rounds, remerge, remerge_keys, risk};
-pub use type_counts::{Shortfall, TypeCounts};
 
-use crate::brick::{sync_world, world_layout};
+use crate::brick::{TypeCounts, VoxelColors, sync_world, world_layout};
 use crate::config::LConflictFill;
 use crate::pipeline::{PipelineRequest, PipelineState, RunTimes, VoxelData, not_held};
 use bevy::prelude::*;
@@ -132,7 +130,8 @@ fn run_pass(
 
 fn hanging_pass(world: &mut World) {
     run_pass(world, RefinePass::Hanging, |world, index| {
-        world.resource_mut::<RefineReport>().hanging_split = split_hanging(index);
+        let colors = world.resource::<VoxelColors>().clone();
+        world.resource_mut::<RefineReport>().hanging_split = split_hanging(index, &colors);
     });
 }
 
@@ -146,12 +145,13 @@ fn l_conflict_pass(world: &mut World) {
             .l_conflicts;
         let data = world.resource::<VoxelData>();
         let solid = data.preprocessed.as_ref().map(|p| p.clean.clone());
+        let mut colors = world.resource_mut::<VoxelColors>();
         let added = match (fill, solid) {
             (LConflictFill::Never, _) => Vec::new(),
             (LConflictFill::Inside, Some(solid)) => {
-                fill_l_conflicts(index, |c| solid.get_signed(c))
+                fill_l_conflicts(index, |c| solid.get_signed(c), &mut colors)
             }
-            _ => fill_l_conflicts(index, |_| true),
+            _ => fill_l_conflicts(index, |_| true, &mut colors),
         };
         world.resource_mut::<RefineReport>().voxels_added = added;
     });

@@ -5,8 +5,7 @@
 //! was, and a capacity-aware re-merge then joins pieces where that helps.
 
 use super::remerge::remerge;
-use super::type_counts::{Shortfall, TypeCounts};
-use crate::brick::{Brick, BrickGrid, LayoutIndex};
+use crate::brick::{Brick, BrickColor, BrickGrid, LayoutIndex, Shortfall, TypeCounts};
 use crate::config::{BrickLibrary, BrickTypeId};
 use bevy::platform::collections::{HashMap, HashSet};
 use glam::UVec3;
@@ -31,7 +30,7 @@ pub fn fit_quantities(index: &mut LayoutIndex, library: &BrickLibrary) -> Quanti
         let before = counts.excess();
         let mut over: Vec<u32> = index
             .keys()
-            .filter(|&k| counts.over(library.find(index.brick(k).dims).expect("library size")))
+            .filter(|&k| counts.over(&index.brick(k)))
             .collect();
         over.sort_by_key(|&k| {
             let b = index.brick(k);
@@ -40,10 +39,10 @@ pub fn fit_quantities(index: &mut LayoutIndex, library: &BrickLibrary) -> Quanti
         for key in over {
             let brick = index.brick(key);
             let ty = library.find(brick.dims).expect("library size");
-            if !counts.over(ty) {
+            if !counts.over(&brick) {
                 continue;
             }
-            let Some(pieces) = decompose(brick.dims, library, &counts, ty) else {
+            let Some(pieces) = decompose(brick.dims, brick.color, library, &counts, ty) else {
                 continue;
             };
             let parts: Vec<Brick> = pieces
@@ -57,8 +56,7 @@ pub fn fit_quantities(index: &mut LayoutIndex, library: &BrickLibrary) -> Quanti
             index.remove(key);
             let keys: Vec<u32> = parts.iter().map(|p| index.insert(*p)).collect();
             if stays_connected(index, &keys) {
-                let dims: Vec<UVec3> = parts.iter().map(|p| p.dims).collect();
-                counts.replace(&[brick.dims], &dims);
+                counts.replace(&[brick], &parts);
                 fit.splits += 1;
             } else {
                 for k in keys {
@@ -78,92 +76,91 @@ pub fn fit_quantities(index: &mut LayoutIndex, library: &BrickLibrary) -> Quanti
 
 type Pieces = Vec<(UVec3, UVec3)>;
 
-/// The fewest pieces (offset, dims) that tile a box of `dims` using only
-/// types other than `avoid` with bricks to spare, by guillotine cuts.
+/// The fewest pieces (offset, dims) that tile a box of `dims` in `color`
+/// using only types other than `avoid` with bricks to spare, by guillotine
+/// cuts.
 fn decompose(
     dims: UVec3,
+    color: BrickColor,
     library: &BrickLibrary,
     counts: &TypeCounts,
     avoid: BrickTypeId,
 ) -> Option<Pieces> {
-    let any_room = (0..library.types.len())
-        .any(|t| t as BrickTypeId != avoid && counts.has_room(t as BrickTypeId));
+    let cut = Cut {
+        library,
+        counts,
+        avoid,
+        color,
+    };
+    let any_room = library.types.iter().enumerate().any(|(t, ty)| {
+        let dims = UVec3::new(ty.width, ty.height, ty.length);
+        t as BrickTypeId != avoid && counts.has_room(&cut.brick(dims))
+    });
     if !any_room {
         return None;
     }
-    let mut memo = HashMap::new();
-    split_box(dims, library, counts, avoid, &mut memo)
+    cut.split_box(dims, &mut HashMap::new())
 }
 
-fn split_box(
-    dims: UVec3,
-    library: &BrickLibrary,
-    counts: &TypeCounts,
+/// What a decomposition may use.
+struct Cut<'a> {
+    library: &'a BrickLibrary,
+    counts: &'a TypeCounts,
     avoid: BrickTypeId,
-    memo: &mut HashMap<UVec3, Option<Pieces>>,
-) -> Option<Pieces> {
-    if let Some(known) = memo.get(&dims) {
-        return known.clone();
+    color: BrickColor,
+}
+
+impl Cut<'_> {
+    fn brick(&self, dims: UVec3) -> Brick {
+        Brick {
+            pos: glam::IVec3::ZERO,
+            dims,
+            color: self.color,
+        }
     }
-    let mut best: Option<Pieces> = None;
-    for axis in [0usize, 2, 1] {
-        for cut in 1..dims[axis] {
-            let mut a = dims;
-            a[axis] = cut;
-            let mut b = dims;
-            b[axis] = dims[axis] - cut;
-            let mut offset = UVec3::ZERO;
-            offset[axis] = cut;
-            let (Some(pa), Some(pb)) = (
-                tile(a, library, counts, avoid, memo),
-                tile(b, library, counts, avoid, memo),
-            ) else {
-                continue;
-            };
-            let mut pieces = pa;
-            pieces.extend(pb.into_iter().map(|(o, d)| (o + offset, d)));
-            if fits(&pieces, library, counts)
-                && best.as_ref().is_none_or(|b| pieces.len() < b.len())
-            {
-                best = Some(pieces);
+
+    fn split_box(&self, dims: UVec3, memo: &mut HashMap<UVec3, Option<Pieces>>) -> Option<Pieces> {
+        if let Some(known) = memo.get(&dims) {
+            return known.clone();
+        }
+        let mut best: Option<Pieces> = None;
+        for axis in [0usize, 2, 1] {
+            for cut in 1..dims[axis] {
+                let mut a = dims;
+                a[axis] = cut;
+                let mut b = dims;
+                b[axis] = dims[axis] - cut;
+                let mut offset = UVec3::ZERO;
+                offset[axis] = cut;
+                let (Some(pa), Some(pb)) = (self.tile(a, memo), self.tile(b, memo)) else {
+                    continue;
+                };
+                let mut pieces = pa;
+                pieces.extend(pb.into_iter().map(|(o, d)| (o + offset, d)));
+                let bricks: Vec<Brick> = pieces.iter().map(|&(_, d)| self.brick(d)).collect();
+                if self.counts.fits(&bricks) && best.as_ref().is_none_or(|b| pieces.len() < b.len())
+                {
+                    best = Some(pieces);
+                }
             }
         }
+        memo.insert(dims, best.clone());
+        best
     }
-    memo.insert(dims, best.clone());
-    best
-}
 
-/// A box as itself when its type has room, else split further.
-fn tile(
-    dims: UVec3,
-    library: &BrickLibrary,
-    counts: &TypeCounts,
-    avoid: BrickTypeId,
-    memo: &mut HashMap<UVec3, Option<Pieces>>,
-) -> Option<Pieces> {
-    if let Some(ty) = library.find(dims)
-        && ty != avoid
-        && counts.has_room(ty)
-    {
-        return Some(vec![(UVec3::ZERO, dims)]);
-    }
-    if dims == UVec3::ONE {
-        return None;
-    }
-    split_box(dims, library, counts, avoid, memo)
-}
-
-/// Whether the pieces' types have room for all of them together.
-fn fits(pieces: &[(UVec3, UVec3)], library: &BrickLibrary, counts: &TypeCounts) -> bool {
-    let mut need: Vec<(BrickTypeId, i64)> = Vec::new();
-    for (_, d) in pieces {
-        let ty = library.find(*d).expect("pieces are library sizes");
-        match need.iter_mut().find(|(t, _)| *t == ty) {
-            Some((_, n)) => *n += 1,
-            None => need.push((ty, 1)),
+    /// A box as itself when its type has room, else split further.
+    fn tile(&self, dims: UVec3, memo: &mut HashMap<UVec3, Option<Pieces>>) -> Option<Pieces> {
+        if let Some(ty) = self.library.find(dims)
+            && ty != self.avoid
+            && self.counts.has_room(&self.brick(dims))
+        {
+            return Some(vec![(UVec3::ZERO, dims)]);
         }
+        if dims == UVec3::ONE {
+            return None;
+        }
+        self.split_box(dims, memo)
     }
-    need.iter().all(|&(ty, n)| counts.spare(ty) >= n)
 }
 
 /// Whether the pieces that replaced one brick are still in one component,

@@ -4,9 +4,9 @@
 //! anything (the merged brick touches everything its parts touched), so the
 //! pass only ever joins components and saves bricks.
 
-use super::type_counts::TypeCounts;
 use crate::automaton::rules::merge_rule::try_merge;
 use crate::automaton::rules::probe::probe_voxels;
+use crate::brick::TypeCounts;
 use crate::brick::{Brick, BrickGrid, BrickStore, LayoutIndex};
 use crate::config::BrickLibrary;
 use bevy::platform::collections::HashMap;
@@ -64,11 +64,10 @@ fn merge_with(
         return None;
     }
     let merged = try_merge(brick, &other, library).ok()?;
-    if let Some(counts) = counts {
-        let ty = library.find(merged.dims)?;
-        if !counts.has_room(ty) {
-            return None;
-        }
+    if let Some(counts) = counts
+        && !counts.has_room(&merged)
+    {
+        return None;
     }
     Some((k, merged))
 }
@@ -162,7 +161,7 @@ pub fn remerge_keys(
             continue; // no merge: the brick leaves the queue
         };
         if let Some(c) = counts.as_deref_mut() {
-            c.replace(&[brick.dims, index.brick(other).dims], &[merged.dims]);
+            c.replace(&[brick, index.brick(other)], &[merged]);
         }
         current.remove(&other);
         let new_key = index.merge(key, other, merged);

@@ -1,13 +1,21 @@
-//! How bricks are coloured: their own colour, or a view that teaches
+//! How bricks are coloured: their own colour, the model's colour before
+//! matching and how far the match is from it, or a view that teaches
 //! something (connected components, failed merges, risk, layer, clusters).
 
 use crate::brick::BrickColor;
+use crate::color::LegoPalette;
 use bevy::prelude::*;
 
 #[derive(Resource, Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub enum ColorMode {
     #[default]
     Brick,
+    /// The model's own colour where each brick stands, before matching
+    /// (the mean over its painted voxels).
+    Source,
+    /// CIEDE2000 from the model's colour to the brick's, blue (0) to red (20
+    /// or more).
+    ColorError,
     /// Largest component grey, the others by size on a jet map (the seed's figures).
     Component,
     /// Failed merges, blue (none) to red (at the split limit).
@@ -21,8 +29,10 @@ pub enum ColorMode {
 }
 
 impl ColorMode {
-    pub const ALL: [ColorMode; 6] = [
+    pub const ALL: [ColorMode; 8] = [
         ColorMode::Brick,
+        ColorMode::Source,
+        ColorMode::ColorError,
         ColorMode::Component,
         ColorMode::Failures,
         ColorMode::Risk,
@@ -33,6 +43,8 @@ impl ColorMode {
     pub fn label(self) -> &'static str {
         match self {
             ColorMode::Brick => "brick colour",
+            ColorMode::Source => "model colour (before matching)",
+            ColorMode::ColorError => "colour error (CIEDE2000)",
             ColorMode::Component => "connected component",
             ColorMode::Failures => "failed merges",
             ColorMode::Risk => "risk of disconnection",
@@ -50,29 +62,14 @@ pub fn jet(t: f32) -> [u8; 3] {
     [channel(3.0), channel(2.0), channel(1.0)]
 }
 
-/// sRGB of an LDraw colour code, for the codes the palette uses.
-pub fn ldraw_rgb(code: u16) -> [u8; 3] {
-    match code {
-        0 => [27, 42, 52],
-        1 => [30, 90, 168],
-        2 => [0, 133, 43],
-        4 => [180, 0, 0],
-        14 => [250, 200, 10],
-        15 => [244, 244, 244],
-        19 => [228, 205, 158],
-        25 => [214, 121, 35],
-        70 => [95, 49, 9],
-        72 => [99, 95, 98],
-        _ => [160, 165, 169], // 71, light bluish grey
-    }
-}
-
-/// A brick's own colour; the wildcard shows as the default colour.
-pub fn brick_rgb(color: BrickColor, default_color: u16) -> [u8; 3] {
-    match color {
-        BrickColor::Ldraw(c) => ldraw_rgb(c),
-        BrickColor::Wildcard => ldraw_rgb(default_color),
-    }
+/// A brick's own colour from the palette; the wildcard shows as the default
+/// colour.
+pub fn brick_rgb(color: BrickColor, default_color: u16, palette: &LegoPalette) -> [u8; 3] {
+    let code = match color {
+        BrickColor::Ldraw(c) => c,
+        BrickColor::Wildcard => default_color,
+    };
+    palette.get(code).map_or([160, 165, 169], |c| c.rgb)
 }
 
 /// Component `rank` of `count` (0 = largest): grey, else jet by size order,

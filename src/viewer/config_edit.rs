@@ -96,8 +96,8 @@ mod tests {
         let dir = std::env::temp_dir().join("legolizer-viewer-config");
         std::fs::create_dir_all(dir.join("bricks")).unwrap();
         std::fs::write(
-            dir.join("bricks/lego-5623x2.ron"),
-            include_str!("../../config/bricks/lego-5623x2.ron"),
+            dir.join("bricks/basic.ron"),
+            include_str!("../../config/bricks/basic.ron"),
         )
         .unwrap();
         let path = dir.join("edited.ron");

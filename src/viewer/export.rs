@@ -2,12 +2,14 @@
 //! named after the model, in the working directory.
 
 use crate::atomic_write::write_atomic;
+use crate::brick::VoxelColors;
 use crate::connect::ConnectReport;
 use crate::instruct::BuildPlan;
 use crate::instruct::ldraw::plan_to_ldraw;
 use crate::instruct::parts::{part_counts, to_bricklink_xml, to_csv};
 use crate::instruct::report::{ReportInput, report_json};
 use crate::layout_stats::layout_stats;
+use crate::paint::{PaintReport, color_fidelity};
 use crate::pipeline::{PipelineRequest, RunTimes, VoxelData};
 use crate::refine::RefineReport;
 use bevy::prelude::*;
@@ -23,7 +25,14 @@ pub fn export(world: &World, plan: &BuildPlan) -> String {
         .map_or("model".into(), |s| s.to_string_lossy().to_string());
     let default_color = settings.config.instruct.default_color;
     let ldr_name = format!("{stem}.ldr");
-    let parts = part_counts(&plan.layout, &settings.library, default_color);
+    let parts = part_counts(
+        &plan.layout,
+        &settings.library,
+        &settings.full_palette,
+        default_color,
+    );
+    let colors = world.resource::<VoxelColors>();
+    let fidelity = color_fidelity(&plan.layout, colors, &settings.full_palette, default_color);
     let stats = layout_stats(
         &plan.layout,
         &settings.library,
@@ -41,6 +50,8 @@ pub fn export(world: &World, plan: &BuildPlan) -> String {
         stats: &stats,
         refine: world.resource::<RefineReport>(),
         connect: world.resource::<ConnectReport>(),
+        paint: world.resource::<PaintReport>(),
+        fidelity: &fidelity,
         model_voxels,
         times: &world.resource::<RunTimes>().0,
     });

@@ -70,6 +70,7 @@ pub fn stage_line(world: &World) -> String {
         PipelineState::Load => "load".into(),
         PipelineState::Voxelize => "voxelize".into(),
         PipelineState::Preprocess => "preprocess".into(),
+        PipelineState::Paint => "paint".into(),
         PipelineState::Optimize => {
             let clock = world.resource::<CaClock>();
             let max = world
@@ -115,6 +116,7 @@ fn stage_panel(world: &mut World, ui: &mut egui::Ui) {
     let stages = [
         "voxelize",
         "preprocess",
+        "paint",
         "optimize",
         "refine",
         "connect",
@@ -125,11 +127,12 @@ fn stage_panel(world: &mut World, ui: &mut egui::Ui) {
     let at = match state {
         PipelineState::Load | PipelineState::Voxelize => 0,
         PipelineState::Preprocess => 1,
-        PipelineState::Optimize => 2,
-        PipelineState::Refine => 3,
-        PipelineState::Connect => 4,
-        PipelineState::Instruct => 5,
-        PipelineState::Done | PipelineState::Failed => 6,
+        PipelineState::Paint => 2,
+        PipelineState::Optimize => 3,
+        PipelineState::Refine => 4,
+        PipelineState::Connect => 5,
+        PipelineState::Instruct => 6,
+        PipelineState::Done | PipelineState::Failed => 7,
     };
     ui.horizontal_wrapped(|ui| {
         for (i, s) in stages.iter().enumerate() {
@@ -328,14 +331,18 @@ fn charts_panel(world: &mut World, ui: &mut egui::Ui) {
         .enumerate()
         .map(|(i, &u)| Bar::new(i as f64, u as f64).name(library.types[i].label()))
         .collect();
+    // Without an inventory the stock is unlimited: no "owned" bars.
     let owned: Vec<Bar> = library
         .types
         .iter()
         .enumerate()
-        .map(|(i, t)| {
-            Bar::new(i as f64 + 0.35, t.quantity as f64)
-                .name(format!("{} owned", t.label()))
-                .width(0.3)
+        .filter_map(|(i, t)| {
+            let owned = library.owned_total(i as u8)?;
+            Some(
+                Bar::new(i as f64 + 0.35, owned as f64)
+                    .name(format!("{} owned", t.label()))
+                    .width(0.3),
+            )
         })
         .collect();
     Plot::new("types").height(120.0).show(ui, |p| {

@@ -7,8 +7,9 @@ use super::color_mode::{ColorMode, brick_rgb, component_rgb, index_rgb, jet};
 use super::view::{Slice, ViewSettings};
 use crate::automaton::{CaConfig, Clusters};
 use crate::brick::{
-    BrickColor, BrickDims, BrickGrid, GridPos, MergeFails, Occupancy, world_layout,
+    BrickColor, BrickDims, BrickGrid, GridPos, MergeFails, Occupancy, VoxelColors, world_layout,
 };
+use crate::color::{delta_e, to_lab};
 use crate::pipeline::PipelineRequest;
 use crate::refine::risk;
 use bevy::platform::collections::HashMap;
@@ -109,7 +110,10 @@ fn recolor(world: &mut World) {
         .next()
         .is_some();
     let dt = world.resource::<Time>().delta_secs();
-    let needs_layout = matches!(mode, ColorMode::Component | ColorMode::Risk);
+    let needs_layout = matches!(
+        mode,
+        ColorMode::Component | ColorMode::Risk | ColorMode::Source | ColorMode::ColorError
+    );
     let refresh = {
         let mut cache = world.resource_mut::<ColorCache>();
         cache.stale |= changed;
@@ -126,12 +130,9 @@ fn recolor(world: &mut World) {
         let by_pivot = layout_colors(world, mode);
         world.resource_mut::<ColorCache>().by_pivot = by_pivot;
     }
-    let default_color = world
-        .resource::<PipelineRequest>()
-        .settings
-        .config
-        .instruct
-        .default_color;
+    let settings = &world.resource::<PipelineRequest>().settings;
+    let default_color = settings.config.instruct.default_color;
+    let palette = settings.full_palette.clone();
     let limit = world
         .get_resource::<CaConfig>()
         .map_or(11, |c| c.optimizer.merge_fail_limit);
@@ -153,13 +154,14 @@ fn recolor(world: &mut World) {
         let mut q = world.query::<(Entity, &GridPos, &BrickColor, &MergeFails)>();
         for (e, pos, color, fails) in q.iter(world) {
             let rgb = match mode {
-                ColorMode::Brick => brick_rgb(*color, default_color),
+                ColorMode::Brick => brick_rgb(*color, default_color, &palette),
                 ColorMode::Failures => jet(fails.0 as f32 / (limit + 1) as f32),
                 ColorMode::Layer => jet(pos.0.y as f32 / layers as f32),
                 ColorMode::Clusters => clusters.get(&e).map_or([90, 90, 90], |&i| index_rgb(i)),
-                ColorMode::Component | ColorMode::Risk => {
-                    *by_pivot.get(&pos.0).unwrap_or(&[200, 200, 200])
-                }
+                ColorMode::Component
+                | ColorMode::Risk
+                | ColorMode::Source
+                | ColorMode::ColorError => *by_pivot.get(&pos.0).unwrap_or(&[200, 200, 200]),
             };
             wanted.push((e, rgb));
         }
@@ -190,6 +192,35 @@ fn layout_colors(world: &mut World, mode: ColorMode) -> HashMap<IVec3, [u8; 3]> 
                 .iter()
                 .zip(&c.component_of)
                 .map(|(b, &k)| (b.pos, component_rgb(k, c.count())))
+                .collect()
+        }
+        ColorMode::Source | ColorMode::ColorError => {
+            let colors = world.resource::<VoxelColors>();
+            let settings = &world.resource::<PipelineRequest>().settings;
+            let default = settings.config.instruct.default_color;
+            layout
+                .bricks
+                .iter()
+                .map(|b| {
+                    let sources: Vec<[u8; 3]> =
+                        b.cells().filter_map(|c| colors.source_at(c)).collect();
+                    let rgb = if sources.is_empty() {
+                        [120, 120, 120] // hidden or uncoloured: no colour to show
+                    } else if mode == ColorMode::Source {
+                        let n = sources.len() as u32;
+                        let mean =
+                            |i: usize| (sources.iter().map(|s| s[i] as u32).sum::<u32>() / n) as u8;
+                        [mean(0), mean(1), mean(2)]
+                    } else {
+                        let own = brick_rgb(b.color, default, &settings.full_palette);
+                        let worst = sources
+                            .iter()
+                            .map(|&s| delta_e(to_lab(s), to_lab(own)))
+                            .fold(0.0f32, f32::max);
+                        jet(worst / 20.0)
+                    };
+                    (b.pos, rgb)
+                })
                 .collect()
         }
         _ => {

@@ -179,6 +179,25 @@ impl VoxelGrid {
         self.cells.iter().filter(|&&c| c).count()
     }
 
+    /// The lowest layer with an occupied cell.
+    pub fn lowest_layer(&self) -> Option<u32> {
+        let layer = self.dims.x as usize * self.dims.z as usize;
+        self.cells
+            .iter()
+            .position(|&c| c)
+            .map(|i| (i / layer.max(1)) as u32)
+    }
+
+    /// This grid without its `k` lowest layers: layer `k` becomes layer 0.
+    pub fn lowered(&self, k: u32) -> Self {
+        let k = k.min(self.dims.y);
+        let layer = self.dims.x as usize * self.dims.z as usize;
+        Self {
+            dims: UVec3::new(self.dims.x, self.dims.y - k, self.dims.z),
+            cells: self.cells[k as usize * layer..].to_vec(),
+        }
+    }
+
     /// Occupied cells in index order (layer by layer).
     pub fn occupied(&self) -> impl Iterator<Item = UVec3> + '_ {
         self.cells

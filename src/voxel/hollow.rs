@@ -9,6 +9,7 @@
 //! one run length per ray, so a grid of ten million voxels is read six
 //! times from start to end (or end to start) rather than along strides.
 
+use super::components::{NEIGHBOURS_6, components};
 use super::grid::VoxelGrid;
 use crate::config::ShellThickness;
 
@@ -84,6 +85,117 @@ impl Sweep<'_> {
             }
         } else {
             *run = 0;
+        }
+    }
+}
+
+/// Joins back the parts of `shell` that hollowing cut off `solid` (a stem
+/// under a cap loses its top when the cap's inside goes): from each
+/// loose part, the shortest path of removed interior voxels to the rest
+/// is put back. Those voxels are hidden inside the solid, so the surface
+/// never changes. Returns the voxels put back.
+pub fn reconnect(shell: &mut VoxelGrid, solid: &VoxelGrid) -> usize {
+    let mut added = 0;
+    // A voxel of each part that no path leaves (the solid itself is apart
+    // there), so it is not tried again.
+    let mut stuck: Vec<usize> = Vec::new();
+    loop {
+        let comps = components(shell);
+        let stuck_parts: Vec<u32> = stuck.iter().filter_map(|&i| comps.labels[i]).collect();
+        // The smallest part first walks to anything else of the shell.
+        let Some(part) = (1..comps.sizes.len() as u32)
+            .rev()
+            .find(|p| !stuck_parts.contains(p))
+        else {
+            return added;
+        };
+        match shortest_path(shell, solid, &comps.labels, part) {
+            Some(path) => {
+                for i in &path {
+                    shell.set_index(*i, true);
+                }
+                added += path.len();
+            }
+            None => {
+                let first = comps.labels.iter().position(|l| *l == Some(part));
+                stuck.extend(first);
+            }
+        }
+    }
+}
+
+/// Breadth-first through `solid`'s voxels that are not in `shell`, from the
+/// voxels labelled `part` to any other shell voxel; the voxels in between.
+fn shortest_path(
+    shell: &VoxelGrid,
+    solid: &VoxelGrid,
+    labels: &[Option<u32>],
+    part: u32,
+) -> Option<Vec<usize>> {
+    const NONE: u32 = u32::MAX;
+    let mut from = vec![NONE; shell.len()];
+    let mut queue = std::collections::VecDeque::new();
+    for (i, l) in labels.iter().enumerate() {
+        if *l == Some(part) {
+            from[i] = i as u32;
+            queue.push_back(i);
+        }
+    }
+    while let Some(i) = queue.pop_front() {
+        let c = shell.coord(i).as_ivec3();
+        for d in NEIGHBOURS_6 {
+            let n = c + d;
+            if !solid.get_signed(n) {
+                continue;
+            }
+            let j = shell.index(n.as_uvec3());
+            if from[j] != NONE {
+                continue;
+            }
+            from[j] = i as u32;
+            if shell.get_index(j) {
+                // Reached another part: walk back to the start.
+                let mut path = Vec::new();
+                let mut k = i;
+                while labels[k] != Some(part) {
+                    path.push(k);
+                    k = from[k] as usize;
+                }
+                return Some(path);
+            }
+            queue.push_back(j);
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::UVec3;
+
+    #[test]
+    fn a_stem_cut_off_under_a_cap_is_joined_back() {
+        // A 2 × 4 × 2 stem under a 8 × 3 × 8 cap: hollowing with shell 1
+        // empties the cap's inside, stem top included.
+        let dims = UVec3::new(8, 7, 8);
+        let mut solid = VoxelGrid::new(dims);
+        for c in (0..dims.x * dims.y * dims.z).map(|i| UVec3::new(i % 8, i / 64, (i / 8) % 8)) {
+            let stem = c.y < 4 && (3..5).contains(&c.x) && (3..5).contains(&c.z);
+            if stem || c.y >= 4 {
+                solid.set(c, true);
+            }
+        }
+        let mut shell = hollow(&solid, &ShellThickness::uniform(1));
+        assert!(components(&shell).sizes.len() > 1, "the stem is cut off");
+        let added = reconnect(&mut shell, &solid);
+        assert_eq!(components(&shell).sizes.len(), 1);
+        assert_eq!(
+            added, 1,
+            "one voxel between the stem top and the cap's floor"
+        );
+        for c in shell.occupied() {
+            assert!(solid.get(c));
         }
     }
 }

@@ -15,4 +15,4 @@ pub mod solidify;
 mod stages;
 
 pub use grid::{GridError, GridSpec, VoxelGrid};
-pub use stages::{Preprocessed, Voxelized, preprocess, repair_voxel_input, voxelize_mesh};
+pub use stages::{Preprocessed, Voxelized, ground, preprocess, repair_voxel_input, voxelize_mesh};

@@ -107,8 +107,8 @@ pub struct Preprocessed {
     /// Components (and their voxels) dropped by the cleaning.
     pub components_removed: usize,
     pub voxels_removed: usize,
-    /// Voxels of shell pieces that hollowing cut off and cleaning removed.
-    pub hollow_cut_off: usize,
+    /// Interior voxels put back to join shell parts that hollowing cut off.
+    pub hollow_rejoined: usize,
 }
 
 pub fn preprocess(solid: &VoxelGrid, config: &PreprocessConfig) -> Preprocessed {
@@ -119,16 +119,12 @@ pub fn preprocess(solid: &VoxelGrid, config: &PreprocessConfig) -> Preprocessed 
     } else {
         (solid.clone(), 0, 0)
     };
-    // Hollowing can cut thin parts off the shell; those go too.
-    let (hollow, cut_off) = if config.hollow {
-        let shell = hollow::hollow(&clean, &config.shell);
-        if config.remove_isolated {
-            let (largest, comps) = keep_largest(&shell);
-            let cut: usize = comps.sizes.iter().skip(1).sum();
-            (largest, cut)
-        } else {
-            (shell, 0)
-        }
+    // Hollowing can cut parts off the shell (a stem under a cap); interior
+    // voxels put back join them again.
+    let (hollow, rejoined) = if config.hollow {
+        let mut shell = hollow::hollow(&clean, &config.shell);
+        let rejoined = hollow::reconnect(&mut shell, &clean);
+        (shell, rejoined)
     } else {
         (clean.clone(), 0)
     };
@@ -138,6 +134,28 @@ pub fn preprocess(solid: &VoxelGrid, config: &PreprocessConfig) -> Preprocessed 
         component_sizes: comps.sizes,
         components_removed,
         voxels_removed,
-        hollow_cut_off: cut_off,
+        hollow_rejoined: rejoined,
     }
+}
+
+/// Puts the model on the ground: every grid loses the empty layers below
+/// the cleaned model, so its lowest voxel is in layer 0 and nothing
+/// floats, and the placement moves up to match. Returns the layers
+/// dropped.
+pub fn ground(voxelized: &mut Voxelized, pre: &mut Preprocessed) -> u32 {
+    let Some(k) = pre.clean.lowest_layer().filter(|&k| k > 0) else {
+        return 0;
+    };
+    let v = voxelized;
+    for grid in [&mut v.raw, &mut v.solid, &mut pre.clean, &mut pre.hollow]
+        .into_iter()
+        .chain(v.ray.as_mut())
+        .chain(v.box_shell.as_mut())
+        .chain(v.solid_box.as_mut())
+    {
+        *grid = grid.lowered(k);
+    }
+    v.spec.dims.y -= k;
+    v.spec.origin.y += k as f64 * v.spec.voxel_size.y;
+    k
 }

@@ -24,7 +24,8 @@ pub struct EnergyTerms {
     pub num_conn_bricks: u32,
     /// Their footprint areas, summed.
     pub area_conn_bricks: u32,
-    /// Distinct colours among them (the wildcard is a colour too).
+    /// Distinct real colours among them (the wildcard, which any colour
+    /// may merge with, is not one).
     pub num_distinct_color: u32,
 }
 
@@ -86,7 +87,11 @@ pub fn brick_terms<G: BrickGrid>(grid: &G, brick: &Brick) -> EnergyTerms {
             .filter(|(_, n)| n.long_axis().is_some_and(|a| a != axis))
             .count() as u32,
     };
-    let mut colors: Vec<BrickColor> = neighbours.iter().map(|(_, n)| n.color).collect();
+    let mut colors: Vec<BrickColor> = neighbours
+        .iter()
+        .map(|(_, n)| n.color)
+        .filter(|c| *c != BrickColor::Wildcard)
+        .collect();
     colors.sort_unstable();
     colors.dedup();
     EnergyTerms {

@@ -5,7 +5,7 @@
 
 use super::cluster::Cluster;
 use super::merge_rule::try_merge;
-use crate::brick::BrickStore;
+use crate::brick::{BrickStore, VoxelColors};
 use crate::config::BrickLibrary;
 use glam::IVec3;
 
@@ -26,12 +26,13 @@ impl MergeOutcome {
 }
 
 /// Merges one cluster. `roll(pivot)` draws the split test of the brick with
-/// that pivot, in [0, 1).
+/// that pivot, in [0, 1); a split brick's pieces take their voxels' colours.
 pub fn merge_cluster<S: BrickStore>(
     store: &mut S,
     cluster: &Cluster<S::Key>,
     library: &BrickLibrary,
     merge_fail_limit: u32,
+    colors: &VoxelColors,
     mut roll: impl FnMut(IVec3) -> f64,
 ) -> MergeOutcome {
     let mut outcome = MergeOutcome::default();
@@ -81,7 +82,7 @@ pub fn merge_cluster<S: BrickStore>(
         outcome.failures += 1;
         let ty = library.find(brick.dims).expect("bricks have library sizes");
         if fails > merge_fail_limit && roll(brick.pos) < library.get(ty).split_probability {
-            store.split(key);
+            store.split(key, colors);
             outcome.splits += 1;
         } else {
             store.set_fails(key, fails);

@@ -121,12 +121,12 @@ pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
         return Err(format!("the data holds {n} voxels, the dims {total}"));
     }
     let voxel_size = DVec3::splat(scale / dims.max_element() as f64);
-    Ok(VoxelModel {
-        spec: GridSpec {
+    Ok(VoxelModel::uncolored(
+        GridSpec {
             dims,
             origin: translate,
             voxel_size,
         },
         grid,
-    })
+    ))
 }

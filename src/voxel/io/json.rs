@@ -1,8 +1,17 @@
-//! The project's voxel JSON: dims, placement in model units (y up) and the
-//! occupied cells.
+//! The project's voxel JSON: dims, placement in model units (y up), the
+//! occupied cells and, optionally, a colour per cell:
+//!
+//! ```json
+//! {"dims": [2, 1, 1], "origin": [0, 0, 0], "voxel_size": [1, 1, 1],
+//!  "cells": [[0, 0, 0], [1, 0, 0]], "colors": [[255, 0, 0], null]}
+//! ```
+//!
+//! `colors`, when present, has one entry per cell: its sRGB colour, or
+//! `null` for a cell without one. Files without it are read as before.
 
 use super::VoxelModel;
 use crate::voxel::grid::{GridSpec, VoxelGrid};
+use bevy::platform::collections::HashMap;
 use glam::{DVec3, UVec3};
 use serde::{Deserialize, Serialize};
 
@@ -13,6 +22,8 @@ struct VoxelJson {
     origin: [f64; 3],
     voxel_size: [f64; 3],
     cells: Vec<[u32; 3]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    colors: Option<Vec<Option<[u8; 3]>>>,
 }
 
 pub fn encode(model: &VoxelModel) -> Vec<u8> {
@@ -21,6 +32,13 @@ pub fn encode(model: &VoxelModel) -> Vec<u8> {
         origin: model.spec.origin.to_array(),
         voxel_size: model.spec.voxel_size.to_array(),
         cells: model.grid.occupied().map(|c| c.to_array()).collect(),
+        colors: (!model.colors.is_empty()).then(|| {
+            model
+                .grid
+                .occupied()
+                .map(|c| model.colors.get(&c).copied())
+                .collect()
+        }),
     };
     serde_json::to_vec(&doc).expect("voxel JSON serializes")
 }
@@ -45,7 +63,17 @@ pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
     {
         return Err("origin and voxel_size must be finite, voxel_size positive".into());
     }
+    if let Some(colors) = &doc.colors
+        && colors.len() != doc.cells.len()
+    {
+        return Err(format!(
+            "colors has {} entries but cells has {}: give one colour (or null) per cell",
+            colors.len(),
+            doc.cells.len()
+        ));
+    }
     let mut grid = VoxelGrid::new(dims);
+    let mut colors = HashMap::new();
     for (n, c) in doc.cells.iter().enumerate() {
         let c = UVec3::from_array(*c);
         if c.cmpge(dims).any() {
@@ -56,11 +84,14 @@ pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
             ));
         }
         grid.set(c, true);
+        if let Some(rgb) = doc.colors.as_ref().and_then(|cs| cs[n]) {
+            colors.insert(c, rgb);
+        }
     }
     let spec = GridSpec {
         dims,
         origin: DVec3::from_array(doc.origin),
         voxel_size,
     };
-    Ok(VoxelModel { spec, grid })
+    Ok(VoxelModel { spec, grid, colors })
 }

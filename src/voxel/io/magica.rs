@@ -1,9 +1,11 @@
 //! MagicaVoxel `.vox` through dot_vox. MagicaVoxel is z-up; the grid is
 //! y-up, so (x, y, z) in the file is (x, z, n_y − 1 − y) here: a rotation,
-//! never a mirror.
+//! never a mirror. Each voxel's colour is its palette entry, from the
+//! file's own palette or MagicaVoxel's default one when it has none.
 
 use super::VoxelModel;
 use crate::voxel::grid::{GridSpec, VoxelGrid};
+use bevy::platform::collections::HashMap;
 use glam::UVec3;
 
 pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
@@ -15,6 +17,7 @@ pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
     }
     let dims = UVec3::new(sx, sz, sy);
     let mut grid = VoxelGrid::new(dims);
+    let mut colors = HashMap::new();
     for v in &model.voxels {
         let (x, y, z) = (v.x as u32, v.y as u32, v.z as u32);
         if x >= sx || y >= sy || z >= sz {
@@ -22,11 +25,25 @@ pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
                 "voxel ({x}, {y}, {z}) lies outside the model size {sx}x{sy}x{sz}"
             ));
         }
-        grid.set(UVec3::new(x, z, sy - 1 - y), true);
+        let cell = UVec3::new(x, z, sy - 1 - y);
+        grid.set(cell, true);
+        let c = data
+            .palette
+            .get(v.i as usize)
+            .or_else(|| dot_vox::DEFAULT_PALETTE.get(v.i as usize))
+            .copied()
+            .unwrap_or(dot_vox::Color {
+                r: 255,
+                g: 255,
+                b: 255,
+                a: 255,
+            });
+        colors.insert(cell, [c.r, c.g, c.b]);
     }
     Ok(VoxelModel {
         spec: GridSpec::unit(dims),
         grid,
+        colors,
     })
 }
 
@@ -38,6 +55,19 @@ pub fn encode(model: &VoxelModel) -> Result<Vec<u8>, String> {
             dims.x, dims.y, dims.z
         ));
     }
+    // The model's colours become the file's palette (at most 255 of them;
+    // beyond that the rest share the last entry).
+    let mut palette: Vec<[u8; 3]> = Vec::new();
+    let mut index_of = |rgb: [u8; 3]| -> u8 {
+        match palette.iter().position(|&p| p == rgb) {
+            Some(i) => i as u8,
+            None if palette.len() < 255 => {
+                palette.push(rgb);
+                (palette.len() - 1) as u8
+            }
+            None => 254,
+        }
+    };
     let voxels = model
         .grid
         .occupied()
@@ -45,9 +75,27 @@ pub fn encode(model: &VoxelModel) -> Result<Vec<u8>, String> {
             x: c.x as u8,
             y: (dims.z - 1 - c.z) as u8,
             z: c.y as u8,
-            i: 0,
+            i: model.colors.get(&c).map_or(0, |&rgb| index_of(rgb)),
         })
         .collect();
+    let palette = if model.colors.is_empty() {
+        dot_vox::DEFAULT_PALETTE.to_vec()
+    } else {
+        let mut full: Vec<dot_vox::Color> = palette
+            .iter()
+            .map(|&[r, g, b]| dot_vox::Color { r, g, b, a: 255 })
+            .collect();
+        full.resize(
+            256,
+            dot_vox::Color {
+                r: 0,
+                g: 0,
+                b: 0,
+                a: 255,
+            },
+        );
+        full
+    };
     let data = dot_vox::DotVoxData {
         version: 150,
         index_map: Vec::new(),
@@ -59,7 +107,7 @@ pub fn encode(model: &VoxelModel) -> Result<Vec<u8>, String> {
             },
             voxels,
         }],
-        palette: dot_vox::DEFAULT_PALETTE.to_vec(),
+        palette,
         materials: Vec::new(),
         scenes: Vec::new(),
         layers: Vec::new(),

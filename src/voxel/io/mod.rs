@@ -6,13 +6,29 @@ mod json;
 mod magica;
 
 use super::grid::{GridSpec, VoxelGrid};
+use bevy::platform::collections::HashMap;
+use glam::UVec3;
 use std::path::{Path, PathBuf};
 
-/// A grid with its placement, as read from or written to a voxel file.
+/// A grid with its placement and, where the file has them, the sRGB
+/// colour of its cells, as read from or written to a voxel file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct VoxelModel {
     pub spec: GridSpec,
     pub grid: VoxelGrid,
+    /// Colours of occupied cells; empty when the model has none.
+    pub colors: HashMap<UVec3, [u8; 3]>,
+}
+
+impl VoxelModel {
+    /// A model without colour.
+    pub fn uncolored(spec: GridSpec, grid: VoxelGrid) -> Self {
+        Self {
+            spec,
+            grid,
+            colors: HashMap::new(),
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -101,7 +117,7 @@ impl VoxelFormat {
     fn fix(self) -> &'static str {
         match self {
             Self::Json => {
-                "the file must be {\"dims\": [nx, ny, nz], \"origin\": [..], \"voxel_size\": [..], \"cells\": [[i, j, k], ...]}"
+                "the file must be {\"dims\": [nx, ny, nz], \"origin\": [..], \"voxel_size\": [..], \"cells\": [[i, j, k], ...]}, with an optional \"colors\": [[r, g, b], ...] per cell"
             }
             Self::MagicaVoxel => "save the model again from MagicaVoxel",
             Self::Binvox => {

@@ -1,0 +1,13 @@
+//! Colour: the LEGO palette a model's colours are matched to (nearest by
+//! CIEDE2000 in CIELAB), error diffusion over the surface, and painting the
+//! visible voxels of a model with real LEGO colours.
+
+mod dither;
+mod lab;
+mod lego_palette;
+mod paint;
+
+pub use dither::dither;
+pub use lab::{Lab, delta_e, to_lab};
+pub use lego_palette::{DEFAULT_PALETTE_NAME, LegoColor, LegoPalette, PaletteEntry, PaletteFile};
+pub use paint::{PaintStats, SurfaceSample, paint_errors, paint_surface};

@@ -1,0 +1,439 @@
+//! Colour end to end: sampling textures, vertex colours and materials,
+//! painting only visible voxels, bricks that never span two colours, and
+//! inventories that limit bricks per colour.
+
+mod common;
+
+use common::*;
+use glam::{DVec3, IVec3, UVec3};
+use legolizer::brick::{BrickColor, BrickGrid, Layout, TypeCounts, VoxelColors};
+use legolizer::config::{Settings, load_inventory};
+use legolizer::mesh::{Material, Texture, TriangleMesh, load_obj, shapes};
+use legolizer::paint::{SurfaceSource, sample_surface, visible_cells};
+use legolizer::pipeline::VoxelData;
+use legolizer::voxel::{GridSpec, VoxelGrid};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join("legolizer-color").join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+const RED: [u8; 3] = [200, 0, 0];
+const GREEN: [u8; 3] = [0, 200, 0];
+const BLUE: [u8; 3] = [0, 0, 200];
+const WHITE: [u8; 3] = [255, 255, 255];
+
+/// A 2 × 2 texture: top left red, top right green, bottom left blue,
+/// bottom right white (rows run top down, v up).
+fn quadrants() -> Texture {
+    Texture {
+        width: 2,
+        height: 2,
+        pixels: vec![RED, GREEN, BLUE, WHITE],
+    }
+}
+
+/// An 8 × 8 × 8 box whose texture coordinates are (x, z) / 8, so its top
+/// face shows the whole texture: u along x, v along z.
+fn textured_box() -> TriangleMesh {
+    let mut mesh = shapes::cuboid(DVec3::ZERO, DVec3::splat(8.0), false).painted(Material {
+        name: "quadrants".into(),
+        diffuse: [1.0; 3],
+        texture: Some(Arc::new(quadrants())),
+    });
+    mesh.texcoords = mesh
+        .positions
+        .iter()
+        .map(|p| Some([(p.x / 8.0) as f32, (p.z / 8.0) as f32]))
+        .collect();
+    mesh
+}
+
+#[test]
+fn a_texture_with_four_quadrants_paints_the_top_in_four_colours() {
+    let mesh = textured_box();
+    let spec = GridSpec::unit(UVec3::splat(8));
+    let solid = VoxelGrid::from_cells(
+        UVec3::splat(8),
+        (0..512).map(|i| UVec3::new(i % 8, i / 64, (i / 8) % 8)),
+    );
+    let visible = visible_cells(&solid);
+    assert_eq!(visible.len(), 512 - 6 * 6 * 6, "the box's outer shell");
+    let samples = sample_surface(&SurfaceSource::Mesh(mesh), &spec, &visible);
+    assert_eq!(samples.len(), visible.len());
+    // The top layer's inner voxels: their nearest point is on the top face.
+    for s in samples.iter().filter(|s| s.cell.y == 7) {
+        let (x, z) = (s.cell.x, s.cell.z);
+        if x == 0 || x == 7 || z == 0 || z == 7 {
+            continue; // nearer to a side face at the rim
+        }
+        let expected = match (x < 4, z < 4) {
+            (true, true) => BLUE,   // u < ½, v < ½: bottom left
+            (false, true) => WHITE, // bottom right
+            (true, false) => RED,   // top left
+            (false, false) => GREEN,
+        };
+        assert_eq!(s.rgb, expected, "voxel {}", s.cell);
+    }
+}
+
+#[test]
+fn obj_textures_load_and_a_broken_one_falls_back_to_kd_with_a_warning() {
+    let dir = scratch("obj-texture");
+    let obj = "mtllib box.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl tex\nf 1/1 2/2 3/3\n";
+    std::fs::write(dir.join("box.obj"), obj).unwrap();
+    std::fs::write(
+        dir.join("box.mtl"),
+        "newmtl tex\nKd 0.5 0.25 1\nmap_Kd quad.png\n",
+    )
+    .unwrap();
+    let png = {
+        let img = image::RgbImage::from_fn(2, 2, |x, y| {
+            image::Rgb(quadrants().pixels[(y * 2 + x) as usize])
+        });
+        let mut out = std::io::Cursor::new(Vec::new());
+        img.write_to(&mut out, image::ImageFormat::Png).unwrap();
+        out.into_inner()
+    };
+    std::fs::write(dir.join("quad.png"), &png).unwrap();
+    let mesh = load_obj(&dir.join("box.obj")).unwrap();
+    assert!(mesh.warnings.is_empty(), "{:?}", mesh.warnings);
+    let texture = mesh.materials[0].texture.as_ref().expect("decoded");
+    assert_eq!((texture.width, texture.height), (2, 2));
+    // At corner 0, uv (0, 0): the bottom left texel.
+    assert_eq!(mesh.color_at(0, DVec3::X), Some(BLUE));
+    // A corrupt texture: the shape and Kd stay, a warning names the file.
+    std::fs::write(dir.join("quad.png"), &png[..20]).unwrap();
+    let mesh = load_obj(&dir.join("box.obj")).unwrap();
+    assert_eq!(mesh.triangles.len(), 1);
+    assert!(mesh.materials[0].texture.is_none());
+    assert_eq!(mesh.warnings.len(), 1);
+    assert!(mesh.warnings[0].contains("quad.png"), "{:?}", mesh.warnings);
+    assert_eq!(mesh.color_at(0, DVec3::X), Some([128, 64, 255]));
+}
+
+#[test]
+fn a_broken_mtl_loses_colours_not_the_shape() {
+    let dir = scratch("broken-mtl");
+    std::fs::write(
+        dir.join("m.obj"),
+        "mtllib m.mtl\nmtllib /dev/zero\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("m.mtl"),
+        "newmtl a\nKd 1\nKs 0.5 0.5\nKd 0.5 0.5\n",
+    )
+    .unwrap();
+    let mesh = load_obj(&dir.join("m.obj")).unwrap();
+    assert_eq!(mesh.triangles.len(), 1);
+    assert_eq!(mesh.color_at(0, DVec3::X), Some(WHITE), "`Kd 1` is white");
+    assert!(
+        mesh.warnings.iter().any(|w| w.contains("/dev/zero")),
+        "{:?}",
+        mesh.warnings
+    );
+    assert!(
+        mesh.warnings.iter().any(|w| w.contains("m.mtl:4")),
+        "{:?}",
+        mesh.warnings
+    );
+}
+
+#[test]
+fn vertex_colours_are_read_from_obj() {
+    let dir = scratch("vertex-colours");
+    std::fs::write(
+        dir.join("v.obj"),
+        "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nf 1 2 3\n",
+    )
+    .unwrap();
+    let mesh = load_obj(&dir.join("v.obj")).unwrap();
+    assert_eq!(mesh.color_at(0, DVec3::Y), Some([0, 255, 0]));
+    assert_eq!(
+        mesh.color_at(0, DVec3::new(0.5, 0.0, 0.5)),
+        Some([128, 0, 128])
+    );
+}
+
+/// A 6 × 4 × 6 voxel JSON block, its x < 3 half red and its other half blue.
+fn two_colour_block(dir: &Path) -> PathBuf {
+    let mut cells = Vec::new();
+    let mut colors = Vec::new();
+    for y in 0..4 {
+        for z in 0..6 {
+            for x in 0..6 {
+                cells.push(format!("[{x},{y},{z}]"));
+                colors.push(if x < 3 { "[200,0,0]" } else { "[0,0,200]" });
+            }
+        }
+    }
+    let path = dir.join("two.json");
+    std::fs::write(
+        &path,
+        format!(
+            r#"{{"dims": [6, 4, 6], "origin": [0, 0, 0], "voxel_size": [1, 1, 1], "cells": [{}], "colors": [{}]}}"#,
+            cells.join(","),
+            colors.join(",")
+        ),
+    )
+    .unwrap();
+    path
+}
+
+/// Every visible voxel's brick has the voxel's colour, and no brick spans
+/// two colours.
+fn assert_colours_kept(layout: &Layout, colors: &VoxelColors) {
+    let index = layout.index();
+    for (cell, code) in colors.iter() {
+        if let Some(b) = index.brick_at(cell).map(|(_, b)| b) {
+            assert_eq!(b.color, BrickColor::Ldraw(code), "the brick at {cell}");
+        }
+    }
+    for b in &layout.bricks {
+        assert_eq!(
+            colors.merged(b.cells()),
+            Some(b.color),
+            "{b:?} spans colours"
+        );
+    }
+}
+
+#[test]
+fn a_two_colour_block_keeps_its_colours_and_its_inside_merges_with_either() {
+    let dir = scratch("two-colour");
+    let input = two_colour_block(&dir);
+    let mut s = settings(32, 1, &[]);
+    s.config.preprocess.shell = legolizer::config::ShellThickness::uniform(2);
+    let library = s.library.clone();
+    let mut app = run(input, s);
+    let colors = app.world().resource::<VoxelColors>().clone();
+    // Only the outside is painted: 6³-ish shell of a 6 × 4 × 6 block.
+    assert_eq!(colors.len(), 6 * 4 * 6 - 4 * 2 * 4);
+    let voxels = target_voxels(app.world());
+    let layout = layout(&mut app);
+    assert_exact_cover(&layout, &voxels, &library);
+    assert_colours_kept(&layout, &colors);
+    // The hidden voxels are the wildcard: free to join either colour.
+    let hidden: Vec<IVec3> = voxels
+        .iter()
+        .copied()
+        .filter(|&c| colors.color_at(c) == BrickColor::Wildcard)
+        .collect();
+    assert_eq!(hidden.len(), 4 * 2 * 4);
+    let index = layout.index();
+    let mixed = hidden.iter().any(|&c| {
+        let b = index.brick_at(c).unwrap().1;
+        b.color != BrickColor::Wildcard
+    });
+    let counts: Vec<usize> = [
+        BrickColor::Ldraw(4),
+        BrickColor::Ldraw(1),
+        BrickColor::Wildcard,
+    ]
+    .iter()
+    .map(|c| layout.bricks.iter().filter(|b| b.color == *c).count())
+    .collect();
+    eprintln!("bricks red, blue, hidden: {counts:?}; a hidden voxel in a coloured brick: {mixed}");
+}
+
+#[test]
+fn coloured_samples_keep_every_visible_colour_through_refine_and_connect() {
+    for (model, resolution) in [
+        ("figure.obj", 24),
+        ("toadstool.vox", 16),
+        ("color-cube.obj", 16),
+    ] {
+        let s = settings(resolution, 3, &[]);
+        let mut app = run(asset(model), s);
+        let colors = app.world().resource::<VoxelColors>().clone();
+        assert!(colors.len() > 50, "{model}: {} painted", colors.len());
+        let layout = layout(&mut app);
+        assert_colours_kept(&layout, &colors);
+        let distinct: std::collections::HashSet<u16> = colors.iter().map(|(_, c)| c).collect();
+        assert!(distinct.len() >= 3, "{model}: {distinct:?}");
+    }
+}
+
+#[test]
+fn per_colour_quantity_fitting_is_exact() {
+    // A red 1x4 on a red 1x4; the user owns one red 1x4 and red 1x2s, and
+    // blue 1x4s that cannot stand in for red.
+    let dir = scratch("per-colour");
+    let inv = dir.join("owned.ron");
+    std::fs::write(
+        &inv,
+        r#"(name: "t", bricks: [
+            (part: "3010", color: 4, quantity: 1),
+            (part: "3004", color: 4, quantity: 10),
+            (part: "3010", color: 1, quantity: 5),
+            (part: "3005", quantity: 10),
+        ])"#,
+    )
+    .unwrap();
+    let mut settings = Settings::embedded_default();
+    settings.use_inventory(&inv).unwrap();
+    let lib = settings.library.clone();
+    let red = |x: i32, y: i32, dims: [u32; 3]| legolizer::brick::Brick {
+        color: BrickColor::Ldraw(4),
+        ..legolizer::brick::Brick::wildcard([x, y, 0], dims)
+    };
+    let mut index = Layout {
+        dims: UVec3::new(4, 2, 1),
+        bricks: vec![red(0, 0, [4, 1, 1]), red(0, 1, [4, 1, 1])],
+    }
+    .index();
+    assert_eq!(TypeCounts::of(&index, &lib).excess(), 1);
+    let fit = legolizer::refine::fit_quantities(&mut index, &lib);
+    assert!(fit.shortfalls.is_empty(), "{:?}", fit.shortfalls);
+    let layout = index.layout();
+    let fours = layout.bricks.iter().filter(|b| b.dims.x == 4).count();
+    let twos = layout.bricks.iter().filter(|b| b.dims.x == 2).count();
+    assert_eq!((fours, twos), (1, 2));
+    assert!(
+        layout
+            .bricks
+            .iter()
+            .all(|b| b.color == BrickColor::Ldraw(4))
+    );
+    // Without red 1x2s the shortfall names the part and the colour.
+    std::fs::write(&inv, r#"(name: "t", bricks: [(part: "3010", color: 4, quantity: 1), (part: "3010", color: 1, quantity: 5)])"#).unwrap();
+    let mut settings = Settings::embedded_default();
+    settings.use_inventory(&inv).unwrap();
+    let counts = TypeCounts::of(&layout.index(), &settings.library);
+    let short = counts.shortfalls();
+    assert_eq!(short.len(), 1, "{short:?}");
+    assert_eq!(
+        (short[0].label.as_str(), short[0].color, short[0].missing),
+        ("1x2", Some(4), 2)
+    );
+}
+
+#[test]
+fn rebrickable_and_bricklink_inventories_are_read() {
+    let dir = scratch("inventories");
+    let s = Settings::embedded_default();
+    let csv = dir.join("parts.csv");
+    // Rebrickable colour ids: 4 red, 1050 coral; 3023 is a plate, skipped.
+    std::fs::write(&csv, "Part,Color,Quantity,Is Spare\n3001,4,12,False\n3001,1050,3,False\n3023,4,8,False\n3001,4,2,True\n").unwrap();
+    let (stock, warnings) = load_inventory(&csv, &s.library, &s.full_palette).unwrap();
+    let lib = s.library.clone().with_stock(stock);
+    let two_by_four = lib.by_part("3001").unwrap();
+    assert_eq!(lib.owned_total(two_by_four), Some(17));
+    assert!(warnings.iter().any(|w| w.contains("3023")), "{warnings:?}");
+    let xml = dir.join("wanted.xml");
+    std::fs::write(
+        &xml,
+        "<INVENTORY>\n<ITEM><ITEMTYPE>P</ITEMTYPE><ITEMID>3004</ITEMID><COLOR>5</COLOR><MINQTY>7</MINQTY></ITEM>\n<ITEM><ITEMTYPE>S</ITEMTYPE><ITEMID>5623-1</ITEMID><MINQTY>1</MINQTY></ITEM>\n<ITEM><ITEMTYPE>P</ITEMTYPE><ITEMID>3005</ITEMID><QTY>4</QTY></ITEM>\n</INVENTORY>\n",
+    )
+    .unwrap();
+    let (stock, _) = load_inventory(&xml, &s.library, &s.full_palette).unwrap();
+    let legolizer::config::Stock::Owned { items, .. } = stock else {
+        panic!("an inventory");
+    };
+    let brief: Vec<(String, Option<u16>, u32)> = items
+        .iter()
+        .map(|o| (s.library.get(o.ty).part.clone(), o.color, o.quantity))
+        .collect();
+    assert_eq!(
+        brief,
+        [
+            ("3004".to_string(), Some(4), 7),
+            ("3005".to_string(), None, 4)
+        ]
+    );
+}
+
+#[test]
+fn broken_inventories_get_positioned_errors() {
+    let dir = scratch("broken-inventories");
+    let s = Settings::embedded_default();
+    let check = |name: &str, text: &str, at: (usize, usize), says: &str| {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        let e = load_inventory(&path, &s.library, &s.full_palette).unwrap_err();
+        assert_eq!((e.line, e.col), at, "{name}: {e}");
+        assert!(e.to_string().contains(says), "{name}: {e}");
+        assert!(e.to_string().contains(name), "{name}: {e}");
+    };
+    check(
+        "neg.csv",
+        "Part,Color,Quantity\n3001,4,-3\n",
+        (2, 8),
+        "quantity -3 is negative",
+    );
+    check(
+        "colour.csv",
+        "Part,Color,Quantity\n3001,999,3\n",
+        (2, 6),
+        "Rebrickable colour 999",
+    );
+    check(
+        "header.csv",
+        "Item,Qty\n3001,3\n",
+        (1, 1),
+        "no `part` column",
+    );
+    check(
+        "colour.xml",
+        "<INVENTORY>\n  <ITEM><ITEMID>3001</ITEMID><COLOR>9999</COLOR><MINQTY>1</MINQTY></ITEM>\n</INVENTORY>",
+        (2, 30),
+        "BrickLink colour 9999",
+    );
+    check("bad.xml", "<INVENTORY><ITEM>", (1, 1), "not valid XML");
+    check(
+        "part.ron",
+        "(name: \"x\", bricks: [\n  (part: \"3005\", quantity: 1),\n  (part: \"99999\", quantity: 1),\n])",
+        (3, 4),
+        "part 99999 is not a brick",
+    );
+    check(
+        "colour.ron",
+        "(name: \"x\", bricks: [(part: \"3005\", color: 9999, quantity: 1)])",
+        (1, 23),
+        "LDraw colour 9999",
+    );
+    check(
+        "neg.ron",
+        "(name: \"x\", bricks: [(part: \"3005\", quantity: -1)])",
+        (1, 37),
+        "quantity -1 is negative",
+    );
+}
+
+#[test]
+fn an_uncoloured_model_paints_nothing() {
+    let mut app = run(asset("heart.obj"), settings(16, 1, &[]));
+    assert!(app.world().resource::<VoxelColors>().is_empty());
+    let layout = layout(&mut app);
+    assert!(
+        layout
+            .bricks
+            .iter()
+            .all(|b| b.color == BrickColor::Wildcard)
+    );
+    let data = app.world().resource::<VoxelData>();
+    assert!(data.preprocessed.is_some());
+}
+
+#[test]
+fn one_colour_paints_every_visible_voxel() {
+    let mut s = settings(16, 1, &[]);
+    s.config.color.single = Some(4);
+    let mut app = run(asset("heart.obj"), s);
+    let colors = app.world().resource::<VoxelColors>().clone();
+    assert!(!colors.is_empty());
+    assert!(colors.iter().all(|(_, c)| c == 4));
+    let layout = layout(&mut app);
+    let index = layout.index();
+    let visible = colors
+        .iter()
+        .filter(|(c, _)| index.key_at(*c).is_some())
+        .count();
+    assert_eq!(visible, colors.len());
+    let _ = IVec3::ZERO;
+}

@@ -64,15 +64,44 @@ fn the_seed_inventory_holds_table_3_1() {
 }
 
 #[test]
-fn a_library_with_quantities_says_where_they_go_now() {
-    let old = LIBRARY.replace(
-        "(size: (1, 1, 2), split_probability",
-        "(size: (1, 1, 2), quantity: 280, split_probability",
-    );
+fn a_library_with_quantities_still_limits_the_bricks_and_says_where_they_go_now() {
+    let sizes = ["(1, 1, 1)", "(1, 1, 2)", "(1, 1, 3)"];
+    let mut old = LIBRARY.to_string();
+    for (n, size) in sizes.iter().enumerate() {
+        old = old.replace(
+            &format!("(size: {size}, split"),
+            &format!("(size: {size}, quantity: {}, split", 10 * (n + 1)),
+        );
+    }
+    // Only three of the eleven have one: positioned at the first without.
     let e = library_error(&old);
-    assert_eq!(e.line, line_of(&old, "quantity: 280"));
-    assert!(e.message.contains("brick 2 has a quantity"), "{e}");
+    assert_eq!(e.line, line_of(&old, "size: (1, 1, 4)"));
+    assert!(
+        e.message
+            .contains("brick 4 has no quantity but brick 1 has one"),
+        "{e}"
+    );
     assert!(e.fix.contains("inventory"), "{e}");
+    // All of them: read as what the user owns, in any colour, with a warning.
+    let all = old
+        .lines()
+        .map(|l| {
+            if l.contains("(size:") && !l.contains("quantity") {
+                l.replace(", split", ", quantity: 1, split")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let s = load(DEFAULT, &all).unwrap();
+    assert_eq!(s.library.owned_total(1), Some(20));
+    assert_eq!(s.library.owned_total(10), Some(1));
+    assert!(
+        s.warnings.iter().any(|w| w.contains("inventory")),
+        "{:?}",
+        s.warnings
+    );
 }
 
 #[test]

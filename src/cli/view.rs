@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 #[derive(Args, Debug, Default)]
 pub struct ViewArgs {
-    /// A mesh (.obj) or voxel model; the shipped heart when omitted.
+    /// A mesh (.obj) or voxel model; the shipped red heart when omitted.
     pub model: Option<PathBuf>,
     /// Save a screenshot to this PNG after `--frames` frames, then exit.
     #[arg(long)]
@@ -22,13 +22,13 @@ pub struct ViewArgs {
     pub overrides: Overrides,
 }
 
-/// The heart in `assets/`, found from the working directory or the crate.
+/// The red heart in `assets/`, found from the working directory or the crate.
 fn default_model() -> PathBuf {
-    let local = PathBuf::from("assets/models/heart.obj");
+    let local = PathBuf::from("assets/models/heart-red.obj");
     if local.exists() {
         local
     } else {
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/models/heart.obj")
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/models/heart-red.obj")
     }
 }
 

@@ -20,9 +20,9 @@ pub struct LibraryEntry {
     /// width × height × length in studs and brick heights; 1x2 and 2x1 are
     /// the same type.
     pub size: (u32, u32, u32),
-    /// No longer read: quantities live in an inventory file. Kept in the
-    /// schema only to tell the user of an old library what to change.
-    #[serde(default, skip_serializing)]
+    /// How many the user owns, in any colour: what libraries held before
+    /// inventories. Read as an inventory, with a warning to move it to one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub quantity: Option<u32>,
     pub split_probability: f64,
     /// LDraw part number, e.g. "3005".

@@ -3,7 +3,7 @@
 
 use super::error::ConfigError;
 use super::inventory::load_inventory;
-use super::library::{BrickLibrary, LibraryFile};
+use super::library::{BrickLibrary, LibraryFile, Stock};
 use super::schema::PipelineConfig;
 use super::validate::{check_library, check_palette, check_pipeline};
 use crate::color::{DEFAULT_PALETTE_NAME, LegoPalette, PaletteFile};
@@ -75,7 +75,8 @@ impl Settings {
             );
             e.at_field(path, source, "bricks")
         })?;
-        let library = parse_library(&library_path, &library_source)?;
+        let mut library = parse_library(&library_path, &library_source)?;
+        let mut warnings = Vec::new();
         let (palette_path, full_palette) = match &config.color.palette {
             None => (
                 PathBuf::from(DEFAULT_PALETTE_NAME),
@@ -88,6 +89,20 @@ impl Settings {
             }
         };
         check_pipeline(&config, path, source, &full_palette)?;
+        if let Stock::Owned { name, items, .. } = &*library.stock {
+            // An old library's quantities: bricks in any colour, and every
+            // colour of the palette may be named in a shortfall.
+            warnings.push(format!(
+                "{}: the library's quantities are read as an inventory of bricks in any colour; move them to an inventory file (see config/inventories/lego-5623x2.ron) and name it with `inventory:` or --inventory",
+                library_path.display()
+            ));
+            let stock = Stock::Owned {
+                name: name.clone(),
+                items: items.clone(),
+                colors: full_palette.colors.iter().map(|c| c.code).collect(),
+            };
+            library = library.with_stock(stock);
+        }
         let palette = if config.color.use_only.is_empty() {
             full_palette.clone()
         } else {
@@ -102,7 +117,7 @@ impl Settings {
             library_path,
             palette_path,
             inventory_path: None,
-            warnings: Vec::new(),
+            warnings,
         };
         if let Some(inventory) = settings.config.inventory.clone() {
             let (at, _) = read(&inventory).map_err(|e| e.at_field(path, source, "inventory"))?;

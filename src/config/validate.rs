@@ -2,7 +2,7 @@
 //! the field it rejects.
 
 use super::error::{ConfigError, locate};
-use super::library::{BrickLibrary, BrickType, LibraryFile};
+use super::library::{BrickLibrary, BrickType, BrickTypeId, LibraryFile, Owned, Stock};
 use super::schema::PipelineConfig;
 use crate::color::{LegoPalette, PaletteFile};
 use std::path::Path;
@@ -176,6 +176,7 @@ pub fn check_library(
         ));
     }
     let mut types: Vec<BrickType> = Vec::with_capacity(lib.bricks.len());
+    let mut quantities: Option<Vec<Owned>> = None;
     for (i, entry) in lib.bricks.into_iter().enumerate() {
         let (w, h, l) = entry.size;
         if w == 0 || h == 0 || l == 0 {
@@ -212,16 +213,38 @@ pub fn check_library(
                 "use a probability between 0 and 1",
             ));
         }
-        if entry.quantity.is_some() {
+        // A library from before inventories holds quantities: all of its
+        // bricks or none.
+        if entry.quantity.is_some() != quantities.is_some() && i > 0 {
             return Err(ConfigError::new(
                 file,
                 at("size", i),
                 format!(
-                    "brick {} has a quantity, but libraries no longer hold what you own",
-                    i + 1
+                    "brick {} {} but brick 1 {}",
+                    i + 1,
+                    if entry.quantity.is_some() {
+                        "has a quantity"
+                    } else {
+                        "has no quantity"
+                    },
+                    if quantities.is_some() {
+                        "has one"
+                    } else {
+                        "has none"
+                    }
                 ),
-                "remove the quantities and list what you own in an inventory (see config/inventories/lego-5623x2.ron), named by `inventory:` in the config or --inventory",
+                "list what you own in an inventory (see config/inventories/lego-5623x2.ron) and remove the quantities from the library",
             ));
+        }
+        if i == 0 && entry.quantity.is_some() {
+            quantities = Some(Vec::new());
+        }
+        if let (Some(q), Some(list)) = (entry.quantity, quantities.as_mut()) {
+            list.push(Owned {
+                ty: i as BrickTypeId,
+                color: None,
+                quantity: q,
+            });
         }
         let (width, length) = (w.min(l), w.max(l));
         if let Some(prev) = types
@@ -259,7 +282,15 @@ pub fn check_library(
             "add (size: (1, 1, 1), ...) to the library",
         ));
     }
-    Ok(BrickLibrary::from_types(lib.name, types))
+    let library = BrickLibrary::from_types(lib.name.clone(), types);
+    Ok(match quantities {
+        None => library,
+        Some(items) => library.with_stock(Stock::Owned {
+            name: lib.name,
+            items,
+            colors: Vec::new(),
+        }),
+    })
 }
 
 /// The palette's semantic checks: at least one colour, no code twice, and

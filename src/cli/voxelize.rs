@@ -90,7 +90,7 @@ pub fn summary(input: &Path, p: &Prepared) -> String {
         )
     };
     format!(
-        "{}: {source}; grid {}x{}x{}; voxels raw {}, solid {} (+{} connectivity, +{} holes), clean {} ({} components, {} removed with {} voxels), hollow {}; {colour}; {}",
+        "{}: {source}; grid {}x{}x{}; voxels raw {}, solid {} (+{} connectivity, +{} holes), clean {} ({} components, {} removed with {} voxels), hollow {} (+{} joining parts hollowing cut off, {} of cut-off shards dropped); {colour}; {}",
         input.display(),
         d.x,
         d.y,
@@ -104,6 +104,8 @@ pub fn summary(input: &Path, p: &Prepared) -> String {
         pre.components_removed,
         pre.voxels_removed,
         pre.hollow.count(),
+        pre.hollow_rejoined,
+        pre.hollow_cut_off,
         p.times
     )
 }

@@ -163,10 +163,14 @@ impl<'a> SurfaceLookup<'a> {
                     }
                 }
             }
-            // Everything within `ring` buckets of p's bucket has been seen,
-            // so a triangle found closer than that is the nearest.
+            // Every triangle reaching into the searched buckets has been
+            // seen, so one closer than the searched block's walls is the
+            // nearest.
+            let walls_lo = self.origin + (home - IVec3::splat(ring)).as_dvec3() * self.cell;
+            let walls_hi = self.origin + (home + IVec3::splat(ring + 1)).as_dvec3() * self.cell;
+            let clearance = (p - walls_lo).min(walls_hi - p).min_element();
             if let Some((d, _, _)) = best
-                && d.sqrt() <= ring as f64 * self.cell
+                && d.sqrt() <= clearance
             {
                 break;
             }

@@ -82,7 +82,7 @@ pub fn sample_surface(
             if !mesh.has_color() {
                 return Vec::new();
             }
-            let lookup = SurfaceLookup::new(mesh, 2.0 * spec.voxel_size.max_element());
+            let lookup = SurfaceLookup::new(mesh, spec.voxel_size.max_element());
             visible
                 .iter()
                 .filter_map(|c| {

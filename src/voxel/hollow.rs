@@ -91,11 +91,15 @@ impl Sweep<'_> {
 
 /// Joins back the parts of `shell` that hollowing cut off `solid` (a stem
 /// under a cap loses its top when the cap's inside goes): from each
-/// loose part, the shortest path of removed interior voxels to the rest
-/// is put back. Those voxels are hidden inside the solid, so the surface
-/// never changes. Returns the voxels put back.
-pub fn reconnect(shell: &mut VoxelGrid, solid: &VoxelGrid) -> usize {
-    let mut added = 0;
+/// loose part, the shortest path of removed interior voxels that ends on
+/// top of (or under) the rest is put back, so a brick on the path holds
+/// the part. Those voxels are hidden inside the solid, so the surface
+/// never changes. A part no such path reaches touches the rest only side
+/// by side (where no brick holds it) or not at all; with `remove_loose` it
+/// is dropped, as cleaning drops loose parts, and so is a shard of fewer
+/// than `MIN_REJOINED` voxels. Returns the voxels put back and dropped.
+pub fn reconnect(shell: &mut VoxelGrid, solid: &VoxelGrid, remove_loose: bool) -> (usize, usize) {
+    let (mut added, mut dropped) = (0, 0);
     // A voxel of each part that no path leaves (the solid itself is apart
     // there), so it is not tried again.
     let mut stuck: Vec<usize> = Vec::new();
@@ -107,14 +111,28 @@ pub fn reconnect(shell: &mut VoxelGrid, solid: &VoxelGrid) -> usize {
             .rev()
             .find(|p| !stuck_parts.contains(p))
         else {
-            return added;
+            return (added, dropped);
         };
-        match shortest_path(shell, solid, &comps.labels, part) {
+        let small = comps.sizes[part as usize] < MIN_REJOINED;
+        let path = if small && remove_loose {
+            None
+        } else {
+            shortest_path(shell, solid, &comps.labels, part)
+        };
+        match path {
             Some(path) => {
                 for i in &path {
                     shell.set_index(*i, true);
                 }
                 added += path.len();
+            }
+            None if remove_loose => {
+                for (i, l) in comps.labels.iter().enumerate() {
+                    if *l == Some(part) {
+                        shell.set_index(i, false);
+                        dropped += 1;
+                    }
+                }
             }
             None => {
                 let first = comps.labels.iter().position(|l| *l == Some(part));
@@ -124,8 +142,15 @@ pub fn reconnect(shell: &mut VoxelGrid, solid: &VoxelGrid) -> usize {
     }
 }
 
+/// Cut-off parts smaller than this are shards of the shell, not features
+/// of the model: they are dropped rather than joined, since tying a shard
+/// to the rest by a thin column takes bricks the connect stage can rarely
+/// place.
+const MIN_REJOINED: usize = 27;
+
 /// Breadth-first through `solid`'s voxels that are not in `shell`, from the
-/// voxels labelled `part` to any other shell voxel; the voxels in between.
+/// voxels labelled `part` to a voxel of the rest of the shell directly
+/// above or below; the voxels in between.
 fn shortest_path(
     shell: &VoxelGrid,
     solid: &VoxelGrid,
@@ -151,6 +176,9 @@ fn shortest_path(
             let j = shell.index(n.as_uvec3());
             if from[j] != NONE {
                 continue;
+            }
+            if shell.get_index(j) && labels[j] != Some(part) && d.y == 0 {
+                continue; // beside the rest: no brick holds that
             }
             from[j] = i as u32;
             if shell.get_index(j) {

@@ -109,6 +109,8 @@ pub struct Preprocessed {
     pub voxels_removed: usize,
     /// Interior voxels put back to join shell parts that hollowing cut off.
     pub hollow_rejoined: usize,
+    /// Voxels of cut-off parts dropped: shards, and parts no brick holds.
+    pub hollow_cut_off: usize,
 }
 
 pub fn preprocess(solid: &VoxelGrid, config: &PreprocessConfig) -> Preprocessed {
@@ -121,12 +123,12 @@ pub fn preprocess(solid: &VoxelGrid, config: &PreprocessConfig) -> Preprocessed 
     };
     // Hollowing can cut parts off the shell (a stem under a cap); interior
     // voxels put back join them again.
-    let (hollow, rejoined) = if config.hollow {
+    let (hollow, (rejoined, cut_off)) = if config.hollow {
         let mut shell = hollow::hollow(&clean, &config.shell);
-        let rejoined = hollow::reconnect(&mut shell, &clean);
-        (shell, rejoined)
+        let counts = hollow::reconnect(&mut shell, &clean, config.remove_isolated);
+        (shell, counts)
     } else {
-        (clean.clone(), 0)
+        (clean.clone(), (0, 0))
     };
     Preprocessed {
         clean,
@@ -135,6 +137,7 @@ pub fn preprocess(solid: &VoxelGrid, config: &PreprocessConfig) -> Preprocessed 
         components_removed,
         voxels_removed,
         hollow_rejoined: rejoined,
+        hollow_cut_off: cut_off,
     }
 }
 

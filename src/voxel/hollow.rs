@@ -204,26 +204,36 @@ mod tests {
 
     #[test]
     fn a_stem_cut_off_under_a_cap_is_joined_back() {
-        // A 2 × 4 × 2 stem under a 8 × 3 × 8 cap: hollowing with shell 1
-        // empties the cap's inside, stem top included.
+        // A 3 × 4 × 3 stem under an 8 × 3 × 8 cap: hollowing with shell 1
+        // empties the cap's inside and the stem's core, so the stem's ring
+        // no longer touches the cap.
         let dims = UVec3::new(8, 7, 8);
         let mut solid = VoxelGrid::new(dims);
         for c in (0..dims.x * dims.y * dims.z).map(|i| UVec3::new(i % 8, i / 64, (i / 8) % 8)) {
-            let stem = c.y < 4 && (3..5).contains(&c.x) && (3..5).contains(&c.z);
+            let stem = c.y < 4 && (3..6).contains(&c.x) && (3..6).contains(&c.z);
             if stem || c.y >= 4 {
                 solid.set(c, true);
             }
         }
         let mut shell = hollow(&solid, &ShellThickness::uniform(1));
-        assert!(components(&shell).sizes.len() > 1, "the stem is cut off");
-        let added = reconnect(&mut shell, &solid);
+        assert_eq!(components(&shell).sizes.len(), 2, "the stem is cut off");
+        let (added, dropped) = reconnect(&mut shell, &solid, true);
         assert_eq!(components(&shell).sizes.len(), 1);
-        assert_eq!(
-            added, 1,
-            "one voxel between the stem top and the cap's floor"
-        );
+        // Two hidden voxels up from the stem's ring to a shell voxel
+        // directly above: never a join side by side.
+        assert_eq!((added, dropped), (2, 0));
         for c in shell.occupied() {
             assert!(solid.get(c));
         }
+        // Too small a stem is a shard: dropped.
+        let mut shell = hollow(&solid, &ShellThickness::uniform(1));
+        let stem: Vec<UVec3> = shell.occupied().filter(|c| c.y < 3).collect();
+        for c in &stem {
+            shell.set(*c, false);
+        }
+        let shard = components(&shell).sizes[1];
+        assert!(shard < MIN_REJOINED);
+        let (added, dropped) = reconnect(&mut shell, &solid, true);
+        assert_eq!((added, dropped), (0, shard));
     }
 }

@@ -40,6 +40,48 @@ pub enum PrepareError {
     Input(#[from] InputError),
     #[error("{path}: {source}")]
     Grid { path: String, source: GridError },
+    #[error(
+        "{path}: no sculpture can be made: the model spans {x:.1} × {y:.1} × {z:.1} voxels (x, y up, z){thin}\n  fix: {fix}"
+    )]
+    NoVoxels {
+        path: String,
+        x: f64,
+        y: f64,
+        z: f64,
+        thin: &'static str,
+        fix: &'static str,
+    },
+}
+
+impl PrepareError {
+    /// Why a mesh of these extents (in voxels) gave no voxel, and what to do.
+    fn no_voxels(path: &Path, extent: glam::DVec3) -> Self {
+        let flat_up = extent.y < 1.0 && extent.x >= 1.0 && extent.z >= 1.0;
+        let (thin, fix) = if flat_up {
+            (
+                ", thinner than a voxel along the up axis: a single layer of bricks side by side never holds together (is it lying down?)",
+                "pass the axis that points up with --up x, --up y or --up z",
+            )
+        } else if extent.min_element() < 1.0 {
+            (
+                ", and no voxel lies inside it: it is thinner than a voxel along one axis",
+                "raise --resolution, or use --up to stand it up",
+            )
+        } else {
+            (
+                ", and no voxel lies inside it",
+                "close the mesh, or raise --resolution so its thin parts span voxels",
+            )
+        };
+        Self::NoVoxels {
+            path: path.display().to_string(),
+            x: extent.x,
+            y: extent.y,
+            z: extent.z,
+            thin,
+            fix,
+        }
+    }
 }
 
 /// Places the input on the grid and voxelizes it (or repairs voxel input);
@@ -60,7 +102,17 @@ pub fn voxelize_input(
             let (lo, hi) = mesh.bounds().ok_or(GridError::NoExtent).map_err(grid_err)?;
             let spec = GridSpec::fit(lo, hi, grid.resolution, grid.voxel_aspect, grid.max_cells)
                 .map_err(grid_err)?;
+            // Flatter than a voxel along the up axis, a model is one layer
+            // of bricks side by side: never one piece. Refuse it, as a
+            // model that gives no voxel at all.
+            let extent = (hi - lo) / spec.voxel_size;
+            if extent.y < 1.0 {
+                return Err(PrepareError::no_voxels(path, extent));
+            }
             let v = voxel::voxelize_mesh(&mesh, spec, settings.config.voxelize.method);
+            if v.solid.count() == 0 {
+                return Err(PrepareError::no_voxels(path, extent));
+            }
             let stats = InputStats {
                 triangles: mesh.triangles.len(),
                 skipped_triangles: mesh.skipped,
@@ -85,6 +137,16 @@ pub fn voxelize_input(
                 from_voxels: true,
                 ..Default::default()
             };
+            if model.grid.count() == 0 {
+                return Err(PrepareError::NoVoxels {
+                    path: path.display().to_string(),
+                    x: d.x as f64,
+                    y: d.y as f64,
+                    z: d.z as f64,
+                    thin: ", and none of its cells is occupied",
+                    fix: "give a model with at least one voxel",
+                });
+            }
             let colors = SurfaceSource::Voxels(model.colors);
             Ok((
                 voxel::repair_voxel_input(model.spec, model.grid),

@@ -76,7 +76,7 @@ fn blocks_meeting_along_an_edge_are_proven_impossible() {
     let dir = model.parent().unwrap().to_path_buf();
     let config = dir.join("keep.ron");
     let text = include_str!("../config/default.ron")
-        .replace("remove_isolated: true", "remove_isolated: false")
+        .replace("isolated: Join", "isolated: Keep")
         .replace(
             "bricks/basic.ron",
             concat!(env!("CARGO_MANIFEST_DIR"), "/config/bricks/basic.ron"),

@@ -6,8 +6,10 @@ mod common;
 use bevy::prelude::*;
 use common::*;
 use legolizer::automaton::CaClock;
+use legolizer::connect::ConnectReport;
 use legolizer::connectivity::brick_components;
 use legolizer::pipeline::{PipelineRequest, PipelineState, StepBudget, headless_app};
+use legolizer::refine::RefineReport;
 
 #[test]
 fn every_time_step_keeps_an_exact_cover_and_a_true_pointer_matrix() {
@@ -27,7 +29,18 @@ fn every_time_step_keeps_an_exact_cover_and_a_true_pointer_matrix() {
         if matches!(state, PipelineState::Optimize | PipelineState::Done)
             && app.world().contains_resource::<CaClock>()
         {
-            let voxels = target_voxels(app.world());
+            let mut voxels = target_voxels(app.world());
+            if state == PipelineState::Done {
+                // Refinement and connect may add voxels after the automaton.
+                let w = app.world();
+                voxels.extend(w.resource::<RefineReport>().voxels_added.iter().copied());
+                voxels.extend(
+                    w.resource::<ConnectReport>()
+                        .bridging_voxels
+                        .iter()
+                        .copied(),
+                );
+            }
             let layout = layout(&mut app);
             assert_exact_cover(&layout, &voxels, &library);
             assert_occupancy_agrees(app.world_mut());

@@ -1,7 +1,7 @@
 //! Voxelization and preprocessing on meshes the tests build themselves.
 
 use glam::{DVec3, UVec3};
-use legolizer::config::{PreprocessConfig, ShellThickness, VoxelAspect, VoxelMethod};
+use legolizer::config::{Isolated, PreprocessConfig, ShellThickness, VoxelAspect, VoxelMethod};
 use legolizer::mesh::{TriangleMesh, shapes};
 use legolizer::voxel::components::components;
 use legolizer::voxel::{self, GridSpec, VoxelGrid, hollow};
@@ -94,15 +94,16 @@ fn two_disjoint_spheres_make_two_components_and_the_smaller_is_removed() {
     mesh.append(&shapes::sphere(DVec3::new(12.0, 0.0, 0.0), 4.0, 48));
     let v = voxel::voxelize_mesh(&mesh, spec_for(&mesh, 32), VoxelMethod::Hybrid);
     let config = PreprocessConfig {
-        remove_isolated: true,
+        isolated: Isolated::Remove,
+        remove_isolated: None,
         hollow: false,
         shell: ShellThickness::uniform(2),
     };
     let pre = voxel::preprocess(&v.solid, &config);
     assert_eq!(pre.component_sizes.len(), 2);
     assert!(pre.component_sizes[0] > pre.component_sizes[1] * 4);
-    assert_eq!(pre.components_removed, 1);
-    assert_eq!(pre.voxels_removed, pre.component_sizes[1]);
+    assert_eq!(pre.cleaning.parts_removed, 1);
+    assert_eq!(pre.cleaning.voxels_removed, pre.component_sizes[1]);
     assert_eq!(pre.clean.count(), pre.component_sizes[0]);
     // What is left is the big sphere: nothing right of the gap.
     assert!(pre.clean.occupied().all(|c| c.x < 18));
@@ -183,7 +184,8 @@ fn hollowing_keeps_the_model_connected_and_inside_the_solid() {
     let mesh = shapes::sphere(DVec3::ZERO, 12.0, 64);
     let solid = solid(&mesh, 24, VoxelMethod::Hybrid);
     let config = PreprocessConfig {
-        remove_isolated: true,
+        isolated: Isolated::Remove,
+        remove_isolated: None,
         hollow: true,
         shell: ShellThickness::uniform(2),
     };

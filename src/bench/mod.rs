@@ -201,6 +201,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
     let one_piece = one_piece_table(&mut md, &models, seeds, options.quick)?;
     let pressure = pressure_table(&mut md, seeds)?;
     let color = color_table(&mut md, seeds, options.quick)?;
+    let fidelity = fidelity_table(&mut md, &models, options.quick)?;
     if !options.quick {
         seed_tables(&mut md, &options.model_dirs)?;
     }
@@ -218,6 +219,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
         "one_piece": one_piece,
         "pressure": pressure,
         "color": color,
+        "fidelity": fidelity,
         "scaling": scaling,
     });
     Ok(BenchReport {
@@ -331,6 +333,72 @@ fn one_piece_table(
                 ms(connect)
             );
             out.push(json!({"model": name, "resolution": r, "seeds": seeds, "one_piece": one, "proven_impossible": proven, "weak_points_before": weak_before, "weak_points": weak, "optimize_s": optimize, "connect_s": connect}));
+        }
+    }
+    Ok(json!(out))
+}
+
+/// Issue 12's table: how each voxelization method keeps each mesh's shape.
+fn fidelity_table(
+    md: &mut String,
+    models: &[PathBuf],
+    quick: bool,
+) -> Result<serde_json::Value, String> {
+    use crate::config::VoxelMethod;
+    use crate::paint::SurfaceSource;
+    use crate::voxel::fidelity::{feet, shape_fidelity};
+    let resolutions: &[u32] = if quick { &[16] } else { &[16, 32, 64] };
+    let _ = writeln!(
+        md,
+        "\n## Shape fidelity per voxelization method\n\nSurface kept: points sampled uniformly on the triangles (20,000, fixed seed) with a solid voxel within one voxel. Excess: solid voxels whose centre lies outside the mesh and more than one voxel from it. IoU: against each voxel's share of 4 × 4 × 4 sub-samples inside the mesh. Feet: separate footprints in the lowest layer, and that layer's number. All on the cleaned solid the sculpture is built from. Targets for the default (`Hybrid`): surface kept ≥ 0.995, excess ≤ 2%.\n"
+    );
+    let _ = writeln!(
+        md,
+        "| model | res | method | voxels | surface kept | excess | IoU | feet | lowest layer | voxelize (ms) |"
+    );
+    let _ = writeln!(md, "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|");
+    let methods = [
+        VoxelMethod::Ray,
+        VoxelMethod::Box,
+        VoxelMethod::SeedHybrid,
+        VoxelMethod::Hybrid,
+    ];
+    let mut out = Vec::new();
+    for model in models
+        .iter()
+        .filter(|m| m.extension().is_some_and(|e| e == "obj"))
+    {
+        let name = model
+            .file_stem()
+            .map_or("?".into(), |s| s.to_string_lossy().to_string());
+        for &r in resolutions {
+            for method in methods {
+                let mut s = settings(r, 1);
+                s.config.voxelize.method = method;
+                let input = crate::input::load(model).map_err(|e| e.to_string())?;
+                let start = std::time::Instant::now();
+                let (mut voxelized, _, source) =
+                    crate::prepare::voxelize_input(model, input, &s).map_err(|e| e.to_string())?;
+                let seconds = start.elapsed().as_secs_f64();
+                let mut pre = crate::voxel::preprocess(&voxelized.solid, &s.config.preprocess);
+                crate::voxel::ground(&mut voxelized, &mut pre);
+                let SurfaceSource::Mesh(mesh) = source else {
+                    continue;
+                };
+                let f = shape_fidelity(&mesh, &voxelized.spec, &pre.clean);
+                let (n_feet, lowest) = feet(&pre.clean);
+                let _ = writeln!(
+                    md,
+                    "| {name} | {r} | {method:?} | {} | {:.4} | {:.2}% | {:.3} | {n_feet} | {} | {} |",
+                    pre.clean.count(),
+                    f.surface_kept,
+                    f.excess * 100.0,
+                    f.iou,
+                    lowest.map_or("—".into(), |l| l.to_string()),
+                    ms(seconds)
+                );
+                out.push(json!({"model": name, "resolution": r, "method": format!("{method:?}"), "voxels": pre.clean.count(), "fidelity": f, "feet": n_feet, "lowest_layer": lowest, "voxelize_s": seconds}));
+            }
         }
     }
     Ok(json!(out))

@@ -90,7 +90,7 @@ pub fn summary(input: &Path, p: &Prepared) -> String {
         )
     };
     format!(
-        "{}: {source}; grid {}x{}x{}; voxels raw {}, solid {} (+{} connectivity, +{} holes), clean {} ({} components, {} removed with {} voxels), hollow {} (+{} joining parts hollowing cut off, {} of cut-off shards dropped); {colour}; {}",
+        "{}: {source}; grid {}x{}x{}; voxels raw {}, solid {} (+{} connectivity, +{} holes), clean {} ({} components; {} joined with +{} voxels; {} removed with {} voxels), hollow {} (+{} joining parts hollowing cut off, {} of cut-off shards dropped); {colour}; {}",
         input.display(),
         d.x,
         d.y,
@@ -101,8 +101,10 @@ pub fn summary(input: &Path, p: &Prepared) -> String {
         p.voxelized.holes_filled,
         pre.clean.count(),
         pre.component_sizes.len(),
-        pre.components_removed,
-        pre.voxels_removed,
+        pre.cleaning.parts_joined,
+        pre.cleaning.voxels_added,
+        pre.cleaning.parts_removed,
+        pre.cleaning.voxels_removed,
         pre.hollow.count(),
         pre.hollow_rejoined,
         pre.hollow_cut_off,

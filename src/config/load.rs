@@ -66,8 +66,11 @@ impl Settings {
     /// Parses config text; `read` resolves the files it names to their
     /// location and text.
     pub fn from_source(path: &Path, source: &str, read: &ReadNamed) -> Result<Self, ConfigError> {
-        let config: PipelineConfig =
-            ron::from_str(source).map_err(|e| ConfigError::from_ron(path, &e))?;
+        // Implicit `Some`, so `remove_isolated: true` of an older config (and
+        // `palette: "file.ron"`) read without `Some(…)`.
+        let config: PipelineConfig = implicit_some()
+            .from_str(source)
+            .map_err(|e| ConfigError::from_ron(path, &e))?;
         let (library_path, library_source) = read(&config.bricks).map_err(|mut e| {
             e.fix = format!(
                 "{}; the shipped library is bricks/basic.ron (what you own goes in an inventory, e.g. inventories/lego-5623x2.ron)",
@@ -89,6 +92,10 @@ impl Settings {
             }
         };
         check_pipeline(&config, path, source, &full_palette)?;
+        let mut config = config;
+        // An older config's `remove_isolated` becomes the `isolated` it means.
+        config.preprocess.isolated = config.preprocess.isolated();
+        config.preprocess.remove_isolated = None;
         if let Stock::Owned { name, items, .. } = &*library.stock {
             // An old library's quantities: bricks in any colour, and every
             // colour of the palette may be named in a shortfall.
@@ -201,11 +208,8 @@ impl Settings {
 
 /// Parses and validates a brick library.
 pub fn parse_library(path: &Path, source: &str) -> Result<BrickLibrary, ConfigError> {
-    // Implicit `Some`, so an old library's `quantity: 280` parses and gets
-    // the message that says where quantities go now.
-    let options =
-        ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
-    let file: LibraryFile = options
+    // Implicit `Some`, so an old library's `quantity: 280` parses.
+    let file: LibraryFile = implicit_some()
         .from_str(source)
         .map_err(|e| ConfigError::from_ron(path, &e))?;
     check_library(file, path, source)
@@ -215,6 +219,11 @@ pub fn parse_library(path: &Path, source: &str) -> Result<BrickLibrary, ConfigEr
 pub fn parse_palette(path: &Path, source: &str) -> Result<LegoPalette, ConfigError> {
     let file: PaletteFile = ron::from_str(source).map_err(|e| ConfigError::from_ron(path, &e))?;
     check_palette(file, path, source)
+}
+
+/// RON that reads `x` where an `Option` is expected as `Some(x)`.
+pub(crate) fn implicit_some() -> ron::Options {
+    ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
 }
 
 fn read_named(path: &Path) -> Result<(PathBuf, String), ConfigError> {

@@ -15,7 +15,7 @@ pub use inventory::load_inventory;
 pub use library::{BrickLibrary, BrickType, BrickTypeId, LibraryEntry, LibraryFile, Owned, Stock};
 pub use load::{DEFAULT_CONFIG_NAME, Settings};
 pub use schema::{
-    ColorConfig, ColorSource, ConnectConfig, EnergyWeights, GridConfig, InstructConfig,
+    ColorConfig, ColorSource, ConnectConfig, EnergyWeights, GridConfig, InstructConfig, Isolated,
     LConflictFill, OptimizerConfig, PipelineConfig, PreprocessConfig, RefineConfig, ShellThickness,
     UpAxis, VoxelAspect, VoxelMethod, VoxelizeConfig,
 };

@@ -118,18 +118,53 @@ pub enum VoxelMethod {
     Ray,
     /// Box–triangle overlap (separating axes) of the surface, then solidified.
     Box,
-    /// Ray result repaired from the solid box result.
+    /// The ray result with the box surface wherever no ray voxel lies
+    /// beside it (parts thinner than a voxel), repaired from the solid box
+    /// result: the default.
     Hybrid,
+    /// The seed's hybrid: the ray result repaired from the solid box result
+    /// (Algorithms 3 and 4), which loses parts thinner than a voxel.
+    SeedHybrid,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PreprocessConfig {
-    /// Keep only the largest 6-connected voxel component.
-    pub remove_isolated: bool,
+    /// What to do with parts not face-connected to the main body.
+    #[serde(default)]
+    pub isolated: Isolated,
+    /// Before `isolated`: `true` is `Remove`, `false` is `Keep`. Read so
+    /// older configs keep working; a config may not give both.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub remove_isolated: Option<bool>,
     /// Hollow the model to a shell of `shell` thickness.
     pub hollow: bool,
     pub shell: ShellThickness,
+}
+
+/// Parts of the solid that touch the main body only along an edge or at a
+/// corner, or not at all.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Isolated {
+    /// Leave them: they become loose parts the report names.
+    Keep,
+    /// Add the fewest voxels that give an edge or corner contact a face
+    /// contact (preferring hidden ones); remove parts farther away.
+    #[default]
+    Join,
+    /// Keep only the largest face-connected part (the seed).
+    Remove,
+}
+
+impl PreprocessConfig {
+    /// The cleaning in force, reading the older `remove_isolated` too.
+    pub fn isolated(&self) -> Isolated {
+        match self.remove_isolated {
+            Some(true) => Isolated::Remove,
+            Some(false) => Isolated::Keep,
+            None => self.isolated,
+        }
+    }
 }
 
 /// Shell thickness in voxels, seen from each of the six axis directions.

@@ -46,6 +46,15 @@ pub fn check_pipeline(
             "set grid.max_cells to a cell budget such as 134217728 (512³)",
         ));
     }
+    // `isolated` as a key of its own (not the end of `remove_isolated`).
+    if config.preprocess.remove_isolated.is_some() && locate(source, "isolated", 0) != (1, 1) {
+        return Err(ConfigError::new(
+            file,
+            at("remove_isolated"),
+            "both isolated and remove_isolated are given",
+            "keep only `isolated: Join`, `Remove` or `Keep` (remove_isolated: true is Remove, false is Keep)",
+        ));
+    }
     for (name, thickness) in config.preprocess.shell.named() {
         if thickness < 0 {
             return Err(ConfigError::new(

@@ -6,9 +6,11 @@
 
 pub mod box_sat;
 pub mod components;
+pub mod fidelity;
 pub mod grid;
 pub mod hollow;
 pub mod io;
+pub mod isolated;
 pub mod ray_parity;
 pub mod repair;
 pub mod solidify;

@@ -1,9 +1,33 @@
 //! The hybrid repairs of the ray result from a thicker, solid reference
-//! (the seed's Algorithms 3 and 4).
+//! (the seed's Algorithms 3 and 4), and the thin parts the ray result
+//! misses (beyond the seed).
 
 use super::components::NEIGHBOURS_6;
 use super::grid::VoxelGrid;
 use glam::IVec3;
+
+/// Adds every voxel of the box `shell` (voxels the surface passes through)
+/// that neither is a voxel of `ray` nor shares a face with one: where the
+/// ray result has nothing there, the surface is a part thinner than a voxel
+/// (a leg, an antenna, a sheet) that no voxel centre lies inside. Every
+/// point of the surface then lies in a voxel of the result or in one
+/// beside it, within one voxel. Elsewhere the ray result keeps its own,
+/// thinner, boundary, so the model is not thickened everywhere as the box
+/// method thickens it. Returns voxels added.
+pub fn add_thin_parts(solid: &mut VoxelGrid, ray: &VoxelGrid, shell: &VoxelGrid) -> usize {
+    let mut added = 0;
+    for i in 0..shell.len() {
+        if !shell.get_index(i) || ray.get_index(i) {
+            continue;
+        }
+        let c = ray.coord(i).as_ivec3();
+        if !NEIGHBOURS_6.iter().any(|o| ray.get_signed(c + *o)) {
+            solid.set_index(i, true);
+            added += 1;
+        }
+    }
+    added
+}
 
 /// Algorithm 3: add a reference voxel to `ray` wherever doing so lowers the
 /// number of 6-connected components in its 3×3×3 neighbourhood, i.e. where

@@ -1,9 +1,10 @@
 //! The voxel stages chained as the pipeline runs them.
 
-use super::components::keep_largest;
+use super::components::components;
 use super::grid::{GridSpec, VoxelGrid};
+use super::isolated::{self, Cleaning};
 use super::{box_sat, hollow, ray_parity, repair, solidify};
-use crate::config::{PreprocessConfig, VoxelMethod};
+use crate::config::{Isolated, PreprocessConfig, VoxelMethod};
 use crate::mesh::TriangleMesh;
 
 /// The result of voxelizing: the method's raw grid, the solid grid that
@@ -25,6 +26,9 @@ pub struct Voxelized {
     pub connectivity_added: usize,
     /// Voxels the hole filling added.
     pub holes_filled: usize,
+    /// Box surface voxels the hybrid added where the ray result has nothing
+    /// beside them: parts thinner than a voxel.
+    pub thin_added: usize,
 }
 
 pub fn voxelize_mesh(mesh: &TriangleMesh, spec: GridSpec, method: VoxelMethod) -> Voxelized {
@@ -40,6 +44,7 @@ pub fn voxelize_mesh(mesh: &TriangleMesh, spec: GridSpec, method: VoxelMethod) -
                 solid_box: None,
                 connectivity_added: 0,
                 holes_filled: 0,
+                thin_added: 0,
             }
         }
         VoxelMethod::Box => {
@@ -54,9 +59,10 @@ pub fn voxelize_mesh(mesh: &TriangleMesh, spec: GridSpec, method: VoxelMethod) -
                 solid_box: Some(solid),
                 connectivity_added: 0,
                 holes_filled: 0,
+                thin_added: 0,
             }
         }
-        VoxelMethod::Hybrid => {
+        VoxelMethod::Hybrid | VoxelMethod::SeedHybrid => {
             let (ray, shell) = std::thread::scope(|s| {
                 let box_job = s.spawn(|| box_sat::voxelize(mesh, &spec));
                 let ray = ray_parity::voxelize(mesh, &spec);
@@ -64,6 +70,11 @@ pub fn voxelize_mesh(mesh: &TriangleMesh, spec: GridSpec, method: VoxelMethod) -
             });
             let solid_box = solidify::solidify(&shell);
             let mut solid = ray.clone();
+            let thin_added = if method == VoxelMethod::Hybrid {
+                repair::add_thin_parts(&mut solid, &ray, &shell)
+            } else {
+                0
+            };
             let connectivity_added = repair::repair_connectivity(&mut solid, &solid_box);
             let holes_filled = repair::fill_holes(&mut solid, &solid_box);
             Voxelized {
@@ -75,6 +86,7 @@ pub fn voxelize_mesh(mesh: &TriangleMesh, spec: GridSpec, method: VoxelMethod) -
                 solid_box: Some(solid_box),
                 connectivity_added,
                 holes_filled,
+                thin_added,
             }
         }
     }
@@ -94,19 +106,19 @@ pub fn repair_voxel_input(spec: GridSpec, input: VoxelGrid) -> Voxelized {
         solid_box: None,
         connectivity_added,
         holes_filled,
+        thin_added: 0,
     }
 }
 
-/// The clean and hollow grids and what preprocessing removed.
+/// The clean and hollow grids and what preprocessing added and removed.
 #[derive(Debug, Clone)]
 pub struct Preprocessed {
     pub clean: VoxelGrid,
     pub hollow: VoxelGrid,
     /// Components found before cleaning, largest first (voxel counts).
     pub component_sizes: Vec<usize>,
-    /// Components (and their voxels) dropped by the cleaning.
-    pub components_removed: usize,
-    pub voxels_removed: usize,
+    /// Parts joined to the body, removed, and their voxels.
+    pub cleaning: Cleaning,
     /// Interior voxels put back to join shell parts that hollowing cut off.
     pub hollow_rejoined: usize,
     /// Voxels of cut-off parts dropped: shards, and parts no brick holds.
@@ -114,18 +126,14 @@ pub struct Preprocessed {
 }
 
 pub fn preprocess(solid: &VoxelGrid, config: &PreprocessConfig) -> Preprocessed {
-    let (largest, comps) = keep_largest(solid);
-    let (clean, components_removed, voxels_removed) = if config.remove_isolated {
-        let removed: usize = comps.sizes.iter().skip(1).sum();
-        (largest, comps.sizes.len().saturating_sub(1), removed)
-    } else {
-        (solid.clone(), 0, 0)
-    };
+    let component_sizes = components(solid).sizes;
+    let mode = config.isolated();
+    let (clean, cleaning) = isolated::clean(solid, mode);
     // Hollowing can cut parts off the shell (a stem under a cap); interior
     // voxels put back join them again.
     let (hollow, (rejoined, cut_off)) = if config.hollow {
         let mut shell = hollow::hollow(&clean, &config.shell);
-        let counts = hollow::reconnect(&mut shell, &clean, config.remove_isolated);
+        let counts = hollow::reconnect(&mut shell, &clean, mode != Isolated::Keep);
         (shell, counts)
     } else {
         (clean.clone(), (0, 0))
@@ -133,9 +141,8 @@ pub fn preprocess(solid: &VoxelGrid, config: &PreprocessConfig) -> Preprocessed 
     Preprocessed {
         clean,
         hollow,
-        component_sizes: comps.sizes,
-        components_removed,
-        voxels_removed,
+        component_sizes,
+        cleaning,
         hollow_rejoined: rejoined,
         hollow_cut_off: cut_off,
     }

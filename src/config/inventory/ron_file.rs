@@ -34,9 +34,7 @@ struct Entry {
 }
 
 pub(super) fn parse(path: &Path, text: &str) -> Result<ParsedInventory, ConfigError> {
-    let options =
-        ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
-    let file: InventoryFile = options
+    let file: InventoryFile = crate::config::load::implicit_some()
         .from_str(text)
         .map_err(|e| ConfigError::from_ron(path, &e))?;
     let lines = file

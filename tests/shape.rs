@@ -1,0 +1,248 @@
+//! The sculpture keeps the model's shape: thin legs reach the ground,
+//! nothing floats, parts touching along an edge are joined, and a model
+//! that cannot become a sculpture is refused.
+
+mod common;
+
+use common::*;
+use glam::{DVec3, IVec3};
+use legolizer::config::Isolated;
+use legolizer::mesh::{TriangleMesh, shapes, to_obj};
+use legolizer::pipeline::VoxelData;
+use legolizer::voxel::fidelity::feet;
+use std::path::PathBuf;
+use std::process::Command;
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join("legolizer-shape").join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// A table 16 wide: a top 1 thick on four legs `leg` thick, 8 tall, each
+/// between two voxel centres at resolution 16 (voxel x spans x..x + 1).
+fn table(leg: f64) -> TriangleMesh {
+    let b = |lo: [f64; 3], hi: [f64; 3]| {
+        shapes::cuboid(DVec3::from_array(lo), DVec3::from_array(hi), false)
+    };
+    let mut mesh = b([0.0, 8.0, 0.0], [16.0, 9.0, 12.0]);
+    for (x, z) in [(1.55, 1.55), (13.55, 1.55), (1.55, 9.55), (13.55, 9.55)] {
+        mesh.append(&b([x, 0.0, z], [x + leg, 8.0, z + leg]));
+    }
+    mesh
+}
+
+#[test]
+fn legs_half_a_voxel_thick_all_reach_the_ground() {
+    let dir = scratch("table");
+    let path = dir.join("table.obj");
+    // Resolution 16 on a 16-wide table: voxels 1 wide, legs 0.5.
+    std::fs::write(&path, to_obj(&table(0.5), "a table")).unwrap();
+    let mut s = settings(16, 1, &[]);
+    s.config.voxelize.method = legolizer::config::VoxelMethod::SeedHybrid;
+    // The table is 9 / 1.2 = 7.5 voxels tall.
+    let height = |g: &legolizer::voxel::VoxelGrid| g.occupied().map(|c| c.y + 1).max().unwrap_or(0);
+    let app = run(path.clone(), s);
+    let clean = &app
+        .world()
+        .resource::<VoxelData>()
+        .preprocessed
+        .as_ref()
+        .unwrap()
+        .clean;
+    assert!(
+        height(clean) <= 3,
+        "the seed's hybrid loses legs thinner than a voxel: {}",
+        height(clean)
+    );
+    let mut app = run(path, settings(16, 1, &[]));
+    let clean = app
+        .world()
+        .resource::<VoxelData>()
+        .preprocessed
+        .as_ref()
+        .unwrap()
+        .clean
+        .clone();
+    assert_eq!(feet(&clean), (4, Some(0)), "four feet on layer 0");
+    assert_eq!(height(&clean), 8, "legs all the way down");
+    for x in [1u32, 2, 13, 14] {
+        for z in [1u32, 2, 9, 10] {
+            let column = (0..7)
+                .filter(|&y| clean.get(glam::UVec3::new(x, y, z)))
+                .count();
+            assert!(
+                column == 0 || column == 7,
+                "a leg column at ({x}, {z}) has {column} of 7"
+            );
+        }
+    }
+    let layout = layout(&mut app);
+    let ground: Vec<IVec3> = layout
+        .bricks
+        .iter()
+        .filter(|b| b.pos.y == 0)
+        .map(|b| b.pos)
+        .collect();
+    let corners = [(1, 1), (13, 1), (1, 9), (13, 9)];
+    for (x, z) in corners {
+        assert!(
+            ground
+                .iter()
+                .any(|p| (p.x - x).abs() <= 2 && (p.z - z).abs() <= 2),
+            "a brick on the ground under the leg at ({x}, {z}): {ground:?}"
+        );
+    }
+}
+
+#[test]
+fn the_heart_stands_on_layer_0_and_ldraw_on_y_0() {
+    let mut app = run(asset("heart.obj"), settings(32, 1, &[]));
+    let layout = layout(&mut app);
+    assert_eq!(layout.bricks.iter().map(|b| b.pos.y).min(), Some(0));
+    let dir = scratch("heart");
+    let out = dir.join("heart.ldr");
+    let o = Command::new(env!("CARGO_BIN_EXE_legolizer"))
+        .args([
+            "build",
+            asset("heart.obj").to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    let text = std::fs::read_to_string(out).unwrap();
+    // A part's y is the top of its brick (−24 per layer): the lowest bricks
+    // are at −24, and x and z are centred.
+    let lines: Vec<Vec<i32>> = text
+        .lines()
+        .filter(|l| l.starts_with("1 "))
+        .map(|l| {
+            l.split_whitespace()
+                .skip(2)
+                .take(3)
+                .map(|v| v.parse().unwrap())
+                .collect()
+        })
+        .collect();
+    assert_eq!(lines.iter().map(|p| p[1]).max(), Some(-24));
+    let (min_x, max_x) = (
+        lines.iter().map(|p| p[0]).min().unwrap(),
+        lines.iter().map(|p| p[0]).max().unwrap(),
+    );
+    assert!(
+        (min_x + max_x).abs() <= 40,
+        "centred on x: {min_x}..{max_x}"
+    );
+}
+
+/// Two 2 × 2 × 2 blocks that share only an edge, as voxel JSON.
+fn edge_blocks(dir: &std::path::Path) -> PathBuf {
+    let mut cells = Vec::new();
+    for (lo, hi) in [([0, 0, 0], [2, 2, 2]), ([2, 2, 0], [4, 4, 2])] {
+        for x in lo[0]..hi[0] {
+            for y in lo[1]..hi[1] {
+                for z in lo[2]..hi[2] {
+                    cells.push(format!("[{x},{y},{z}]"));
+                }
+            }
+        }
+    }
+    let path = dir.join("edge.json");
+    std::fs::write(
+        &path,
+        format!(
+            r#"{{"dims": [4, 4, 2], "origin": [0, 0, 0], "voxel_size": [1, 1, 1], "cells": [{}]}}"#,
+            cells.join(",")
+        ),
+    )
+    .unwrap();
+    path
+}
+
+#[test]
+fn blocks_touching_along_an_edge_are_joined_or_removed_as_configured() {
+    let dir = scratch("edge");
+    let input = edge_blocks(&dir);
+    let mut s = settings(16, 1, &[]);
+    s.config.preprocess.isolated = Isolated::Join;
+    let mut app = run(input.clone(), s.clone());
+    let pre = app
+        .world()
+        .resource::<VoxelData>()
+        .preprocessed
+        .clone()
+        .unwrap();
+    assert_eq!(
+        (pre.cleaning.parts_joined, pre.cleaning.voxels_added),
+        (1, 1)
+    );
+    assert_eq!(pre.clean.count(), 17);
+    let voxels = target_voxels(app.world());
+    let layout = layout(&mut app);
+    assert_exact_cover(&layout, &voxels, &s.library);
+    assert_eq!(
+        legolizer::connectivity::brick_components(&layout).count(),
+        1
+    );
+    s.config.preprocess.isolated = Isolated::Remove;
+    let app = run(input, s);
+    let pre = app
+        .world()
+        .resource::<VoxelData>()
+        .preprocessed
+        .clone()
+        .unwrap();
+    assert_eq!(
+        (pre.cleaning.parts_removed, pre.cleaning.voxels_removed),
+        (1, 8)
+    );
+    assert_eq!(pre.clean.count(), 8);
+}
+
+#[test]
+fn a_flat_model_is_refused_with_its_extents_and_a_fix() {
+    let dir = scratch("flat");
+    let path = dir.join("square.obj");
+    std::fs::write(
+        &path,
+        "v 0 0 0\nv 4 0 0\nv 4 0 4\nv 0 0 4\nf 1 2 3\nf 1 3 4\n",
+    )
+    .unwrap();
+    let out = dir.join("square.ldr");
+    let o = Command::new(env!("CARGO_BIN_EXE_legolizer"))
+        .args(["build", path.to_str().unwrap(), "-o", out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("square.obj: no sculpture can be made"),
+        "{err}"
+    );
+    assert!(err.contains("32.0 × 0.0 × 32.0 voxels"), "{err}");
+    assert!(
+        err.contains("fix: pass the axis that points up with --up"),
+        "{err}"
+    );
+    assert!(!out.exists(), "no file is written");
+    // Standing up, it is a wall one voxel thick: built.
+    let o = Command::new(env!("CARGO_BIN_EXE_legolizer"))
+        .args([
+            "build",
+            path.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--up",
+            "z",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        o.status.code() != Some(1),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}

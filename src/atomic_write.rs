@@ -1,32 +1,175 @@
-//! Output files appear whole or not at all: bytes go to a temporary file
-//! beside the target, which is then renamed over it.
+//! Output files appear whole or not at all. Each file's bytes go to a
+//! temporary file beside it, created exclusively under a unique short name
+//! (so no two runs share one, a planted symlink or FIFO is never opened,
+//! and the temporary name fits wherever the final one does), written and
+//! synced, then renamed over the target; the folder is synced after the
+//! rename. A set of files is committed only once every one is ready.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, thiserror::Error)]
-#[error("{path}: cannot write: {reason}\n  fix: check that the folder exists and is writable")]
+#[error("{path}: cannot write: {reason}\n  fix: {fix}")]
 pub struct WriteError {
     pub path: PathBuf,
     pub reason: String,
+    pub fix: &'static str,
 }
 
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
-    let fail = |e: std::io::Error| WriteError {
-        path: path.into(),
-        reason: e.to_string(),
-    };
-    let mut tmp_name = path.file_name().unwrap_or_default().to_os_string();
-    tmp_name.push(".tmp-legolizer");
-    let tmp = path.with_file_name(tmp_name);
-    let result = (|| {
-        let mut file = std::fs::File::create(&tmp)?;
-        file.write_all(bytes)?;
-        file.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
+impl WriteError {
+    fn io(path: &Path, e: std::io::Error) -> Self {
+        Self {
+            path: path.into(),
+            reason: e.to_string(),
+            fix: "check that the folder exists and is writable",
+        }
     }
-    result.map_err(fail)
+}
+
+/// Writes one file whole or not at all.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
+    let mut set = OutputSet::default();
+    set.add(path, bytes.to_vec());
+    set.commit()
+}
+
+/// Files to write together.
+#[derive(Debug, Default)]
+pub struct OutputSet {
+    files: Vec<(PathBuf, Vec<u8>)>,
+}
+
+impl OutputSet {
+    pub fn add(&mut self, path: &Path, bytes: Vec<u8>) {
+        self.files.push((path.to_path_buf(), bytes));
+    }
+
+    pub fn paths(&self) -> impl Iterator<Item = &Path> {
+        self.files.iter().map(|(p, _)| p.as_path())
+    }
+
+    /// Every file to a temporary file first; only when all of them are
+    /// written and synced is each renamed into place. On any failure
+    /// before that, nothing is left behind.
+    pub fn commit(self) -> Result<(), WriteError> {
+        let mut ready = Vec::with_capacity(self.files.len());
+        for (path, bytes) in &self.files {
+            let dir = folder_of(path);
+            let mut tmp = tempfile::Builder::new()
+                .prefix(".legolizer-")
+                .tempfile_in(dir)
+                .map_err(|e| WriteError::io(path, e))?;
+            tmp.write_all(bytes)
+                .and_then(|()| tmp.as_file().sync_all())
+                .map_err(|e| WriteError::io(path, e))?;
+            ready.push((path, tmp));
+        }
+        for (path, tmp) in ready {
+            tmp.persist(path)
+                .map_err(|e| WriteError::io(path, e.error))?;
+            if let Ok(dir) = std::fs::File::open(folder_of(path)) {
+                let _ = dir.sync_all();
+            }
+        }
+        Ok(())
+    }
+}
+
+fn folder_of(path: &Path) -> &Path {
+    match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    }
+}
+
+/// Checks an output path before any work is done: its folder exists, it is
+/// not a folder itself, and it is none of `inputs` (a build never
+/// overwrites what it reads).
+pub fn check_output(path: &Path, inputs: &[&Path]) -> Result<(), WriteError> {
+    let fail = |reason: String, fix: &'static str| WriteError {
+        path: path.into(),
+        reason,
+        fix,
+    };
+    if path.is_dir() {
+        return Err(fail(
+            "is a folder".into(),
+            "name a file, e.g. model.ldr, inside the folder",
+        ));
+    }
+    let dir = folder_of(path);
+    if !dir.is_dir() {
+        return Err(fail(
+            format!("the folder {} does not exist", dir.display()),
+            "create the folder first, or write somewhere else",
+        ));
+    }
+    let same = |a: &Path, b: &Path| match (a.canonicalize(), b.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    };
+    if inputs.iter().any(|input| same(path, input)) {
+        return Err(fail(
+            "is the input: writing it would destroy the model".into(),
+            "write the output to another file",
+        ));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_set_is_written_whole_or_not_at_all() {
+        let dir = std::env::temp_dir().join("legolizer-atomic-set");
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut set = OutputSet::default();
+        set.add(&dir.join("a.txt"), b"a".to_vec());
+        set.add(&dir.join("missing/b.txt"), b"b".to_vec());
+        assert!(set.commit().is_err());
+        let left: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
+        assert!(
+            left.is_empty(),
+            "nothing written, no temporary left: {left:?}"
+        );
+        let mut set = OutputSet::default();
+        set.add(&dir.join("a.txt"), b"a".to_vec());
+        set.add(&dir.join("b.txt"), b"b".to_vec());
+        set.commit().unwrap();
+        assert_eq!(std::fs::read(dir.join("b.txt")).unwrap(), b"b");
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_symlink_planted_beside_the_target_is_never_followed() {
+        let dir = std::env::temp_dir().join("legolizer-atomic-symlink");
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let victim = dir.join("victim.txt");
+        std::fs::write(&victim, b"keep").unwrap();
+        // The old fixed temporary name, planted as a symlink.
+        std::os::unix::fs::symlink(&victim, dir.join("out.ldr.tmp-legolizer")).unwrap();
+        write_atomic(&dir.join("out.ldr"), b"model").unwrap();
+        assert_eq!(std::fs::read(&victim).unwrap(), b"keep");
+        assert_eq!(std::fs::read(dir.join("out.ldr")).unwrap(), b"model");
+    }
+
+    #[test]
+    fn outputs_are_checked_before_the_work() {
+        let dir = std::env::temp_dir().join("legolizer-atomic-check");
+        std::fs::create_dir_all(&dir).unwrap();
+        let input = dir.join("m.json");
+        std::fs::write(&input, b"{}").unwrap();
+        let e = check_output(&input, &[&input]).unwrap_err();
+        assert!(e.to_string().contains("is the input"), "{e}");
+        let e = check_output(&dir, &[]).unwrap_err();
+        assert!(e.to_string().contains("is a folder"), "{e}");
+        let e = check_output(&dir.join("no/such/x.ldr"), &[]).unwrap_err();
+        assert!(e.to_string().contains("does not exist"), "{e}");
+        assert!(check_output(&dir.join("x.ldr"), &[&input]).is_ok());
+    }
 }

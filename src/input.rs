@@ -25,7 +25,9 @@ pub enum InputError {
     Voxels(#[from] VoxelIoError),
 }
 
-pub fn load(path: &Path) -> Result<ModelInput, InputError> {
+/// Loads a mesh or voxel model; a voxel grid over `max_cells` cells (or the
+/// free memory) is refused before it is allocated.
+pub fn load(path: &Path, max_cells: u64) -> Result<ModelInput, InputError> {
     if !path.exists() {
         return Err(InputError::Missing { path: path.into() });
     }
@@ -40,7 +42,7 @@ pub fn load(path: &Path) -> Result<ModelInput, InputError> {
         return Ok(ModelInput::Mesh(mesh::load_obj(path)?));
     }
     match VoxelFormat::from_path(path) {
-        Some(format) => Ok(ModelInput::Voxels(io::read(path, format)?)),
+        Some(format) => Ok(ModelInput::Voxels(io::read(path, format, max_cells)?)),
         None => Err(InputError::UnknownFormat { path: path.into() }),
     }
 }

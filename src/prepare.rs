@@ -121,18 +121,8 @@ pub fn voxelize_input(
             Ok((v, stats, SurfaceSource::Mesh(mesh)))
         }
         ModelInput::Voxels(model) => {
+            // The reader checked the budget before it allocated the grid.
             let d = model.grid.dims().as_u64vec3();
-            let cells = d.x * d.y * d.z;
-            if cells > grid.max_cells {
-                return Err(grid_err(GridError::TooLarge {
-                    nx: d.x,
-                    ny: d.y,
-                    nz: d.z,
-                    cells,
-                    budget: grid.max_cells,
-                    mib: cells * 6 / (1 << 20),
-                }));
-            }
             let stats = InputStats {
                 from_voxels: true,
                 ..Default::default()
@@ -160,7 +150,7 @@ pub fn voxelize_input(
 /// All four steps, timed.
 pub fn prepare(path: &Path, settings: &Settings) -> Result<Prepared, PrepareError> {
     let mut times = StageTimes::default();
-    let input = times.time("load", || input::load(path))?;
+    let input = times.time("load", || input::load(path, settings.config.grid.max_cells))?;
     let (mut voxelized, stats, source) =
         times.time("voxelize", || voxelize_input(path, input, settings))?;
     let preprocessed = times.time("preprocess", || {

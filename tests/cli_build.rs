@@ -70,10 +70,10 @@ fn a_buildable_model_writes_every_file_and_exits_0() {
         "load",
         "voxelize",
         "preprocess",
+        "paint",
         "optimize",
         "refine",
         "order",
-        "write",
     ] {
         assert!(
             report["seconds_per_stage"][stage].is_number(),

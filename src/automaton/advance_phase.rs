@@ -1,7 +1,7 @@
 //! The end of a time step: count it, and after `max_iterations` steps put
 //! the best layer back and move to the next layer that has voxels.
 
-use super::ecs_grid::spawn_brick;
+use super::ecs_grid::{BrickQuery, brick_of, spawn_brick};
 use super::{CaClock, CaConfig, CaPhase, CaStep, LayerBest};
 use crate::brick::Occupancy;
 use bevy::prelude::*;
@@ -15,6 +15,7 @@ fn advance(
     mut clock: ResMut<CaClock>,
     config: Res<CaConfig>,
     best: Res<LayerBest>,
+    bricks: BrickQuery,
     mut occupancy: ResMut<Occupancy>,
 ) {
     clock.step += 1;
@@ -22,29 +23,20 @@ fn advance(
     if clock.step < config.optimizer.max_iterations {
         return;
     }
-    // Restore LM_bestLayer over its window.
-    let mut window = Vec::new();
-    for y in best.window_start.max(0)..=clock.layer {
-        window.extend(occupancy.bricks_in_layer(y));
-    }
-    window.sort_unstable();
-    window.dedup();
-    for e in window {
+    // Restore LM_bestLayer over its window: every brick reaching into it
+    // goes, cell by cell (a tall one may reach past the window), and the
+    // snapshot's bricks, which cover the same voxels, come back.
+    for e in best.window_bricks(&occupancy) {
+        let (p, d, c) = bricks
+            .get(e)
+            .expect("the pointer matrix points at live bricks");
+        occupancy.fill(brick_of(p, d, c).cells(), None);
         commands.entity(e).despawn();
-    }
-    for y in best.window_start.max(0)..=clock.layer {
-        clear_layer(&mut occupancy, y);
     }
     for &brick in &best.bricks {
         spawn_brick(&mut commands, &mut occupancy, brick);
     }
     next_layer(&mut clock, &occupancy);
-}
-
-fn clear_layer(occupancy: &mut Occupancy, y: i32) {
-    let d = occupancy.dims().as_ivec3();
-    let cells = (0..d.z).flat_map(move |z| (0..d.x).map(move |x| IVec3::new(x, y, z)));
-    occupancy.fill(cells, None);
 }
 
 /// Moves the clock to the next layer with bricks, or finishes.

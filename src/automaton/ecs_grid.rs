@@ -68,12 +68,15 @@ pub struct EcsStore<'a, 'w, 's> {
     edits: &'a mut BrickEdits<'w, 's>,
     fresh: HashMap<Entity, (Brick, u32)>,
     fails: HashMap<Entity, u32>,
+    /// The layer being optimized: new bricks reaching into it are active.
+    layer: i32,
 }
 
 impl<'a, 'w, 's> EcsStore<'a, 'w, 's> {
-    pub fn new(edits: &'a mut BrickEdits<'w, 's>) -> Self {
+    pub fn new(edits: &'a mut BrickEdits<'w, 's>, layer: i32) -> Self {
         Self {
             edits,
+            layer,
             fresh: HashMap::default(),
             fails: HashMap::default(),
         }
@@ -91,12 +94,15 @@ impl<'a, 'w, 's> EcsStore<'a, 'w, 's> {
         }
     }
 
+    /// Spawns a brick of this phase; it is active when it reaches into the
+    /// active layer (a split tall brick's pieces above and below are not,
+    /// so nothing outside the layer's snapshot window ever changes).
     fn spawn(&mut self, brick: Brick) -> Entity {
-        let entity = self
-            .edits
-            .commands
-            .spawn((BrickBundle::new(brick), ActiveLayer))
-            .id();
+        let mut commands = self.edits.commands.spawn(BrickBundle::new(brick));
+        if brick.pos.y <= self.layer && self.layer < brick.end().y {
+            commands.insert(ActiveLayer);
+        }
+        let entity = commands.id();
         self.edits.occupancy.fill(brick.cells(), Some(entity));
         self.fresh.insert(entity, (brick, 0));
         entity

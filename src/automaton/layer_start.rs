@@ -39,18 +39,19 @@ fn start_layer(
     for &e in &layer {
         commands.entity(e).insert(ActiveLayer);
     }
-    let window_start = clock.layer - (config.library.max_height() as i32 - 1);
-    let mut window = Vec::new();
-    for y in window_start.max(0)..=clock.layer {
-        window.extend(occupancy.bricks_in_layer(y));
-    }
-    window.sort_unstable();
-    window.dedup();
-    *best = LayerBest {
+    let reach = config.library.max_height() as i32 - 1;
+    let top = occupancy.dims().y as i32 - 1;
+    let mut snapshot = LayerBest {
         cost,
-        bricks: window.iter().map(|&e| grid_brick(&bricks, e)).collect(),
-        window_start,
+        bricks: Vec::new(),
+        window: ((clock.layer - reach).max(0), (clock.layer + reach).min(top)),
     };
+    snapshot.bricks = snapshot
+        .window_bricks(&occupancy)
+        .iter()
+        .map(|&e| grid_brick(&bricks, e))
+        .collect();
+    *best = snapshot;
 }
 
 fn grid_brick(bricks: &BrickQuery, e: Entity) -> crate::brick::Brick {

@@ -21,7 +21,7 @@ fn merge_split(
     mut stats: ResMut<StepStats>,
 ) {
     let opt = &config.optimizer;
-    let mut store = EcsStore::new(&mut edits);
+    let mut store = EcsStore::new(&mut edits, clock.layer);
     let mut outcome = MergeOutcome::default();
     for cluster in &clusters.0 {
         let roll = |pivot| {

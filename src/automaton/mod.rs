@@ -17,7 +17,7 @@ mod score_phase;
 
 pub use advance_phase::next_layer;
 
-use crate::brick::Brick;
+use crate::brick::{Brick, Occupancy};
 use crate::config::{BrickLibrary, OptimizerConfig};
 use bevy::ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
 use bevy::prelude::*;
@@ -67,13 +67,27 @@ pub struct CaClock {
 }
 
 /// The best state of the active layer seen so far (LM_bestLayer), over the
-/// bricks reaching into the layers a merge of this layer can touch.
+/// bricks reaching into the layers a merge of this layer can touch: with
+/// bricks up to `h` tall, the `h − 1` layers below and above it.
 #[derive(Resource, Debug, Clone, Default)]
 pub struct LayerBest {
     pub cost: f64,
     pub bricks: Vec<Brick>,
-    /// Lowest layer of the snapshot window.
-    pub window_start: i32,
+    /// Lowest and highest layer of the snapshot window.
+    pub window: (i32, i32),
+}
+
+impl LayerBest {
+    /// The bricks reaching into the window, each once.
+    pub fn window_bricks(&self, occupancy: &Occupancy) -> Vec<Entity> {
+        let mut found = Vec::new();
+        for y in self.window.0..=self.window.1 {
+            found.extend(occupancy.bricks_in_layer(y));
+        }
+        found.sort_unstable();
+        found.dedup();
+        found
+    }
 }
 
 /// Phase 2's result, consumed by phase 3.

@@ -36,13 +36,11 @@ fn score(
     stats.bricks_in_layer = active.iter().len();
     clock.cell_updates += stats.bricks_in_layer as u64;
     if cost < best.cost {
-        let mut window = Vec::new();
-        for y in best.window_start.max(0)..=clock.layer {
-            window.extend(occupancy.bricks_in_layer(y));
-        }
-        window.sort_unstable();
-        window.dedup();
         best.cost = cost;
-        best.bricks = window.into_iter().map(brick).collect();
+        best.bricks = best
+            .window_bricks(&occupancy)
+            .into_iter()
+            .map(brick)
+            .collect();
     }
 }

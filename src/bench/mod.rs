@@ -375,7 +375,8 @@ fn fidelity_table(
             for method in methods {
                 let mut s = settings(r, 1);
                 s.config.voxelize.method = method;
-                let input = crate::input::load(model).map_err(|e| e.to_string())?;
+                let input = crate::input::load(model, s.config.grid.max_cells)
+                    .map_err(|e| e.to_string())?;
                 let start = std::time::Instant::now();
                 let (mut voxelized, _, source) =
                     crate::prepare::voxelize_input(model, input, &s).map_err(|e| e.to_string())?;

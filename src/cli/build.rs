@@ -1,7 +1,7 @@
 //! `legolizer build`: the whole pipeline, then the files to build from.
 
 use super::{Outcome, Overrides, say};
-use crate::atomic_write::write_atomic;
+use crate::atomic_write::{OutputSet, check_output};
 use crate::automaton::CaClock;
 use crate::brick::{BrickColor, Layout, VoxelColors};
 use crate::config::Settings;
@@ -81,6 +81,25 @@ fn check_outputs(args: &BuildArgs) -> Result<ModelFormat, String> {
         {
             return Err(format!(
                 "{}: {flag} writes .{ext}\n  fix: name it something.{ext}",
+                p.display()
+            ));
+        }
+    }
+    // Every path is writable and none is the input or another output, so
+    // the set is written whole or not at all.
+    let outputs: Vec<&Path> = std::iter::once(args.output.as_path())
+        .chain(
+            [&args.parts, &args.bricklink, &args.report]
+                .into_iter()
+                .flatten()
+                .map(|p| p.as_path()),
+        )
+        .collect();
+    for (i, p) in outputs.iter().enumerate() {
+        check_output(p, &[&args.input]).map_err(|e| e.to_string())?;
+        if outputs[..i].contains(p) {
+            return Err(format!(
+                "{}: named for two outputs\n  fix: give each output its own file",
                 p.display()
             ));
         }
@@ -224,18 +243,14 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
         &settings.full_palette,
         default_color,
     );
-    let mut files: Vec<(&Path, String)> = vec![(&args.output, model)];
+    let mut files = OutputSet::default();
+    files.add(&args.output, model.into_bytes());
     if let Some(p) = &args.parts {
-        files.push((p, to_csv(&parts)));
+        files.add(p, to_csv(&parts).into_bytes());
     }
     if let Some(p) = &args.bricklink {
-        files.push((p, to_bricklink_xml(&parts)));
+        files.add(p, to_bricklink_xml(&parts).into_bytes());
     }
-    let write_start = std::time::Instant::now();
-    for (path, text) in &files {
-        write_atomic(path, text.as_bytes()).map_err(|e| e.to_string())?;
-    }
-    times.record("write", write_start.elapsed());
     if let Some(p) = &args.report {
         let report = report_json(&ReportInput {
             input: &args.input,
@@ -250,12 +265,15 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
             times: &times,
         });
         let text = serde_json::to_string_pretty(&report).expect("report serializes");
-        write_atomic(p, text.as_bytes()).map_err(|e| e.to_string())?;
-        files.push((p, String::new()));
+        files.add(p, text.into_bytes());
     }
+    let written: Vec<PathBuf> = files.paths().map(Path::to_path_buf).collect();
+    let write_start = std::time::Instant::now();
+    files.commit().map_err(|e| e.to_string())?;
+    times.record("write", write_start.elapsed());
 
     for w in &paint.warnings {
-        eprintln!("warning: {w}");
+        super::warn_line!("warning: {w}");
     }
     say!("{}", super::voxelize::summary(&args.input, &prepared));
     say!("{}", stats.table(&weights));
@@ -291,7 +309,7 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
         plan.diagnosis.weak_points.len()
     );
     say!("time: {} (total {:.1} ms)", times, times.total() * 1e3);
-    for (path, _) in &files {
+    for path in &written {
         say!("wrote {}", path.display());
     }
     say!("{}", plan.diagnosis.summary());

@@ -26,6 +26,16 @@ macro_rules! say {
 }
 pub(crate) use say;
 
+/// Prints a line to stderr, ignoring a failure to write (stderr on a full
+/// disk must not turn an error into a panic).
+macro_rules! warn_line {
+    ($($arg:tt)*) => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stderr().lock(), $($arg)*);
+    }};
+}
+pub(crate) use warn_line;
+
 #[derive(Parser, Debug)]
 #[command(
     name = "legolizer",
@@ -153,7 +163,7 @@ impl Overrides {
             settings.use_inventory(path).map_err(|e| e.to_string())?;
         }
         for w in &settings.warnings {
-            eprintln!("warning: {w}");
+            warn_line!("warning: {w}");
         }
         Ok(settings)
     }
@@ -184,7 +194,7 @@ pub fn run() -> ExitCode {
         Ok(Outcome::Success) => ExitCode::SUCCESS,
         Ok(Outcome::NotBuildable) => ExitCode::from(3),
         Err(message) => {
-            eprintln!("error: {message}");
+            warn_line!("error: {message}");
             ExitCode::FAILURE
         }
     }

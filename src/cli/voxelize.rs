@@ -20,10 +20,11 @@ pub(super) fn voxelize(
             output.display()
         )
     })?;
+    crate::atomic_write::check_output(output, &[input]).map_err(|e| e.to_string())?;
     let settings = overrides.settings()?;
     let mut prepared = prepare(input, &settings).map_err(|e| e.to_string())?;
     for w in &prepared.paint.warnings {
-        eprintln!("warning: {w}");
+        super::warn_line!("warning: {w}");
     }
     let grid = match stage {
         VoxelStage::Raw => &prepared.voxelized.raw,

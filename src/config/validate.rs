@@ -10,6 +10,11 @@ use std::path::Path;
 /// The largest resolution accepted; beyond this the automaton alone would
 /// run for hours, whatever the memory guard says.
 pub const MAX_RESOLUTION: u32 = 2048;
+/// The most time steps per layer (and failed merges before a split).
+const MAX_ITERATIONS: u32 = 10_000;
+/// The most connect rounds, window searches, reinforcements and bricks
+/// per step.
+const MAX_CONNECT_WORK: u32 = 100_000;
 
 pub fn check_pipeline(
     config: &PipelineConfig,
@@ -75,6 +80,56 @@ pub fn check_pipeline(
             "max_iterations is 0: no layer would be optimized",
             "use the seed's 98",
         ));
+    }
+    // Every count that bounds a loop has a ceiling, so no config runs for
+    // days: far past anything that changes a result.
+    let counts = [
+        (
+            "max_iterations",
+            opt.max_iterations,
+            MAX_ITERATIONS,
+            "the seed's 98",
+        ),
+        (
+            "merge_fail_limit",
+            opt.merge_fail_limit,
+            MAX_ITERATIONS,
+            "the seed's 11",
+        ),
+        (
+            "max_rounds",
+            config.connect.max_rounds,
+            MAX_CONNECT_WORK,
+            "500",
+        ),
+        (
+            "max_searches",
+            config.connect.max_searches,
+            MAX_CONNECT_WORK,
+            "300",
+        ),
+        (
+            "max_reinforcements",
+            config.connect.max_reinforcements,
+            MAX_CONNECT_WORK,
+            "100",
+        ),
+        (
+            "bricks_per_step",
+            config.instruct.bricks_per_step,
+            MAX_CONNECT_WORK,
+            "8",
+        ),
+    ];
+    for (name, value, most, usual) in counts {
+        if value > most {
+            return Err(ConfigError::new(
+                file,
+                at(name),
+                format!("{name} is {value}, over the limit of {most}"),
+                format!("use at most {most}; the default is {usual}"),
+            ));
+        }
     }
     let weights = [
         ("num_bricks", opt.weights.num_bricks),

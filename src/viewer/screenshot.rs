@@ -54,7 +54,9 @@ fn shoot(
         // Frame times after the run settled (the last half), for the record.
         let tail = &plan.frame_seconds[plan.frame_seconds.len() / 2..];
         let mean = tail.iter().sum::<f32>() / tail.len().max(1) as f32;
-        println!(
+        use std::io::Write;
+        let _ = writeln!(
+            std::io::stdout().lock(),
             "screenshot {}: {} frames, {} bricks, mean frame time {:.1} ms over the last {}",
             plan.path.display(),
             plan.frame,

@@ -43,7 +43,8 @@ fn show_source(
         return;
     };
     // Voxel inputs have no mesh to show.
-    let Ok(ModelInput::Mesh(mut mesh)) = input::load(&request.input) else {
+    let max_cells = request.settings.config.grid.max_cells;
+    let Ok(ModelInput::Mesh(mut mesh)) = input::load(&request.input, max_cells) else {
         return;
     };
     to_y_up(&mut mesh, request.settings.config.grid.up);

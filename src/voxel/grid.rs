@@ -17,7 +17,7 @@ pub struct GridSpec {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum GridError {
     #[error(
-        "a {nx}x{ny}x{nz} grid has {cells} cells, over the budget of {budget} (about {mib} MiB per grid)\n  fix: lower --resolution or raise grid.max_cells in the config"
+        "a {nx}x{ny}x{nz} grid has {cells} cells, over the budget of {budget} (a run would take about {mib} MiB)\n  fix: lower --resolution or raise grid.max_cells in the config"
     )]
     TooLarge {
         nx: u64,
@@ -26,6 +26,16 @@ pub enum GridError {
         cells: u64,
         budget: u64,
         mib: u64,
+    },
+    #[error(
+        "a {nx}x{ny}x{nz} grid would take about {mib} MiB, but only {free_mib} MiB are free\n  fix: lower --resolution"
+    )]
+    OutOfMemory {
+        nx: u64,
+        ny: u64,
+        nz: u64,
+        mib: u64,
+        free_mib: u64,
     },
     #[error("the model has no extent (all its vertices coincide)\n  fix: check the input file")]
     NoExtent,
@@ -56,17 +66,7 @@ impl GridSpec {
             count(extent.y, voxel_size.y),
             count(extent.z, voxel_size.z),
         );
-        let cells = nx * ny * nz;
-        if cells > max_cells {
-            return Err(GridError::TooLarge {
-                nx,
-                ny,
-                nz,
-                cells,
-                budget: max_cells,
-                mib: cells * 6 / (1 << 20),
-            });
-        }
+        super::budget::check_cells([nx, ny, nz], max_cells)?;
         let dims = UVec3::new(nx as u32, ny as u32, nz as u32);
         let origin = (lo + hi) * 0.5 - dims.as_dvec3() * voxel_size * 0.5;
         Ok(Self {

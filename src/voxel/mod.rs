@@ -5,6 +5,7 @@
 //! write any of them and the viewer can compare them.
 
 pub mod box_sat;
+pub mod budget;
 pub mod components;
 pub mod fidelity;
 pub mod grid;

@@ -1,7 +1,8 @@
 //! The binvox format: a text header, then run-length encoded bytes with x
 //! slowest, then z, and y fastest. Non-cubic dims are written as they are.
 
-use super::VoxelModel;
+use super::{ReadError, VoxelModel};
+use crate::voxel::budget::check_cells;
 use crate::voxel::grid::{GridSpec, VoxelGrid};
 use glam::{DVec3, UVec3};
 
@@ -37,7 +38,7 @@ pub fn encode(model: &VoxelModel) -> Vec<u8> {
     out
 }
 
-pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
+pub(super) fn parse(bytes: &[u8], max_cells: u64) -> Result<VoxelModel, ReadError> {
     let mut pos = 0;
     let mut next_line = || -> Result<String, String> {
         let end = bytes[pos..]
@@ -62,12 +63,10 @@ pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
                 let v: Vec<u32> = words
                     .map(|w| w.parse().map_err(|_| format!("bad dim `{w}`")))
                     .collect::<Result<_, _>>()?;
-                if v.len() != 3
-                    || v.contains(&0)
-                    || v.iter().map(|&x| x as u64).product::<u64>() > 1 << 30
-                {
-                    return Err(format!("bad dim line `{line}`"));
+                if v.len() != 3 || v.contains(&0) {
+                    return Err(format!("bad dim line `{line}`").into());
                 }
+                check_cells([v[0] as u64, v[1] as u64, v[2] as u64], max_cells)?;
                 // Header order is depth (x), width (z), height (y).
                 dims = Some(UVec3::new(v[0], v[2], v[1]));
             }
@@ -75,8 +74,10 @@ pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
                 let v: Vec<f64> = words
                     .map(|w| w.parse().map_err(|_| format!("bad translate `{w}`")))
                     .collect::<Result<_, _>>()?;
-                if v.len() != 3 {
-                    return Err(format!("bad translate line `{line}`"));
+                if v.len() != 3 || v.iter().any(|t| !t.is_finite()) {
+                    return Err(
+                        format!("bad translate line `{line}`: give three finite numbers").into(),
+                    );
                 }
                 translate = DVec3::new(v[0], v[1], v[2]);
             }
@@ -88,7 +89,7 @@ pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
                     .ok_or_else(|| format!("bad scale line `{line}`"))?;
             }
             Some("data") => break,
-            _ => return Err(format!("unexpected header line `{line}`")),
+            _ => return Err(format!("unexpected header line `{line}`").into()),
         }
     }
     let dims = dims.ok_or("no `dim` line")?;
@@ -100,7 +101,7 @@ pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
             return Err("the data ends in the middle of a run".into());
         };
         if *value > 1 {
-            return Err(format!("run value {value} is neither 0 nor 1"));
+            return Err(format!("run value {value} is neither 0 nor 1").into());
         }
         for _ in 0..*count {
             if n >= total {
@@ -118,7 +119,7 @@ pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
         }
     }
     if n != total {
-        return Err(format!("the data holds {n} voxels, the dims {total}"));
+        return Err(format!("the data holds {n} voxels, the dims {total}").into());
     }
     let voxel_size = DVec3::splat(scale / dims.max_element() as f64);
     Ok(VoxelModel::uncolored(

@@ -9,7 +9,8 @@
 //! `colors`, when present, has one entry per cell: its sRGB colour, or
 //! `null` for a cell without one. Files without it are read as before.
 
-use super::VoxelModel;
+use super::{ReadError, VoxelModel};
+use crate::voxel::budget::check_cells;
 use crate::voxel::grid::{GridSpec, VoxelGrid};
 use bevy::platform::collections::HashMap;
 use glam::{DVec3, UVec3};
@@ -43,19 +44,13 @@ pub fn encode(model: &VoxelModel) -> Vec<u8> {
     serde_json::to_vec(&doc).expect("voxel JSON serializes")
 }
 
-pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
+pub(super) fn parse(bytes: &[u8], max_cells: u64) -> Result<VoxelModel, ReadError> {
     let doc: VoxelJson = serde_json::from_slice(bytes).map_err(|e| e.to_string())?;
     let dims = UVec3::from_array(doc.dims);
     if dims.cmpeq(UVec3::ZERO).any() {
-        return Err(format!("dims {:?} has a zero side", doc.dims));
+        return Err(format!("dims {:?} has a zero side", doc.dims).into());
     }
-    let cells = dims.x as u64 * dims.y as u64 * dims.z as u64;
-    if cells > 1 << 30 {
-        return Err(format!(
-            "dims {:?} is absurdly large ({cells} cells)",
-            doc.dims
-        ));
-    }
+    check_cells(dims.as_u64vec3().to_array(), max_cells)?;
     let voxel_size = DVec3::from_array(doc.voxel_size);
     if !voxel_size.is_finite()
         || voxel_size.min_element() <= 0.0
@@ -70,7 +65,8 @@ pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
             "colors has {} entries but cells has {}: give one colour (or null) per cell",
             colors.len(),
             doc.cells.len()
-        ));
+        )
+        .into());
     }
     let mut grid = VoxelGrid::new(dims);
     let mut colors = HashMap::new();
@@ -81,7 +77,8 @@ pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
                 "cell {n} at {:?} is outside dims {:?}",
                 c.to_array(),
                 doc.dims
-            ));
+            )
+            .into());
         }
         grid.set(c, true);
         if let Some(rgb) = doc.colors.as_ref().and_then(|cs| cs[n]) {

@@ -3,17 +3,19 @@
 //! never a mirror. Each voxel's colour is its palette entry, from the
 //! file's own palette or MagicaVoxel's default one when it has none.
 
-use super::VoxelModel;
+use super::{ReadError, VoxelModel};
+use crate::voxel::budget::check_cells;
 use crate::voxel::grid::{GridSpec, VoxelGrid};
 use bevy::platform::collections::HashMap;
 use glam::UVec3;
 
-pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
+pub(super) fn parse(bytes: &[u8], max_cells: u64) -> Result<VoxelModel, ReadError> {
+    check_chunks(bytes, max_cells)?;
     let data = dot_vox::load_bytes(bytes).map_err(str::to_string)?;
     let model = data.models.first().ok_or("the file holds no model")?;
     let (sx, sy, sz) = (model.size.x, model.size.y, model.size.z);
     if sx == 0 || sy == 0 || sz == 0 {
-        return Err(format!("model size {sx}x{sy}x{sz} has a zero side"));
+        return Err(format!("model size {sx}x{sy}x{sz} has a zero side").into());
     }
     let dims = UVec3::new(sx, sz, sy);
     let mut grid = VoxelGrid::new(dims);
@@ -23,7 +25,8 @@ pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
         if x >= sx || y >= sy || z >= sz {
             return Err(format!(
                 "voxel ({x}, {y}, {z}) lies outside the model size {sx}x{sy}x{sz}"
-            ));
+            )
+            .into());
         }
         let cell = UVec3::new(x, z, sy - 1 - y);
         grid.set(cell, true);
@@ -45,6 +48,80 @@ pub fn parse(bytes: &[u8]) -> Result<VoxelModel, String> {
         grid,
         colors,
     })
+}
+
+/// Walks the file's chunks before any parser allocates for them: every
+/// chunk must fit in its parent, every `SIZE` must pass the memory guard
+/// and every `XYZI` must hold the voxels it counts. Counts are checked in
+/// 64 bits, so none can wrap.
+fn check_chunks(bytes: &[u8], max_cells: u64) -> Result<(), ReadError> {
+    let word = |at: usize| -> Result<u32, ReadError> {
+        bytes
+            .get(at..at + 4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .ok_or_else(|| ReadError::from("the file ends inside a chunk header"))
+    };
+    if bytes.get(0..4) != Some(b"VOX ") {
+        return Err("missing the `VOX ` magic".into());
+    }
+    // (start, end) of the chunk lists still to walk: first, MAIN alone.
+    let mut lists = vec![(8usize, bytes.len())];
+    while let Some((mut at, end)) = lists.pop() {
+        while at < end {
+            if at + 12 > end {
+                return Err(format!("a chunk header at byte {at} runs past its parent").into());
+            }
+            let id = &bytes[at..at + 4];
+            let content = word(at + 4)? as u64;
+            let children = word(at + 8)? as u64;
+            let body = at as u64 + 12;
+            let stop = body + content + children;
+            if stop > end as u64 {
+                return Err(format!(
+                    "chunk `{}` at byte {at} claims {} bytes, past the end of its parent at byte {end}",
+                    String::from_utf8_lossy(id),
+                    content + children
+                )
+                .into());
+            }
+            let body = body as usize;
+            match id {
+                b"SIZE" => {
+                    if content < 12 {
+                        return Err(format!("SIZE chunk at byte {at} is too short").into());
+                    }
+                    let size = [word(body)?, word(body + 4)?, word(body + 8)?];
+                    if size.contains(&0) {
+                        return Err(format!(
+                            "model size {}x{}x{} has a zero side",
+                            size[0], size[1], size[2]
+                        )
+                        .into());
+                    }
+                    check_cells(size.map(u64::from), max_cells)?;
+                }
+                b"XYZI" => {
+                    let n = if content >= 4 {
+                        word(body)? as u64
+                    } else {
+                        u64::MAX
+                    };
+                    if n.saturating_mul(4).saturating_add(4) > content {
+                        return Err(format!(
+                            "XYZI chunk at byte {at} counts {n} voxels in {content} bytes"
+                        )
+                        .into());
+                    }
+                }
+                _ => {}
+            }
+            if children > 0 {
+                lists.push((body + content as usize, stop as usize));
+            }
+            at = stop as usize;
+        }
+    }
+    Ok(())
 }
 
 pub fn encode(model: &VoxelModel) -> Result<Vec<u8>, String> {

@@ -5,7 +5,7 @@ mod binvox;
 mod json;
 mod magica;
 
-use super::grid::{GridSpec, VoxelGrid};
+use super::grid::{GridError, GridSpec, VoxelGrid};
 use bevy::platform::collections::HashMap;
 use glam::UVec3;
 use std::path::{Path, PathBuf};
@@ -50,6 +50,33 @@ impl VoxelFormat {
     }
 }
 
+/// Why a reader refused its bytes.
+#[derive(Debug)]
+pub(crate) enum ReadError {
+    /// Not a valid file of the format.
+    Bad(String),
+    /// A valid file whose grid the memory guard refuses.
+    Grid(GridError),
+}
+
+impl From<String> for ReadError {
+    fn from(s: String) -> Self {
+        Self::Bad(s)
+    }
+}
+
+impl From<&str> for ReadError {
+    fn from(s: &str) -> Self {
+        Self::Bad(s.to_string())
+    }
+}
+
+impl From<GridError> for ReadError {
+    fn from(e: GridError) -> Self {
+        Self::Grid(e)
+    }
+}
+
 #[derive(Debug, thiserror::Error)]
 pub enum VoxelIoError {
     #[error("{path}: cannot read: {reason}\n  fix: check the path")]
@@ -61,6 +88,8 @@ pub enum VoxelIoError {
         reason: String,
         fix: &'static str,
     },
+    #[error("{path}: {source}")]
+    TooLarge { path: PathBuf, source: GridError },
     #[error("{path}: {reason}\n  fix: {fix}")]
     Unwritable {
         path: PathBuf,
@@ -69,21 +98,29 @@ pub enum VoxelIoError {
     },
 }
 
-pub fn read(path: &Path, format: VoxelFormat) -> Result<VoxelModel, VoxelIoError> {
+/// Reads a voxel file; a grid over `max_cells` cells, or over the free
+/// memory, is refused before it is allocated.
+pub fn read(path: &Path, format: VoxelFormat, max_cells: u64) -> Result<VoxelModel, VoxelIoError> {
     let bytes = std::fs::read(path).map_err(|e| VoxelIoError::Read {
         path: path.into(),
         reason: e.to_string(),
     })?;
     let parsed = match format {
-        VoxelFormat::Json => json::parse(&bytes),
-        VoxelFormat::MagicaVoxel => magica::parse(&bytes),
-        VoxelFormat::Binvox => binvox::parse(&bytes),
+        VoxelFormat::Json => json::parse(&bytes, max_cells),
+        VoxelFormat::MagicaVoxel => magica::parse(&bytes, max_cells),
+        VoxelFormat::Binvox => binvox::parse(&bytes, max_cells),
     };
-    parsed.map_err(|reason| VoxelIoError::Parse {
-        path: path.into(),
-        format: format.name(),
-        reason,
-        fix: format.fix(),
+    parsed.map_err(|e| match e {
+        ReadError::Bad(reason) => VoxelIoError::Parse {
+            path: path.into(),
+            format: format.name(),
+            reason,
+            fix: format.fix(),
+        },
+        ReadError::Grid(source) => VoxelIoError::TooLarge {
+            path: path.into(),
+            source,
+        },
     })
 }
 

@@ -1,0 +1,193 @@
+//! A bounded, reproducible fuzz of every front end: each seed input is
+//! mutated a few hundred times (flipped, inserted and deleted bytes,
+//! truncations, repeated spans, numbers swapped for extremes) from a fixed
+//! seed, and each parser must answer with a value or an error, never a
+//! panic. A crash found here is a reproducer: its seed and case number
+//! are in the failure message.
+
+use legolizer::config::{Settings, load_inventory};
+use legolizer::mesh::load_obj;
+use legolizer::voxel::io::{self, VoxelFormat};
+use rand::rngs::Xoshiro256PlusPlus;
+use rand::{RngExt, SeedableRng};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::path::{Path, PathBuf};
+
+const CASES: u64 = 1000;
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join("legolizer-fuzz").join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+const EXTREMES: [&str; 8] = [
+    "0",
+    "-1",
+    "4294967295",
+    "18446744073709551615",
+    "1e308",
+    "nan",
+    "-0",
+    "65536",
+];
+
+/// One mutation of `input`, chosen by `rng`.
+fn mutate(input: &[u8], rng: &mut Xoshiro256PlusPlus) -> Vec<u8> {
+    let mut out = input.to_vec();
+    for _ in 0..rng.random_range(1..4) {
+        let len = out.len().max(1);
+        let at = rng.random_range(0..len);
+        match rng.random_range(0..6) {
+            0 if !out.is_empty() => {
+                let i = at.min(out.len() - 1);
+                out[i] ^= 1 << rng.random_range(0..8);
+            }
+            1 => out.insert(at.min(out.len()), rng.random()),
+            2 if !out.is_empty() => {
+                let end = (at + rng.random_range(1..16)).min(out.len());
+                out.drain(at.min(end)..end);
+            }
+            3 => out.truncate(at),
+            4 if !out.is_empty() => {
+                let end = (at + rng.random_range(1..32)).min(out.len());
+                let span = out[at.min(end)..end].to_vec();
+                let to = rng.random_range(0..=out.len());
+                out.splice(to..to, span);
+            }
+            _ => {
+                // A number in the text becomes an extreme one.
+                let text = String::from_utf8_lossy(&out).to_string();
+                let starts: Vec<usize> = text
+                    .char_indices()
+                    .filter(|(i, c)| {
+                        c.is_ascii_digit() && (*i == 0 || !text.as_bytes()[i - 1].is_ascii_digit())
+                    })
+                    .map(|(i, _)| i)
+                    .collect();
+                if let Some(&s) = starts.get(rng.random_range(0..starts.len().max(1))) {
+                    let e = text[s..]
+                        .find(|c: char| !c.is_ascii_digit())
+                        .map_or(text.len(), |n| s + n);
+                    let pick = EXTREMES[rng.random_range(0..EXTREMES.len())];
+                    out = format!("{}{pick}{}", &text[..s], &text[e..]).into_bytes();
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Feeds `CASES` mutations of `seed_input`, written to `file`, to `parse`.
+fn fuzz(name: &str, seed_input: &[u8], file: &Path, parse: impl Fn(&Path)) {
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(0x1E60 ^ name.len() as u64);
+    for case in 0..CASES {
+        let bytes = mutate(seed_input, &mut rng);
+        std::fs::write(file, &bytes).unwrap();
+        let outcome = catch_unwind(AssertUnwindSafe(|| parse(file)));
+        assert!(
+            outcome.is_ok(),
+            "{name}: case {case} panicked on {} bytes: {:?}",
+            bytes.len(),
+            String::from_utf8_lossy(&bytes[..bytes.len().min(200)])
+        );
+    }
+}
+
+fn asset(name: &str) -> Vec<u8> {
+    std::fs::read(
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("assets/models")
+            .join(name),
+    )
+    .unwrap()
+}
+
+#[test]
+fn obj_and_mtl() {
+    let dir = scratch("obj");
+    std::fs::write(dir.join("figure.mtl"), asset("figure.mtl")).unwrap();
+    fuzz("obj", &asset("figure.obj"), &dir.join("m.obj"), |p| {
+        let _ = load_obj(p);
+    });
+    let obj = dir.join("figure.obj");
+    std::fs::write(&obj, asset("figure.obj")).unwrap();
+    fuzz("mtl", &asset("figure.mtl"), &dir.join("figure.mtl"), |_| {
+        let _ = load_obj(&obj);
+    });
+}
+
+#[test]
+fn voxel_files() {
+    let dir = scratch("voxels");
+    let budget = 1 << 22;
+    fuzz("vox", &asset("toadstool.vox"), &dir.join("m.vox"), |p| {
+        let _ = io::read(p, VoxelFormat::MagicaVoxel, budget);
+    });
+    let model = io::read(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models/toadstool.vox"),
+        VoxelFormat::MagicaVoxel,
+        budget,
+    )
+    .unwrap();
+    for (format, ext) in [(VoxelFormat::Binvox, "binvox"), (VoxelFormat::Json, "json")] {
+        let bytes = io::encode(&model, format, Path::new("x")).unwrap();
+        fuzz(ext, &bytes, &dir.join(format!("m.{ext}")), |p| {
+            let _ = io::read(p, format, budget);
+        });
+    }
+}
+
+#[test]
+fn config_library_palette_and_inventories() {
+    let dir = scratch("config");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let config = std::fs::read(root.join("config/default.ron")).unwrap();
+    std::fs::create_dir_all(dir.join("bricks")).unwrap();
+    std::fs::write(
+        dir.join("bricks/basic.ron"),
+        std::fs::read(root.join("config/bricks/basic.ron")).unwrap(),
+    )
+    .unwrap();
+    fuzz("config", &config, &dir.join("c.ron"), |p| {
+        let _ = Settings::load(p);
+    });
+    let cfg = dir.join("lib-test.ron");
+    std::fs::write(&cfg, &config).unwrap();
+    fuzz(
+        "library",
+        &std::fs::read(root.join("config/bricks/basic.ron")).unwrap(),
+        &dir.join("bricks/basic.ron"),
+        |_| {
+            let _ = Settings::load(&cfg);
+        },
+    );
+    let settings = Settings::embedded_default();
+    let palette_cfg = dir.join("palette-test.ron");
+    std::fs::write(
+        &palette_cfg,
+        String::from_utf8(config.clone())
+            .unwrap()
+            .replace("palette: None,", "palette: \"p.ron\","),
+    )
+    .unwrap();
+    fuzz(
+        "palette",
+        &std::fs::read(root.join("config/colors/lego-solid.ron")).unwrap(),
+        &dir.join("p.ron"),
+        |_| {
+            let _ = Settings::load(&palette_cfg);
+        },
+    );
+    let inventories: [(&str, Vec<u8>); 3] = [
+        ("ron", std::fs::read(root.join("config/inventories/lego-5623x2.ron")).unwrap()),
+        ("csv", b"Part,Color,Quantity,Is Spare\n3001,4,12,False\n3004,15,3,False\n3023,4,8,False\n".to_vec()),
+        ("xml", b"<INVENTORY>\n<ITEM><ITEMTYPE>P</ITEMTYPE><ITEMID>3004</ITEMID><COLOR>5</COLOR><MINQTY>7</MINQTY></ITEM>\n</INVENTORY>\n".to_vec()),
+    ];
+    for (ext, bytes) in inventories {
+        fuzz(ext, &bytes, &dir.join(format!("inv.{ext}")), |p| {
+            let _ = load_inventory(p, &settings.library, &settings.full_palette);
+        });
+    }
+}

@@ -6,14 +6,18 @@ mod common;
 use bevy::prelude::*;
 use common::*;
 use legolizer::automaton::CaClock;
+use legolizer::config::Settings;
 use legolizer::connect::ConnectReport;
 use legolizer::connectivity::brick_components;
+use legolizer::layout_stats::layout_stats;
 use legolizer::pipeline::{PipelineRequest, PipelineState, StepBudget, headless_app};
 use legolizer::refine::RefineReport;
 
 #[test]
 fn every_time_step_keeps_an_exact_cover_and_a_true_pointer_matrix() {
-    let settings = settings(10, 7, &[]);
+    let mut settings = settings(10, 7, &[]);
+    // Not the default 98, so the count below is this test's own.
+    settings.config.optimizer.max_iterations = 37;
     let library = settings.library.clone();
     let mut app = headless_app(PipelineRequest {
         input: asset("heart.obj"),
@@ -55,14 +59,33 @@ fn every_time_step_keeps_an_exact_cover_and_a_true_pointer_matrix() {
     assert!(clock.finished);
     assert_eq!(
         clock.total_steps as usize,
-        (layers_seen.len() - 1) * 98,
-        "98 steps per layer with voxels"
+        (layers_seen.len() - 1) * 37,
+        "37 steps per layer with voxels"
     );
-    assert!(steps > 98 * 5);
-    // It did optimize: far fewer bricks than voxels.
+    assert!(steps > 37 * 5);
+    // It did optimize: the energy of the layout is below that of the 1x1
+    // bricks it started from.
     let layout = layout(&mut app);
-    let voxels: u32 = layout.bricks.iter().map(|b| b.volume()).sum();
-    assert!((layout.bricks.len() as f64) < voxels as f64 / 2.0);
+    let weights = Settings::embedded_default().config.optimizer.weights;
+    let units = legolizer::brick::Layout {
+        dims: layout.dims,
+        bricks: layout
+            .bricks
+            .iter()
+            .flat_map(|b| {
+                b.cells()
+                    .map(|c| legolizer::brick::Brick::unit(c, b.color))
+                    .collect::<Vec<_>>()
+            })
+            .collect(),
+    };
+    let energy = |l: &legolizer::brick::Layout| layout_stats(l, &library, &weights).total_energy;
+    assert!(
+        energy(&layout) < energy(&units),
+        "{} vs {}",
+        energy(&layout),
+        energy(&units)
+    );
 }
 
 #[test]

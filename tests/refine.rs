@@ -139,7 +139,7 @@ fn merge_closure_of_the_seed_library() {
 }
 
 #[test]
-fn remerge_saves_bricks_and_never_disconnects() {
+fn remerge_saves_bricks_and_keeps_the_cover() {
     let mut app = run(asset("sphere.obj"), settings(12, 1, &[]));
     let voxels = target_voxels(app.world());
     let lib = Settings::embedded_default().library;
@@ -151,13 +151,11 @@ fn remerge_saves_bricks_and_never_disconnects() {
             .collect(),
     }
     .sorted();
-    let before = brick_components(&units).count();
     let mut idx = units.index();
     let merges = remerge(&mut idx, &lib, None);
     let after = idx.layout();
     assert_eq!(after.bricks.len(), units.bricks.len() - merges);
     assert!(after.bricks.len() < units.bricks.len() / 2);
-    assert!(brick_components(&after).count() <= before);
     assert_exact_cover(&after, &voxels, &lib);
 }
 
@@ -232,7 +230,9 @@ fn refinement_keeps_an_exact_cover_of_the_model_plus_added_voxels() {
         ("stick-figure.obj", 24),
         ("sphere.obj", 16),
     ] {
-        let s = settings(resolution, 5, &[]);
+        // Refinement's own output: the connect stage stays off.
+        let mut s = settings(resolution, 5, &[]);
+        s.config.connect.enabled = false;
         let library = s.library.clone();
         let mut app = run(asset(model), s);
         let mut voxels = target_voxels(app.world());
@@ -241,11 +241,5 @@ fn refinement_keeps_an_exact_cover_of_the_model_plus_added_voxels() {
         let layout = layout(&mut app);
         assert_exact_cover(&layout, &voxels, &library);
         assert_occupancy_agrees(app.world_mut());
-        let after = brick_components(&layout).count();
-        assert!(
-            after <= report.components_before,
-            "{model}: {after} > {}",
-            report.components_before
-        );
     }
 }

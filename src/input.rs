@@ -1,5 +1,8 @@
-//! Loading what the user points the tool at: a mesh or a voxel model.
+//! Loading what the user points the tool at: a mesh (OBJ, STL, PLY,
+//! glTF/GLB) or a voxel model (MagicaVoxel `.vox`, `.binvox`, JSON), by
+//! extension.
 
+use crate::config::UpAxis;
 use crate::mesh::{self, MeshError, TriangleMesh};
 use crate::voxel::io::{self, VoxelFormat, VoxelIoError, VoxelModel};
 use std::path::{Path, PathBuf};
@@ -7,17 +10,32 @@ use std::path::{Path, PathBuf};
 /// A loaded input, before voxelization.
 #[derive(Debug, Clone)]
 pub enum ModelInput {
-    Mesh(TriangleMesh),
+    /// A mesh and the axis that points up by its format's convention.
+    Mesh(TriangleMesh, UpAxis),
     Voxels(VoxelModel),
 }
+
+/// The extensions `load` reads, for messages.
+pub const SUPPORTED: &str =
+    ".obj, .stl, .ply, .gltf, .glb (meshes), .vox, .binvox, .json (voxel models)";
+
+/// What `load` needs besides the path.
+#[derive(Debug, Clone, Copy)]
+pub struct LoadOptions<'a> {
+    /// The memory guard's cell budget for voxel files.
+    pub max_cells: u64,
+    /// Only the object (OBJ group, glTF node, `.vox` model) of this name.
+    pub object: Option<&'a str>,
+}
+
+/// The largest mesh file read.
+const MAX_MESH_BYTES: u64 = 2 << 30;
 
 #[derive(Debug, thiserror::Error)]
 pub enum InputError {
     #[error("{path}: no such file\n  fix: check the path; the sample models are in assets/models/")]
     Missing { path: PathBuf },
-    #[error(
-        "{path}: unsupported file type\n  fix: give a mesh (.obj) or a voxel model (.vox, .binvox, .json)"
-    )]
+    #[error("{path}: unsupported file type\n  fix: give one of {SUPPORTED}")]
     UnknownFormat { path: PathBuf },
     #[error(transparent)]
     Mesh(#[from] MeshError),
@@ -25,24 +43,81 @@ pub enum InputError {
     Voxels(#[from] VoxelIoError),
 }
 
-/// Loads a mesh or voxel model; a voxel grid over `max_cells` cells (or the
+/// Loads a mesh or voxel model; a voxel grid over the cell budget (or the
 /// free memory) is refused before it is allocated.
-pub fn load(path: &Path, max_cells: u64) -> Result<ModelInput, InputError> {
+pub fn load(path: &Path, options: LoadOptions) -> Result<ModelInput, InputError> {
     if !path.exists() {
         return Err(InputError::Missing { path: path.into() });
     }
     if path.is_dir() {
         return Err(MeshError::Directory { path: path.into() }.into());
     }
-    let is_obj = path
+    let ext = path
         .extension()
         .and_then(|e| e.to_str())
-        .is_some_and(|e| e.eq_ignore_ascii_case("obj"));
-    if is_obj {
-        return Ok(ModelInput::Mesh(mesh::load_obj(path)?));
+        .map(str::to_ascii_lowercase)
+        .unwrap_or_default();
+    let mesh = |load: fn(&Path, &[u8], Option<&str>) -> Result<TriangleMesh, MeshError>, up| {
+        let bytes = read_mesh(path)?;
+        let mesh = load(path, &bytes, options.object)?;
+        if mesh.triangles.is_empty() {
+            return Err(MeshError::Empty {
+                path: path.into(),
+                skipped: mesh.skipped,
+            }
+            .into());
+        }
+        Ok(ModelInput::Mesh(mesh, up))
+    };
+    match ext.as_str() {
+        "obj" => Ok(ModelInput::Mesh(
+            mesh::load_obj(path, options.object)?,
+            UpAxis::Y,
+        )),
+        "stl" => mesh(
+            |p, b, o| no_objects(p, o).and_then(|()| mesh::load_stl(p, b)),
+            UpAxis::Z,
+        ),
+        "ply" => mesh(
+            |p, b, o| no_objects(p, o).and_then(|()| mesh::load_ply(p, b)),
+            UpAxis::Y,
+        ),
+        "gltf" | "glb" => mesh(mesh::load_gltf, UpAxis::Y),
+        _ => match VoxelFormat::from_path(path) {
+            Some(format) => Ok(ModelInput::Voxels(io::read(
+                path,
+                format,
+                options.max_cells,
+                options.object,
+            )?)),
+            None => Err(InputError::UnknownFormat { path: path.into() }),
+        },
     }
-    match VoxelFormat::from_path(path) {
-        Some(format) => Ok(ModelInput::Voxels(io::read(path, format, max_cells)?)),
-        None => Err(InputError::UnknownFormat { path: path.into() }),
+}
+
+/// STL and PLY hold one object: `--object` has nothing to pick.
+fn no_objects(path: &Path, object: Option<&str>) -> Result<(), MeshError> {
+    match object {
+        Some(name) => Err(MeshError::NoSuchObject {
+            path: path.into(),
+            name: name.into(),
+            known: "one unnamed object".into(),
+        }),
+        None => Ok(()),
     }
+}
+
+fn read_mesh(path: &Path) -> Result<Vec<u8>, MeshError> {
+    let open = |reason: String| MeshError::Open {
+        path: path.into(),
+        reason,
+    };
+    let meta = std::fs::metadata(path).map_err(|e| open(e.to_string()))?;
+    if !meta.is_file() || meta.len() > MAX_MESH_BYTES {
+        return Err(open(format!(
+            "not a regular file of at most {} GiB",
+            MAX_MESH_BYTES >> 30
+        )));
+    }
+    std::fs::read(path).map_err(|e| open(e.to_string()))
 }

@@ -4,22 +4,27 @@
 //! per stage.
 
 use crate::brick::VoxelColors;
-use crate::config::Settings;
+use crate::config::{Settings, UpAxis};
 use crate::input::{self, InputError, ModelInput};
 use crate::mesh;
 use crate::paint::{PaintReport, SurfaceSource, paint_model};
 use crate::pipeline::VoxelData;
 use crate::stage_times::StageTimes;
 use crate::voxel::{self, GridError, GridSpec, Preprocessed, Voxelized};
+use glam::DVec3;
 use std::path::Path;
 
 /// What the input held.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct InputStats {
     /// Triangles used and skipped (zero for voxel input).
     pub triangles: usize,
     pub skipped_triangles: usize,
     pub from_voxels: bool,
+    /// The axis taken as up (meshes), after `Auto` is resolved.
+    pub up: Option<UpAxis>,
+    /// The model's size in its own units, before it is turned upright.
+    pub size: [f64; 3],
 }
 
 /// Every grid from input to hollow shell and the colours painted on it,
@@ -97,8 +102,10 @@ pub fn voxelize_input(
     };
     let grid = &settings.config.grid;
     match input {
-        ModelInput::Mesh(mut mesh) => {
-            mesh::to_y_up(&mut mesh, grid.up);
+        ModelInput::Mesh(mut mesh, native) => {
+            let up = grid.up.resolve(native);
+            let size = mesh.bounds().map_or(DVec3::ZERO, |(lo, hi)| hi - lo);
+            mesh::to_y_up(&mut mesh, up);
             let (lo, hi) = mesh.bounds().ok_or(GridError::NoExtent).map_err(grid_err)?;
             let spec = GridSpec::fit(lo, hi, grid.resolution, grid.voxel_aspect, grid.max_cells)
                 .map_err(grid_err)?;
@@ -117,6 +124,8 @@ pub fn voxelize_input(
                 triangles: mesh.triangles.len(),
                 skipped_triangles: mesh.skipped,
                 from_voxels: false,
+                up: Some(up),
+                size: size.to_array(),
             };
             Ok((v, stats, SurfaceSource::Mesh(mesh)))
         }
@@ -150,7 +159,7 @@ pub fn voxelize_input(
 /// All four steps, timed.
 pub fn prepare(path: &Path, settings: &Settings) -> Result<Prepared, PrepareError> {
     let mut times = StageTimes::default();
-    let input = times.time("load", || input::load(path, settings.config.grid.max_cells))?;
+    let input = times.time("load", || input::load(path, settings.load_options()))?;
     let (mut voxelized, stats, source) =
         times.time("voxelize", || voxelize_input(path, input, settings))?;
     let preprocessed = times.time("preprocess", || {

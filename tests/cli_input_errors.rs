@@ -108,10 +108,16 @@ fn only_degenerate_triangles() {
 #[test]
 fn unsupported_extensions() {
     let dir = scratch("extensions");
-    let input = dir.join("model.stl");
+    let input = dir.join("model.3ds");
     std::fs::write(&input, "solid x\nendsolid x\n").unwrap();
     let err = voxelize_fails(&input, &dir.join("out.json"), &[]);
     assert!(err.contains("unsupported file type"), "{err}");
+    assert!(err.contains(".stl, .ply, .gltf, .glb"), "{err}");
+    // An STL without facets has no triangle to use.
+    let stl = dir.join("empty.stl");
+    std::fs::write(&stl, "solid x\nendsolid x\n").unwrap();
+    let err = voxelize_fails(&stl, &dir.join("out.json"), &[]);
+    assert!(err.contains("no usable triangle"), "{err}");
     let obj = dir.join("tri.obj");
     std::fs::write(&obj, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
     let err = voxelize_fails(&obj, &dir.join("out.png"), &[]);

@@ -100,7 +100,7 @@ fn obj_textures_load_and_a_broken_one_falls_back_to_kd_with_a_warning() {
         out.into_inner()
     };
     std::fs::write(dir.join("quad.png"), &png).unwrap();
-    let mesh = load_obj(&dir.join("box.obj")).unwrap();
+    let mesh = load_obj(&dir.join("box.obj"), None).unwrap();
     assert!(mesh.warnings.is_empty(), "{:?}", mesh.warnings);
     let texture = mesh.materials[0].texture.as_ref().expect("decoded");
     assert_eq!((texture.width, texture.height), (2, 2));
@@ -108,7 +108,7 @@ fn obj_textures_load_and_a_broken_one_falls_back_to_kd_with_a_warning() {
     assert_eq!(mesh.color_at(0, DVec3::X), Some(BLUE));
     // A corrupt texture: the shape and Kd stay, a warning names the file.
     std::fs::write(dir.join("quad.png"), &png[..20]).unwrap();
-    let mesh = load_obj(&dir.join("box.obj")).unwrap();
+    let mesh = load_obj(&dir.join("box.obj"), None).unwrap();
     assert_eq!(mesh.triangles.len(), 1);
     assert!(mesh.materials[0].texture.is_none());
     assert_eq!(mesh.warnings.len(), 1);
@@ -129,7 +129,7 @@ fn a_broken_mtl_loses_colours_not_the_shape() {
         "newmtl a\nKd 1\nKs 0.5 0.5\nKd 0.5 0.5\n",
     )
     .unwrap();
-    let mesh = load_obj(&dir.join("m.obj")).unwrap();
+    let mesh = load_obj(&dir.join("m.obj"), None).unwrap();
     assert_eq!(mesh.triangles.len(), 1);
     assert_eq!(mesh.color_at(0, DVec3::X), Some(WHITE), "`Kd 1` is white");
     assert!(
@@ -152,7 +152,7 @@ fn vertex_colours_are_read_from_obj() {
         "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nf 1 2 3\n",
     )
     .unwrap();
-    let mesh = load_obj(&dir.join("v.obj")).unwrap();
+    let mesh = load_obj(&dir.join("v.obj"), None).unwrap();
     assert_eq!(mesh.color_at(0, DVec3::Y), Some([0, 255, 0]));
     assert_eq!(
         mesh.color_at(0, DVec3::new(0.5, 0.0, 0.5)),

@@ -5,8 +5,13 @@
 //! panic. A crash found here is a reproducer: its seed and case number
 //! are in the failure message.
 
+mod common;
+
+use common::mesh_files::ell;
 use legolizer::config::{Settings, load_inventory};
+use legolizer::input::{LoadOptions, load};
 use legolizer::mesh::load_obj;
+use legolizer::mesh::{ascii_ply, ascii_stl, binary_ply, binary_stl, glb};
 use legolizer::voxel::io::{self, VoxelFormat};
 use rand::rngs::Xoshiro256PlusPlus;
 use rand::{RngExt, SeedableRng};
@@ -109,13 +114,40 @@ fn obj_and_mtl() {
     let dir = scratch("obj");
     std::fs::write(dir.join("figure.mtl"), asset("figure.mtl")).unwrap();
     fuzz("obj", &asset("figure.obj"), &dir.join("m.obj"), |p| {
-        let _ = load_obj(p);
+        let _ = load_obj(p, None);
     });
     let obj = dir.join("figure.obj");
     std::fs::write(&obj, asset("figure.obj")).unwrap();
     fuzz("mtl", &asset("figure.mtl"), &dir.join("figure.mtl"), |_| {
-        let _ = load_obj(&obj);
+        let _ = load_obj(&obj, None);
     });
+}
+
+#[test]
+fn stl_ply_and_gltf() {
+    let dir = scratch("meshes");
+    let m = ell(false);
+    let options = LoadOptions {
+        max_cells: 1 << 22,
+        object: None,
+    };
+    let seeds: [(&str, Vec<u8>); 5] = [
+        ("stl", binary_stl(&m)),
+        ("stl", ascii_stl(&m).into_bytes()),
+        ("ply", ascii_ply(&m, Some([1, 2, 3])).into_bytes()),
+        ("ply", binary_ply(&m)),
+        ("glb", glb(&m)),
+    ];
+    for (n, (ext, bytes)) in seeds.iter().enumerate() {
+        fuzz(
+            &format!("{ext}{n}"),
+            bytes,
+            &dir.join(format!("m.{ext}")),
+            |p| {
+                let _ = load(p, options);
+            },
+        );
+    }
 }
 
 #[test]
@@ -123,18 +155,19 @@ fn voxel_files() {
     let dir = scratch("voxels");
     let budget = 1 << 22;
     fuzz("vox", &asset("toadstool.vox"), &dir.join("m.vox"), |p| {
-        let _ = io::read(p, VoxelFormat::MagicaVoxel, budget);
+        let _ = io::read(p, VoxelFormat::MagicaVoxel, budget, None);
     });
     let model = io::read(
         &Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models/toadstool.vox"),
         VoxelFormat::MagicaVoxel,
         budget,
+        None,
     )
     .unwrap();
     for (format, ext) in [(VoxelFormat::Binvox, "binvox"), (VoxelFormat::Json, "json")] {
         let bytes = io::encode(&model, format, Path::new("x")).unwrap();
         fuzz(ext, &bytes, &dir.join(format!("m.{ext}")), |p| {
-            let _ = io::read(p, format, budget);
+            let _ = io::read(p, format, budget, None);
         });
     }
 }

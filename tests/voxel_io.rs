@@ -36,7 +36,7 @@ fn roundtrip(model: &VoxelModel, format: VoxelFormat, name: &str) -> VoxelModel 
     let path = std::env::temp_dir().join(format!("legolizer-io-{name}"));
     let bytes = io::encode(model, format, &path).unwrap();
     std::fs::write(&path, bytes).unwrap();
-    io::read(&path, format, 1 << 27).unwrap()
+    io::read(&path, format, 1 << 27, None).unwrap()
 }
 
 #[test]
@@ -62,7 +62,7 @@ fn json_colours_must_match_the_cells() {
         r#"{"dims": [2, 1, 1], "origin": [0, 0, 0], "voxel_size": [1, 1, 1], "cells": [[0, 0, 0], [1, 0, 0]], "colors": [[1, 2, 3]]}"#,
     )
     .unwrap();
-    let e = io::read(&path, VoxelFormat::Json, 1 << 27)
+    let e = io::read(&path, VoxelFormat::Json, 1 << 27, None)
         .unwrap_err()
         .to_string();
     assert!(e.contains("colors has 1 entries but cells has 2"), "{e}");
@@ -71,7 +71,7 @@ fn json_colours_must_match_the_cells() {
         r#"{"dims": [2, 1, 1], "origin": [0, 0, 0], "voxel_size": [1, 1, 1], "cells": [[0, 0, 0], [1, 0, 0]], "colors": [[1, 2, 3], null]}"#,
     )
     .unwrap();
-    let m = io::read(&path, VoxelFormat::Json, 1 << 27).unwrap();
+    let m = io::read(&path, VoxelFormat::Json, 1 << 27, None).unwrap();
     assert_eq!(m.colors.len(), 1);
     assert_eq!(m.colors[&UVec3::ZERO], [1, 2, 3]);
 }
@@ -155,7 +155,7 @@ fn cli_voxelizes_a_mesh_to_every_format_and_stage() {
             assert!(stdout.contains("grid 10x10x10"), "{stdout}");
             let format = VoxelFormat::from_path(&out).unwrap();
             assert_eq!(
-                io::read(&out, format, 1 << 27).unwrap().grid.count(),
+                io::read(&out, format, 1 << 27, None).unwrap().grid.count(),
                 expected,
                 "{stage} {ext}"
             );

@@ -202,6 +202,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
     let pressure = pressure_table(&mut md, seeds)?;
     let color = color_table(&mut md, seeds, options.quick)?;
     let fidelity = fidelity_table(&mut md, &models, options.quick)?;
+    let formats = formats_table(&mut md, &options.model_dirs)?;
     if !options.quick {
         seed_tables(&mut md, &options.model_dirs)?;
     }
@@ -220,6 +221,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
         "pressure": pressure,
         "color": color,
         "fidelity": fidelity,
+        "formats": formats,
         "scaling": scaling,
     });
     Ok(BenchReport {
@@ -338,6 +340,82 @@ fn one_piece_table(
     Ok(json!(out))
 }
 
+/// One model (the bunny when the model folders have it, else the heart) in
+/// every mesh format: load time, and the voxels, which must agree.
+fn formats_table(md: &mut String, dirs: &[PathBuf]) -> Result<serde_json::Value, String> {
+    use crate::mesh;
+    let source = meshes_in(dirs)
+        .into_iter()
+        .find(|p| p.file_stem().is_some_and(|s| s == "stanford-bunny"))
+        .unwrap_or_else(|| {
+            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/models/heart.obj")
+        });
+    let name = source
+        .file_stem()
+        .map_or("?".into(), |s| s.to_string_lossy().to_string());
+    let m = mesh::load_obj(&source, None).map_err(|e| e.to_string())?;
+    let dir = std::env::temp_dir().join(format!("legolizer-bench-formats-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    let files: [(&str, Vec<u8>); 7] = [
+        ("obj", std::fs::read(&source).map_err(|e| e.to_string())?),
+        ("stl (binary)", mesh::binary_stl(&m)),
+        ("stl (ascii)", mesh::ascii_stl(&m).into_bytes()),
+        ("ply (binary)", mesh::binary_ply(&m)),
+        ("ply (ascii)", mesh::ascii_ply(&m, None).into_bytes()),
+        (
+            "gltf",
+            mesh::gltf_json(&m, Some("model.bin"), [1.0; 4], None).into_bytes(),
+        ),
+        ("glb", mesh::glb(&m)),
+    ];
+    std::fs::write(dir.join("model.bin"), mesh::gltf_buffer(&m)).map_err(|e| e.to_string())?;
+    let _ = writeln!(
+        md,
+        "\n## Formats: {name} ({} triangles) in every mesh format, resolution 32\n\nLoad is the median of 5 reads; the voxels must be the same in every format (`--up y` for all).\n",
+        m.triangles.len()
+    );
+    let _ = writeln!(
+        md,
+        "| format | file (KiB) | load (ms) | voxels | same as OBJ |\n|---|---:|---:|---:|---|"
+    );
+    let mut out = Vec::new();
+    let mut reference = None;
+    for (label, bytes) in files {
+        let ext = label.split(' ').next().unwrap_or(label);
+        let path = dir.join(format!("model.{ext}"));
+        std::fs::write(&path, &bytes).map_err(|e| e.to_string())?;
+        let mut s = settings(32, 1);
+        s.config.grid.up = crate::config::UpAxis::Y;
+        let mut loads = Vec::new();
+        for _ in 0..5 {
+            let start = std::time::Instant::now();
+            crate::input::load(&path, s.load_options()).map_err(|e| e.to_string())?;
+            loads.push(start.elapsed().as_secs_f64());
+        }
+        loads.sort_by(f64::total_cmp);
+        let prepared = crate::prepare::prepare(&path, &s).map_err(|e| e.to_string())?;
+        let solid = prepared.voxelized.solid;
+        let same = match &reference {
+            None => {
+                reference = Some(solid.clone());
+                true
+            }
+            Some(r) => *r == solid,
+        };
+        let _ = writeln!(
+            md,
+            "| {label} | {} | {} | {} | {} |",
+            bytes.len() / 1024,
+            ms(loads[2]),
+            solid.count(),
+            if same { "yes" } else { "NO" }
+        );
+        out.push(json!({"format": label, "bytes": bytes.len(), "load_s": loads[2], "voxels": solid.count(), "same": same}));
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    Ok(json!({"model": name, "rows": out}))
+}
+
 /// Issue 12's table: how each voxelization method keeps each mesh's shape.
 fn fidelity_table(
     md: &mut String,
@@ -375,8 +453,8 @@ fn fidelity_table(
             for method in methods {
                 let mut s = settings(r, 1);
                 s.config.voxelize.method = method;
-                let input = crate::input::load(model, s.config.grid.max_cells)
-                    .map_err(|e| e.to_string())?;
+                let input =
+                    crate::input::load(model, s.load_options()).map_err(|e| e.to_string())?;
                 let start = std::time::Instant::now();
                 let (mut voxelized, _, source) =
                     crate::prepare::voxelize_input(model, input, &s).map_err(|e| e.to_string())?;

@@ -254,6 +254,7 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
     if let Some(p) = &args.report {
         let report = report_json(&ReportInput {
             input: &args.input,
+            input_stats: &prepared.stats,
             settings: &settings,
             plan: &plan,
             stats: &stats,

@@ -101,9 +101,14 @@ pub struct Overrides {
     /// Random seed of the optimizer.
     #[arg(long)]
     pub seed: Option<u64>,
-    /// Which axis of the input points up.
+    /// Which axis of the input points up; `auto` is each format's own
+    /// convention (Y for OBJ, PLY and glTF, Z for STL and .vox).
     #[arg(long, value_enum, ignore_case = true)]
     pub up: Option<UpAxis>,
+    /// Only the object of this name: an OBJ object or group, a glTF node,
+    /// a .vox scene transform.
+    #[arg(long, value_name = "NAME")]
+    pub object: Option<String>,
     /// Voxelization method.
     #[arg(long, value_enum, ignore_case = true)]
     pub method: Option<VoxelMethod>,
@@ -145,6 +150,7 @@ impl Overrides {
         if let Some(seed) = self.seed {
             settings.config.optimizer.seed = seed;
         }
+        settings.object = self.object.clone();
         if let Some(path) = &self.palette {
             settings.use_palette(path).map_err(|e| e.to_string())?;
         }

@@ -65,9 +65,12 @@ pub fn summary(input: &Path, p: &Prepared) -> String {
     let source = if p.stats.from_voxels {
         "voxel input".to_string()
     } else {
+        let [x, y, z] = p.stats.size;
         format!(
-            "{} triangles ({} skipped)",
-            p.stats.triangles, p.stats.skipped_triangles
+            "{} triangles ({} skipped), {x:.4} × {y:.4} × {z:.4} in its own units, {:?} up",
+            p.stats.triangles,
+            p.stats.skipped_triangles,
+            p.stats.up.unwrap_or(crate::config::UpAxis::Y)
         )
     };
     let pre = &p.preprocessed;

@@ -33,6 +33,9 @@ pub struct Settings {
     pub inventory_path: Option<PathBuf>,
     /// What loading skipped without failing, for the user to read.
     pub warnings: Vec<String>,
+    /// Only the object (OBJ group, glTF node, `.vox` model) of this name,
+    /// as `--object` says; `None` loads the whole model.
+    pub object: Option<String>,
 }
 
 /// Reads a file a config names: its location and text.
@@ -125,12 +128,21 @@ impl Settings {
             palette_path,
             inventory_path: None,
             warnings,
+            object: None,
         };
         if let Some(inventory) = settings.config.inventory.clone() {
             let (at, _) = read(&inventory).map_err(|e| e.at_field(path, source, "inventory"))?;
             settings.use_inventory(&at)?;
         }
         Ok(settings)
+    }
+
+    /// What loading the input needs: the cell budget and the object.
+    pub fn load_options(&self) -> crate::input::LoadOptions<'_> {
+        crate::input::LoadOptions {
+            max_cells: self.config.grid.max_cells,
+            object: self.object.as_deref(),
+        }
     }
 
     /// Limits the layout to the bricks of the inventory at `path`.

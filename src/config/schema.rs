@@ -83,9 +83,22 @@ pub struct GridConfig {
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
 pub enum UpAxis {
+    /// Each format's own convention: Y for OBJ, PLY and glTF (by its
+    /// specification), Z for STL and MagicaVoxel.
+    Auto,
     X,
     Y,
     Z,
+}
+
+impl UpAxis {
+    /// This axis, or the format's own `native` one for `Auto`.
+    pub fn resolve(self, native: UpAxis) -> UpAxis {
+        match self {
+            UpAxis::Auto => native,
+            axis => axis,
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

@@ -13,6 +13,7 @@ use std::path::Path;
 
 pub struct ReportInput<'a> {
     pub input: &'a Path,
+    pub input_stats: &'a crate::prepare::InputStats,
     pub settings: &'a Settings,
     pub plan: &'a BuildPlan,
     pub stats: &'a LayoutStats,
@@ -56,6 +57,8 @@ pub fn report_json(r: &ReportInput) -> Value {
         .collect();
     json!({
         "input": r.input.display().to_string(),
+        "up_axis": r.input_stats.up.map(|u| format!("{u:?}")),
+        "model_size": r.input_stats.size,
         "buildable": d.buildable,
         "summary": d.summary(),
         "reasons": d.reasons(),

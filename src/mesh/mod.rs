@@ -1,17 +1,27 @@
 //! Triangle meshes: loading OBJ files and placing them on the voxel grid.
 
 mod closest_point;
+mod error;
+mod file_writers;
+mod gltf;
 mod mtl;
 mod obj;
 mod obj_writer;
+mod ply;
 pub mod shapes;
+mod stl;
 mod surface;
 mod texture;
 mod up_axis;
 
 pub use closest_point::{SurfaceLookup, closest_point_on_triangle};
-pub use obj::{MeshError, load_obj};
+pub use error::MeshError;
+pub use file_writers::{ascii_ply, ascii_stl, binary_ply, binary_stl, glb, gltf_buffer, gltf_json};
+pub use gltf::load_gltf;
+pub use obj::load_obj;
 pub use obj_writer::{ObjFiles, to_obj, to_obj_with_materials};
+pub use ply::load_ply;
+pub use stl::load_stl;
 pub use surface::{Material, Rgb8, Texture, to_rgb8};
 pub use texture::{TextureError, load_texture};
 pub use up_axis::to_y_up;

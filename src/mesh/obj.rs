@@ -3,32 +3,15 @@
 //! vertex colours (`v x y z r g b`).
 
 use super::mtl::{MtlMaterial, read_mtl};
-use super::{Material, Texture, TriangleMesh, load_texture};
+use super::{Material, MeshError, Texture, TriangleMesh, load_texture};
 use glam::DVec3;
 use std::cell::RefCell;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-#[derive(Debug, thiserror::Error)]
-pub enum MeshError {
-    #[error("{path}: cannot open: {reason}\n  fix: check the path")]
-    Open { path: PathBuf, reason: String },
-    #[error(
-        "{path}: is a directory\n  fix: pass a mesh file (.obj) or a voxel file (.vox, .binvox, .json)"
-    )]
-    Directory { path: PathBuf },
-    #[error(
-        "{path}: not a valid OBJ file: {reason}\n  fix: export the model again as a Wavefront OBJ"
-    )]
-    Parse { path: PathBuf, reason: String },
-    #[error(
-        "{path}: no usable triangle ({skipped} degenerate or non-finite skipped)\n  fix: the file must contain faces (`f` lines) with at least three distinct vertices"
-    )]
-    Empty { path: PathBuf, skipped: usize },
-}
-
-pub fn load_obj(path: &Path) -> Result<TriangleMesh, MeshError> {
+/// Loads every object and group of the OBJ, or only those named `object`.
+pub fn load_obj(path: &Path, object: Option<&str>) -> Result<TriangleMesh, MeshError> {
     if path.is_dir() {
         return Err(MeshError::Directory { path: path.into() });
     }
@@ -78,6 +61,7 @@ pub fn load_obj(path: &Path) -> Result<TriangleMesh, MeshError> {
     })
     .map_err(|e| MeshError::Parse {
         path: path.into(),
+        format: "OBJ",
         reason: e.to_string(),
     })?;
     let mut warnings = warnings.into_inner();
@@ -88,7 +72,18 @@ pub fn load_obj(path: &Path) -> Result<TriangleMesh, MeshError> {
     let mut material = Vec::new();
     let mut texcoords = Vec::new();
     let mut vertex_colors = Vec::new();
-    for model in &models {
+    if let Some(name) = object
+        && !models.iter().any(|m| m.name == name)
+    {
+        let mut names: Vec<&str> = models.iter().map(|m| m.name.as_str()).collect();
+        names.dedup();
+        return Err(MeshError::NoSuchObject {
+            path: path.into(),
+            name: name.into(),
+            known: format!("the objects {}", names.join(", ")),
+        });
+    }
+    for model in models.iter().filter(|m| object.is_none_or(|o| m.name == o)) {
         let mesh = &model.mesh;
         let base = positions.len() as u32;
         let n = mesh.positions.len() / 3;

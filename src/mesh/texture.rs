@@ -57,7 +57,7 @@ pub fn load_texture(path: &Path) -> Result<Texture, TextureError> {
 }
 
 /// Decodes an image held in memory (any format `image` was built with).
-pub fn decode_texture(bytes: &[u8]) -> Result<Texture, String> {
+pub(crate) fn decode_texture(bytes: &[u8]) -> Result<Texture, String> {
     let mut reader = image::ImageReader::new(Cursor::new(bytes))
         .with_guessed_format()
         .map_err(|e| e.to_string())?;

@@ -4,9 +4,10 @@ use glam::DVec3;
 
 /// Rotates (never mirrors) the mesh so that its `up` axis becomes +Y, the
 /// grid's layer axis.
+/// `Auto` must be resolved to an axis first; it leaves the mesh as it is.
 pub fn to_y_up(mesh: &mut TriangleMesh, up: UpAxis) {
     let rotate = |p: DVec3| match up {
-        UpAxis::Y => p,
+        UpAxis::Y | UpAxis::Auto => p,
         // A −90° turn about X: +Z → +Y, +Y → −Z.
         UpAxis::Z => DVec3::new(p.x, p.z, -p.y),
         // A +90° turn about Z: +X → +Y, +Y → −X.

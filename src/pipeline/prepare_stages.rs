@@ -36,7 +36,7 @@ fn load(
     mut next: ResMut<NextState<PipelineState>>,
 ) {
     let start = Instant::now();
-    match input::load(&request.input, request.settings.config.grid.max_cells) {
+    match input::load(&request.input, request.settings.load_options()) {
         Ok(input) => {
             commands.insert_resource(Loaded(input));
             next.set(PipelineState::Voxelize);

@@ -45,6 +45,7 @@ pub fn export(world: &World, plan: &BuildPlan) -> String {
         .map_or(0, |p| p.hollow.count());
     let report = report_json(&ReportInput {
         input: &request.input,
+        input_stats: &world.resource::<VoxelData>().stats,
         settings,
         plan,
         stats: &stats,

@@ -43,11 +43,12 @@ fn show_source(
         return;
     };
     // Voxel inputs have no mesh to show.
-    let max_cells = request.settings.config.grid.max_cells;
-    let Ok(ModelInput::Mesh(mut mesh)) = input::load(&request.input, max_cells) else {
+    let Ok(ModelInput::Mesh(mut mesh, native)) =
+        input::load(&request.input, request.settings.load_options())
+    else {
         return;
     };
-    to_y_up(&mut mesh, request.settings.config.grid.up);
+    to_y_up(&mut mesh, request.settings.config.grid.up.resolve(native));
     let a = aspect(&request);
     let positions: Vec<[f32; 3]> = (0..mesh.triangles.len())
         .flat_map(|i| mesh.triangle(i))

@@ -1,6 +1,8 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod mesh_files;
+
 use bevy::prelude::*;
 use legolizer::brick::{BrickColor, BrickDims, GridPos, Layout, Occupancy};
 use legolizer::config::{BrickLibrary, Settings};

@@ -100,15 +100,26 @@ pub enum VoxelIoError {
 
 /// Reads a voxel file; a grid over `max_cells` cells, or over the free
 /// memory, is refused before it is allocated.
-pub fn read(path: &Path, format: VoxelFormat, max_cells: u64) -> Result<VoxelModel, VoxelIoError> {
+///
+/// `object` picks one object of a `.vox` scene by name; the other formats
+/// hold one and refuse it.
+pub fn read(
+    path: &Path,
+    format: VoxelFormat,
+    max_cells: u64,
+    object: Option<&str>,
+) -> Result<VoxelModel, VoxelIoError> {
     let bytes = std::fs::read(path).map_err(|e| VoxelIoError::Read {
         path: path.into(),
         reason: e.to_string(),
     })?;
-    let parsed = match format {
-        VoxelFormat::Json => json::parse(&bytes, max_cells),
-        VoxelFormat::MagicaVoxel => magica::parse(&bytes, max_cells),
-        VoxelFormat::Binvox => binvox::parse(&bytes, max_cells),
+    let parsed = match (format, object) {
+        (VoxelFormat::MagicaVoxel, _) => magica::parse(&bytes, max_cells, object),
+        (_, Some(name)) => Err(ReadError::Bad(format!(
+            "the file holds one unnamed model, so no object named `{name}`"
+        ))),
+        (VoxelFormat::Json, None) => json::parse(&bytes, max_cells),
+        (VoxelFormat::Binvox, None) => binvox::parse(&bytes, max_cells),
     };
     parsed.map_err(|e| match e {
         ReadError::Bad(reason) => VoxelIoError::Parse {

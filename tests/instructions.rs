@@ -9,7 +9,7 @@ use legolizer::config::{BrickLibrary, Settings};
 use legolizer::connectivity::brick_components;
 use legolizer::instruct::ldraw::{LdrawDoc, to_ldraw};
 use legolizer::instruct::parts::{part_counts, to_bricklink_xml, to_csv};
-use legolizer::instruct::{BuildPlan, build_order, group_steps, plan};
+use legolizer::instruct::{BuildPlan, build_order, plan};
 
 fn library() -> BrickLibrary {
     Settings::embedded_default().library
@@ -154,41 +154,103 @@ fn a_chiral_model_keeps_its_handedness() {
     assert_eq!(det, 1, "a rotation, not a reflection");
 }
 
-#[test]
-fn every_prefix_of_the_build_order_is_connected() {
-    let mut app = run(asset("heart.obj"), settings(16, 2, &[]));
-    let layout = layout(&mut app);
-    let components = brick_components(&layout);
-    assert_eq!(components.count(), 1, "the refined heart is one piece");
-    let order = build_order(&layout, &components);
-    let mut sorted = order.clone();
-    sorted.sort_unstable();
-    assert_eq!(
-        sorted,
-        (0..layout.bricks.len()).collect::<Vec<_>>(),
-        "a permutation"
-    );
-    for k in 1..=order.len() {
+/// Walks the flat steps as a person builds them: after each step, the
+/// assembly it builds (with the subassemblies it has attached, each
+/// finished before) is one piece. Returns the bricks each step placed
+/// under a brick of its assembly that was already there.
+fn walk_steps(layout: &Layout, p: &BuildPlan) -> Vec<usize> {
+    let mut built: Vec<Vec<usize>> = vec![Vec::new(); p.assemblies.len()];
+    let mut under = Vec::new();
+    let mut seen = vec![0; layout.bricks.len()];
+    for (s, step) in p.steps.iter().enumerate() {
+        let a = step.assembly;
+        assert!(!step.bricks.is_empty(), "step {s} is empty");
+        for &i in &step.bricks {
+            seen[i] += 1;
+            let b = layout.bricks[i];
+            assert_eq!(b.pos.y, step.layer, "step {s} has more than one layer");
+            let covered = built[a].iter().any(|&j| {
+                let o = layout.bricks[j];
+                o.pos.y == b.end().y
+                    && o.pos.x < b.end().x
+                    && b.pos.x < o.end().x
+                    && o.pos.z < b.end().z
+                    && b.pos.z < o.end().z
+            });
+            if covered {
+                under.push(i);
+            }
+        }
+        built[a].extend(&step.bricks);
+        for &sub in &step.attaches {
+            assert_eq!(p.assemblies[sub].attached_to, Some((a, s)));
+            assert!(
+                p.assemblies[sub].steps.iter().all(|&t| t < s),
+                "subassembly {sub} is finished before step {s} attaches it"
+            );
+            let sub_bricks = std::mem::take(&mut built[sub]);
+            assert!(!sub_bricks.is_empty());
+            built[a].extend(sub_bricks);
+        }
         let prefix = Layout {
             dims: layout.dims,
-            bricks: order[..k].iter().map(|&i| layout.bricks[i]).collect(),
+            bricks: built[a].iter().map(|&i| layout.bricks[i]).collect(),
         };
         assert_eq!(
             brick_components(&prefix).count(),
             1,
-            "prefix of {k} bricks falls apart"
+            "assembly {a} falls apart after step {s}"
         );
     }
-    // Bottom-up: it starts on the lowest layer.
-    let lowest = layout.bricks.iter().map(|b| b.pos.y).min().unwrap();
-    assert_eq!(layout.bricks[order[0]].pos.y, lowest);
+    assert!(seen.iter().all(|&n| n == 1), "every brick placed once");
+    under
+}
+
+/// Whether any brick of `layout` holds `b` from beneath.
+fn rests_on_something(layout: &Layout, b: &Brick) -> bool {
+    layout.bricks.iter().any(|o| {
+        o.end().y == b.pos.y
+            && o.pos.x < b.end().x
+            && b.pos.x < o.end().x
+            && o.pos.z < b.end().z
+            && b.pos.z < o.end().z
+    })
+}
+
+fn default_plan(layout: &Layout, per_step: usize) -> BuildPlan {
+    plan(
+        layout.clone(),
+        &library(),
+        &Settings::embedded_default().palette,
+        per_step,
+    )
 }
 
 #[test]
-fn legs_are_finished_before_the_order_climbs() {
-    // Two 1x1 legs, 3 high, under a 1x4 bar: the second leg can only be
-    // reached from the bar, and is built down right after it, before the
-    // tower above the bar.
+fn every_prefix_of_the_build_order_is_connected() {
+    let mut app = run(asset("heart.obj"), settings(16, 2, &[]));
+    let layout = layout(&mut app);
+    assert_eq!(
+        brick_components(&layout).count(),
+        1,
+        "the refined heart is one piece"
+    );
+    let p = default_plan(&layout, 6);
+    let under = walk_steps(&layout, &p);
+    let mut counted = p.placed_below.clone();
+    counted.sort_unstable();
+    let mut found = under;
+    found.sort_unstable();
+    assert_eq!(found, counted, "placed-below bricks are the ones reported");
+    // Bottom-up: it starts on the lowest layer.
+    assert_eq!(p.steps[0].layer, 0);
+}
+
+#[test]
+fn a_second_leg_is_a_subassembly_built_up_from_the_table() {
+    // Two 1x1 legs, 3 high, under a 1x4 bar, a 1x1 tower on its left end:
+    // the left leg and the bar are the main model; the right leg is built
+    // up on its own and attached with the bar.
     let mut bricks = vec![
         Brick::wildcard([0, 3, 0], [4, 1, 1]),
         Brick::wildcard([0, 4, 0], [1, 1, 1]),
@@ -203,32 +265,94 @@ fn legs_are_finished_before_the_order_climbs() {
         bricks,
     }
     .sorted();
-    let components = brick_components(&layout);
-    let order = build_order(&layout, &components);
-    let ys: Vec<(i32, i32)> = order
+    let p = build_order(&layout, 6);
+    let at = |s: &legolizer::instruct::Step| -> Vec<(i32, i32)> {
+        s.bricks
+            .iter()
+            .map(|&i| (layout.bricks[i].pos.x, layout.bricks[i].pos.y))
+            .collect()
+    };
+    let steps: Vec<(usize, Vec<(i32, i32)>, Vec<usize>)> = p
+        .steps
         .iter()
-        .map(|&i| (layout.bricks[i].pos.x, layout.bricks[i].pos.y))
+        .map(|s| (s.assembly, at(s), s.attaches.clone()))
         .collect();
     assert_eq!(
-        ys,
+        steps,
         vec![
-            (0, 0),
-            (0, 1),
-            (0, 2),
-            (0, 3),
-            (3, 2),
-            (3, 1),
-            (3, 0),
-            (0, 4),
-            (0, 5)
+            (0, vec![(0, 0)], vec![]),
+            (0, vec![(0, 1)], vec![]),
+            (0, vec![(0, 2)], vec![]),
+            (1, vec![(3, 0)], vec![]),
+            (1, vec![(3, 1)], vec![]),
+            (1, vec![(3, 2)], vec![]),
+            (0, vec![(0, 3)], vec![1]),
+            (0, vec![(0, 4)], vec![]),
+            (0, vec![(0, 5)], vec![]),
         ]
     );
-    let steps = group_steps(&layout, &components, &order, 8);
-    assert!(
-        steps
-            .iter()
-            .all(|s| s.bricks.iter().all(|&i| layout.bricks[i].pos.y == s.layer))
+    assert_eq!(p.assemblies[1].attached_to, Some((0, 6)));
+    assert!(p.placed_below.is_empty());
+}
+
+#[test]
+fn a_brick_with_nothing_under_it_goes_in_after_the_brick_holding_it() {
+    // A 1x4 bar on a post two high; a 1x1 hangs under the bar's far end,
+    // one layer above the table.
+    let layout = Layout {
+        dims: UVec3::new(4, 3, 1),
+        bricks: vec![
+            Brick::wildcard([0, 0, 0], [1, 1, 1]),
+            Brick::wildcard([0, 1, 0], [1, 1, 1]),
+            Brick::wildcard([3, 1, 0], [1, 1, 1]),
+            Brick::wildcard([0, 2, 0], [4, 1, 1]),
+        ],
+    }
+    .sorted();
+    let p = build_order(&layout, 6);
+    let order: Vec<IVec3> = p.bricks().iter().map(|&i| layout.bricks[i].pos).collect();
+    assert_eq!(
+        order,
+        vec![
+            IVec3::new(0, 0, 0),
+            IVec3::new(0, 1, 0),
+            IVec3::new(0, 2, 0),
+            IVec3::new(3, 1, 0)
+        ]
     );
+    let hanging = layout
+        .bricks
+        .iter()
+        .position(|b| b.pos == IVec3::new(3, 1, 0))
+        .unwrap();
+    assert_eq!(p.placed_below, vec![hanging]);
+    assert_eq!(p.steps.len(), 4, "the hanging brick is a step of its own");
+}
+
+#[test]
+fn the_stick_figure_is_built_upward() {
+    let mut app = run(asset("stick-figure.obj"), settings(24, 1, &[]));
+    let layout = layout(&mut app);
+    let p = default_plan(&layout, 6);
+    let under = walk_steps(&layout, &p);
+    // Outside subassemblies, a brick goes in under one already there only
+    // when nothing could hold it from beneath.
+    for &i in &under {
+        assert!(
+            !rests_on_something(&layout, &layout.bricks[i]),
+            "brick {:?} is built downward",
+            layout.bricks[i]
+        );
+    }
+    let mut counted = p.placed_below.clone();
+    counted.sort_unstable();
+    let mut found = under;
+    found.sort_unstable();
+    assert_eq!(found, counted);
+    // Both legs start on the table: one in the main model, the other a
+    // subassembly.
+    assert!(p.assemblies.iter().any(|a| a.attached_to.is_some()));
+    assert!(p.steps.iter().all(|s| s.bricks.len() <= 6));
 }
 
 #[test]

@@ -293,13 +293,21 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
         );
     }
     say!(
-        "{} bricks for {} voxels ({:.2} voxels per brick; {} added by refinement, {} hidden ones for bridging), {} steps",
+        "{} bricks for {} voxels ({:.2} voxels per brick; {} added by refinement, {} hidden ones for bridging)",
         stats.bricks,
         stats.voxels,
         stats.voxels as f64 / stats.bricks.max(1) as f64,
         refine.voxels_added.len(),
         connect.bridging_voxels.len(),
-        plan.steps.len()
+    );
+    let (steps, median, fewest, most) = plan.step_sizes();
+    say!(
+        "instructions: {steps} steps of {median} bricks (median; {fewest} to {most}), {} subassemblies, {} bricks placed under one already there",
+        plan.assemblies
+            .iter()
+            .filter(|a| a.attached_to.is_some())
+            .count(),
+        plan.placed_below.len()
     );
     say!(
         "components: {} after the automaton, {} after refinement, {} after connecting ({} rounds); {} weak points",

@@ -1,101 +1,346 @@
-//! The build order: bottom-up, every prefix one connected piece.
+//! The build order: from the table up, layer by layer, a handful of
+//! bricks a step, every prefix of every assembly one piece.
 //!
-//! A breadth-first search over brick connectivity whose frontier is a
-//! priority queue keyed by layer: the next brick is always the lowest one
-//! that touches what is built. Lower layers are finished as soon as
-//! connectivity allows, so the order does not climb a tall leg, dive down
-//! the next one from the top and climb back (the seed's Figure 5.3) any
-//! more than the shape forces.
+//! Bricks are placed layer by layer. A brick that sits on what is built
+//! joins that piece; one that sits on nothing starts a piece of its own
+//! (a second leg on the table, the rim under a cap). When a brick sits on
+//! two pieces (the hip on two legs) the smaller piece is attached there in
+//! one step: a piece of two or more layers is a subassembly, built on its
+//! own from the table up and attached whole. A piece of one layer is a
+//! single brick with nothing under it (an overhang): it can only be held
+//! from above, so it goes in under the brick that holds it once that
+//! brick's layer is done, and is counted as placed below a brick already
+//! there. So a person builds both legs up from the table, and only where
+//! the shape hangs does a brick go in from below.
 
-use crate::brick::{BrickGrid, Layout};
-use crate::connectivity::BrickComponents;
-use std::cmp::Reverse;
-use std::collections::BinaryHeap;
+use crate::brick::{Brick, BrickGrid, Layout, LayoutIndex};
+use crate::union_find::UnionFind;
+use serde::Serialize;
 
-/// One building step: a few bricks of one layer, placed together.
-#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
+/// One building step: a few bricks of one layer, placed together, and the
+/// subassemblies this step attaches.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 pub struct Step {
     /// Indices into the layout's bricks, in placing order.
     pub bricks: Vec<usize>,
-    /// The connected component the step belongs to (0 = the largest).
-    pub component: u32,
+    /// The assembly the step builds (0 is the main model).
+    pub assembly: usize,
     pub layer: i32,
+    /// Subassemblies put on in this step, with its bricks.
+    pub attaches: Vec<usize>,
 }
 
-/// The order of every brick: component by component (largest first), each
-/// from its lowest brick.
-pub fn build_order(layout: &Layout, components: &BrickComponents) -> Vec<usize> {
-    let index = layout.index();
+/// A piece built on its own: the main model (0), a subassembly attached
+/// to its parent at one step, or a part that never attaches (a layout of
+/// several pieces).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct Assembly {
+    /// Its steps, as indices into the plan's steps, in order.
+    pub steps: Vec<usize>,
+    /// The assembly it is attached to and the step (index into the plan's
+    /// steps) that attaches it; `None` for the main model and loose parts.
+    pub attached_to: Option<(usize, usize)>,
+}
+
+/// The whole order.
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize)]
+pub struct BuildOrder {
+    /// Every step, each subassembly's steps just before the step that
+    /// attaches it: the order of a flat instruction file.
+    pub steps: Vec<Step>,
+    pub assemblies: Vec<Assembly>,
+    /// Bricks placed under a brick already there, each hanging from it.
+    pub placed_below: Vec<usize>,
+}
+
+impl BuildOrder {
+    /// Every brick in placing order.
+    pub fn bricks(&self) -> Vec<usize> {
+        self.steps
+            .iter()
+            .flat_map(|s| s.bricks.iter().copied())
+            .collect()
+    }
+}
+
+/// A piece while the layers go up.
+struct Piece {
+    /// Its bricks in placing order, with the pieces each one takes in.
+    bricks: Vec<(usize, Vec<usize>)>,
+    layers: (i32, i32),
+}
+
+/// Plans the build of `layout` in steps of about `per_step` bricks.
+pub fn build_order(layout: &Layout, per_step: usize) -> BuildOrder {
     let n = layout.bricks.len();
+    let index = layout.index();
+    let mut uf = UnionFind::new(n);
+    let mut piece_of_root: Vec<usize> = vec![usize::MAX; n];
+    let mut pieces: Vec<Piece> = Vec::new();
     let mut placed = vec![false; n];
-    let mut order = Vec::with_capacity(n);
-    for c in 0..components.count() as u32 {
-        let start = components
-            .bricks_of(c)
-            .min_by_key(|&i| {
-                let p = layout.bricks[i].pos;
-                (p.y, p.z, p.x)
-            })
-            .expect("components are not empty");
-        // (layer, discovery number, brick): lowest layer first, then FIFO.
-        let mut frontier = BinaryHeap::from([Reverse((layout.bricks[start].pos.y, 0usize, start))]);
-        let mut queued = vec![false; n];
-        queued[start] = true;
-        let mut discovered = 1;
-        while let Some(Reverse((_, _, i))) = frontier.pop() {
-            placed[i] = true;
-            order.push(i);
+    let mut layers: Vec<i32> = layout.bricks.iter().map(|b| b.pos.y).collect();
+    layers.sort_unstable();
+    layers.dedup();
+    for &y in &layers {
+        let in_layer: Vec<usize> = (0..n).filter(|&i| layout.bricks[i].pos.y == y).collect();
+        for i in sweep(layout, in_layer) {
+            let b = &layout.bricks[i];
             // Keys of a fresh index are the layout positions.
-            for k in index.vertical_neighbours(&layout.bricks[i]) {
-                let k = k as usize;
-                if !queued[k] {
-                    queued[k] = true;
-                    frontier.push(Reverse((layout.bricks[k].pos.y, discovered, k)));
-                    discovered += 1;
+            let mut below: Vec<usize> = b
+                .footprint_at(b.pos.y - 1)
+                .filter_map(|c| index.key_at(c))
+                .map(|k| k as usize)
+                .filter(|&k| placed[k])
+                .map(|k| piece_of_root[uf.find(k as u32) as usize])
+                .collect();
+            below.sort_unstable();
+            below.dedup();
+            let top = b.end().y - 1;
+            let target = match below
+                .iter()
+                .max_by_key(|&&p| (pieces[p].size(), std::cmp::Reverse(p)))
+            {
+                None => {
+                    pieces.push(Piece {
+                        bricks: Vec::new(),
+                        layers: (y, top),
+                    });
+                    pieces.len() - 1
+                }
+                Some(&main) => main,
+            };
+            let others: Vec<usize> = below.iter().copied().filter(|&p| p != target).collect();
+            pieces[target].bricks.push((i, others.clone()));
+            pieces[target].layers.1 = pieces[target].layers.1.max(top);
+            placed[i] = true;
+            let mut root = uf.find(i as u32);
+            for k in b.footprint_at(b.pos.y - 1).filter_map(|c| index.key_at(c)) {
+                if placed[k as usize] && uf.union(root, k) {
+                    root = uf.find(root);
+                }
+            }
+            piece_of_root[uf.find(i as u32) as usize] = target;
+        }
+    }
+    // The pieces nothing took in, largest first: the main model, then
+    // loose parts.
+    let taken: Vec<bool> = {
+        let mut t = vec![false; pieces.len()];
+        for p in &pieces {
+            for (_, others) in &p.bricks {
+                for &o in others {
+                    t[o] = true;
                 }
             }
         }
+        t
+    };
+    let mut roots: Vec<usize> = (0..pieces.len()).filter(|&p| !taken[p]).collect();
+    roots.sort_by_key(|&p| (std::cmp::Reverse(all_bricks(&pieces, p).len()), p));
+    let mut out = BuildOrder::default();
+    let mut built = Built {
+        index,
+        assembly: vec![usize::MAX; n],
+    };
+    for root in roots {
+        emit(layout, &pieces, root, None, per_step, &mut built, &mut out);
     }
-    debug_assert!(placed.iter().all(|&p| p));
-    order
+    out
 }
 
-/// Groups the order into steps: consecutive bricks of one component and one
-/// layer, each touching the step's earlier bricks side by side, at most
-/// `max` per step.
-pub fn group_steps(
+impl Piece {
+    fn size(&self) -> usize {
+        self.bricks.len()
+    }
+
+    /// A single brick of one layer that takes nothing in: it has nothing
+    /// under it, so it is held only from above.
+    fn is_flat(&self) -> bool {
+        self.layers.0 == self.layers.1 && self.bricks.iter().all(|(_, x)| x.is_empty())
+    }
+}
+
+/// Where each brick is while the steps are written: `usize::MAX` until
+/// placed, then the assembly it is part of.
+struct Built {
+    index: LayoutIndex,
+    assembly: Vec<usize>,
+}
+
+impl Built {
+    /// Whether a brick of assembly `a` touches `b` at layer `y`.
+    fn touches(&self, b: &Brick, y: i32, a: usize) -> bool {
+        b.footprint_at(y)
+            .filter_map(|c| self.index.key_at(c))
+            .any(|k| self.assembly[k as usize] == a)
+    }
+}
+
+/// Writes piece `p`'s steps (and, before each step that attaches one, the
+/// steps of a subassembly it takes in) as assembly `out.assemblies.len()`.
+///
+/// Each layer of the piece goes in rounds: first its bricks that sit on
+/// what the assembly has built, then the one-layer pieces they hold from
+/// above, then the bricks that sit on those, until the layer is done; so
+/// every step joins what is there.
+fn emit(
     layout: &Layout,
-    components: &BrickComponents,
-    order: &[usize],
-    max: usize,
-) -> Vec<Step> {
-    let mut steps: Vec<Step> = Vec::new();
-    for &i in order {
-        let b = &layout.bricks[i];
-        let component = components.component_of[i];
-        let joins = steps.last().is_some_and(|s| {
-            s.component == component
-                && s.layer == b.pos.y
-                && s.bricks.len() < max
-                && s.bricks.iter().any(|&j| side_by_side(&layout.bricks[j], b))
-        });
-        if joins {
-            steps.last_mut().expect("a step").bricks.push(i);
-        } else {
-            steps.push(Step {
-                bricks: vec![i],
-                component,
-                layer: b.pos.y,
-            });
+    pieces: &[Piece],
+    p: usize,
+    parent: Option<usize>,
+    per_step: usize,
+    built: &mut Built,
+    out: &mut BuildOrder,
+) -> usize {
+    let me = out.assemblies.len();
+    out.assemblies.push(Assembly {
+        steps: Vec::new(),
+        attached_to: parent.map(|a| (a, usize::MAX)),
+    });
+    let bricks = &pieces[p].bricks;
+    let mut k = 0;
+    while k < bricks.len() {
+        let layer = layout.bricks[bricks[k].0].pos.y;
+        let end = k + bricks[k..]
+            .iter()
+            .take_while(|(i, _)| layout.bricks[*i].pos.y == layer)
+            .count();
+        let mut run: Vec<(usize, Vec<usize>)> = bricks[k..end].to_vec();
+        let mut hanging: Vec<usize> = Vec::new();
+        while !run.is_empty() || !hanging.is_empty() {
+            let ready_run: Vec<usize> = run
+                .iter()
+                .map(|(i, _)| *i)
+                .filter(|&i| built.touches(&layout.bricks[i], layer - 1, me))
+                .collect();
+            if !ready_run.is_empty() || hanging.is_empty() {
+                // A piece is connected through bricks placed before, so
+                // some brick is always ready; were none, the rest goes in
+                // as it is rather than not at all.
+                let ready = if ready_run.is_empty() {
+                    run.iter().map(|(i, _)| *i).collect()
+                } else {
+                    ready_run
+                };
+                for step_bricks in chunk(layout, &ready, per_step) {
+                    let mut attaches = Vec::new();
+                    for &i in &step_bricks {
+                        let at = run.iter().position(|(r, _)| *r == i).expect("in the run");
+                        let (_, taken) = run.swap_remove(at);
+                        for o in taken {
+                            if pieces[o].is_flat() {
+                                hanging.push(pieces[o].bricks[0].0);
+                            } else {
+                                let a = emit(layout, pieces, o, Some(me), per_step, built, out);
+                                for j in all_bricks(pieces, o) {
+                                    built.assembly[j] = me;
+                                }
+                                attaches.push(a);
+                            }
+                        }
+                    }
+                    push_step(out, me, layer, step_bricks, attaches, built);
+                }
+            } else {
+                // One-layer pieces go in under the bricks that hold them.
+                let ready: Vec<usize> = hanging
+                    .iter()
+                    .copied()
+                    .filter(|&h| {
+                        let b = &layout.bricks[h];
+                        built.touches(b, b.end().y, me)
+                    })
+                    .collect();
+                hanging.retain(|h| !ready.contains(h));
+                out.placed_below.extend(&ready);
+                for step_bricks in chunk(layout, &ready, per_step) {
+                    push_step(out, me, layer - 1, step_bricks, Vec::new(), built);
+                }
+            }
         }
+        k = end;
     }
-    steps
+    me
 }
 
-/// Whether two bricks of a layer touch along a side.
-fn side_by_side(a: &crate::brick::Brick, b: &crate::brick::Brick) -> bool {
+/// Adds a step of assembly `a` and marks its bricks built.
+fn push_step(
+    out: &mut BuildOrder,
+    a: usize,
+    layer: i32,
+    bricks: Vec<usize>,
+    attaches: Vec<usize>,
+    built: &mut Built,
+) {
+    let s = out.steps.len();
+    for &sub in &attaches {
+        out.assemblies[sub].attached_to = Some((a, s));
+    }
+    for &i in &bricks {
+        built.assembly[i] = a;
+    }
+    out.steps.push(Step {
+        bricks,
+        assembly: a,
+        layer,
+        attaches,
+    });
+    out.assemblies[a].steps.push(s);
+}
+
+/// Bricks of a piece and of every piece it takes in.
+fn all_bricks(pieces: &[Piece], p: usize) -> Vec<usize> {
+    pieces[p]
+        .bricks
+        .iter()
+        .flat_map(|(i, others)| {
+            std::iter::once(*i).chain(others.iter().flat_map(|&o| all_bricks(pieces, o)))
+        })
+        .collect()
+}
+
+/// Splits bricks of one layer into steps of at most `per_step`, as even
+/// as they go (13 become 5, 4 and 4), each of bricks near each other.
+fn chunk(layout: &Layout, run: &[usize], per_step: usize) -> Vec<Vec<usize>> {
+    let ordered = sweep(layout, run.to_vec());
+    let steps = ordered.len().div_ceil(per_step.max(1));
+    let (base, extra) = (ordered.len() / steps.max(1), ordered.len() % steps.max(1));
+    let mut out = Vec::with_capacity(steps);
+    let mut at = 0;
+    for s in 0..steps {
+        let len = base + usize::from(s < extra);
+        out.push(ordered[at..at + len].to_vec());
+        at += len;
+    }
+    out
+}
+
+/// Orders bricks of a layer so that each is near the last: from the first
+/// in row order, always the nearest brick not yet taken.
+fn sweep(layout: &Layout, mut left: Vec<usize>) -> Vec<usize> {
+    left.sort_by_key(|&i| {
+        let p = layout.bricks[i].pos;
+        (p.z, p.x)
+    });
+    let mut out = Vec::with_capacity(left.len());
+    while !left.is_empty() {
+        let next = match out.last() {
+            None => 0,
+            Some(&last) => {
+                let from = &layout.bricks[last];
+                (0..left.len())
+                    .min_by_key(|&k| (gap(from, &layout.bricks[left[k]]), k))
+                    .expect("bricks left")
+            }
+        };
+        out.push(left.remove(next));
+    }
+    out
+}
+
+/// The gap between two bricks' footprints, in studs (0 when they touch).
+fn gap(a: &Brick, b: &Brick) -> i32 {
+    let axis = |lo1: i32, hi1: i32, lo2: i32, hi2: i32| (lo2 - hi1).max(lo1 - hi2).max(0);
     let (ae, be) = (a.end(), b.end());
-    let overlap = |lo1: i32, hi1: i32, lo2: i32, hi2: i32| lo1 < hi2 && lo2 < hi1;
-    (ae.x == b.pos.x || be.x == a.pos.x) && overlap(a.pos.z, ae.z, b.pos.z, be.z)
-        || (ae.z == b.pos.z || be.z == a.pos.z) && overlap(a.pos.x, ae.x, b.pos.x, be.x)
+    axis(a.pos.x, ae.x, b.pos.x, be.x) + axis(a.pos.z, ae.z, b.pos.z, be.z)
 }

@@ -76,6 +76,17 @@ pub fn report_json(r: &ReportInput) -> Value {
         "energy": r.stats.energy,
         "total_energy": r.stats.total_energy,
         "steps": r.plan.steps.len(),
+        "instructions": {
+            "steps": r.plan.steps.len(),
+            "bricks_per_step": {
+                "median": r.plan.step_sizes().1,
+                "min": r.plan.step_sizes().2,
+                "max": r.plan.step_sizes().3,
+            },
+            "subassemblies": r.plan.assemblies.iter().filter(|a| a.attached_to.is_some()).count(),
+            "placed_below": r.plan.placed_below.len(),
+            "placed_below_at": r.plan.placed_below.iter().map(|&i| r.plan.layout.bricks[i].pos.to_array()).collect::<Vec<_>>(),
+        },
         "refinement": {
             "components_before": r.refine.components_before,
             "hanging_bricks_split": r.refine.hanging_split,

@@ -45,6 +45,17 @@ fn the_quick_benchmark_produces_every_row() {
     for row in one_piece {
         assert_eq!(row["one_piece"], row["seeds"], "{row}");
     }
+    // Every sample has its instructions row, each bricks-placed-below
+    // counted no more than there are, and steps of at most 6 bricks.
+    let instructions = doc["instructions"].as_array().unwrap();
+    assert_eq!(instructions.len(), 5);
+    for row in instructions {
+        assert!(row["steps"]["max"].as_u64().unwrap() <= 6, "{row}");
+        assert!(
+            row["with_nothing_beneath"].as_array().unwrap().len() as u64
+                <= row["placed_below"].as_u64().unwrap()
+        );
+    }
     for run in doc["runs"].as_array().unwrap() {
         assert!(run["bricks"].as_u64().unwrap() > 0);
         assert!(run["voxels"].as_u64().unwrap() >= run["bricks"].as_u64().unwrap());

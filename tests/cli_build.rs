@@ -36,6 +36,8 @@ fn a_buildable_model_writes_every_file_and_exits_0() {
         &p("heart.xml"),
         "--report",
         &p("heart.json"),
+        "--instructions",
+        &p("heart.html"),
         "-r",
         "16",
         "--seed",
@@ -49,7 +51,13 @@ fn a_buildable_model_writes_every_file_and_exits_0() {
         String::from_utf8_lossy(&o.stderr)
     );
     assert!(out.contains("this builds: one connected piece"), "{out}");
-    for f in ["heart.ldr", "heart.csv", "heart.xml", "heart.json"] {
+    for f in [
+        "heart.ldr",
+        "heart.csv",
+        "heart.xml",
+        "heart.json",
+        "heart.html",
+    ] {
         assert!(dir.join(f).exists(), "{f} missing");
     }
     let ldr = std::fs::read_to_string(dir.join("heart.ldr")).unwrap();
@@ -59,6 +67,11 @@ fn a_buildable_model_writes_every_file_and_exits_0() {
     assert_eq!(report["buildable"], true);
     assert_eq!(report["components"], 1);
     assert_eq!(report["seed"], 2);
+    // The booklet: the cover and a picture a step.
+    let steps = report["instructions"]["steps"].as_u64().unwrap() as usize;
+    assert_eq!(steps, ldr.matches("0 STEP").count() + 1);
+    let html = std::fs::read_to_string(dir.join("heart.html")).unwrap();
+    assert_eq!(html.matches("<img class=\"model\"").count(), steps + 1);
     let used: u64 = report["per_type"]
         .as_array()
         .unwrap()
@@ -74,6 +87,7 @@ fn a_buildable_model_writes_every_file_and_exits_0() {
         "optimize",
         "refine",
         "order",
+        "booklet",
     ] {
         assert!(
             report["seconds_per_stage"][stage].is_number(),
@@ -179,6 +193,10 @@ fn bad_build_arguments_fail_cleanly() {
         (vec!["--bricks", "1x2"], "must include 1x1"),
         (vec!["--bricks", "big"], "is not a size"),
         (vec!["--parts", "parts.txt"], "--parts writes .csv"),
+        (
+            vec!["--instructions", "booklet.pdf"],
+            "--instructions writes .html",
+        ),
     ] {
         let mut a = vec![
             "build",

@@ -260,7 +260,7 @@ fn missing_files_name_the_path() {
 
 #[test]
 fn instruct_fields_are_checked() {
-    let bad = DEFAULT.replace("bricks_per_step: 8,", "bricks_per_step: 0,");
+    let bad = DEFAULT.replace("bricks_per_step: 6,", "bricks_per_step: 0,");
     let e = config_error(&bad);
     assert!(e.message.contains("bricks_per_step is 0"), "{e}");
     assert_eq!(e.line, line_of(&bad, "bricks_per_step: 0"));

@@ -7,7 +7,8 @@ use glam::{IVec3, UVec3};
 use legolizer::brick::{Brick, BrickColor, Layout};
 use legolizer::config::{BrickLibrary, Settings};
 use legolizer::connectivity::brick_components;
-use legolizer::instruct::ldraw::{LdrawDoc, to_ldraw};
+use legolizer::instruct::booklet::{LAYER_HEIGHT, OUTLINE, Projection, make_booklet, to_html};
+use legolizer::instruct::ldraw::{LdrawDoc, to_ldraw, to_mpd};
 use legolizer::instruct::parts::{part_counts, to_bricklink_xml, to_csv};
 use legolizer::instruct::{BuildPlan, build_order, plan};
 
@@ -65,7 +66,7 @@ fn write(layout: &Layout, plan: &BuildPlan) -> String {
         notes: &[],
         default_color: 71,
     };
-    to_ldraw(&doc, layout, &plan.steps, &library())
+    to_ldraw(&doc, layout, &plan.order.steps, &library())
 }
 
 #[test]
@@ -81,7 +82,7 @@ fn ldraw_reads_back_as_the_same_layout() {
     let text = write(&layout, &p);
     assert!(text.starts_with("0 test\n0 Name: test.ldr\n0 Author: tests\n"));
     // Between steps only: no empty step at the end.
-    assert_eq!(text.matches("0 STEP").count(), p.steps.len() - 1);
+    assert_eq!(text.matches("0 STEP").count(), p.order.steps.len() - 1);
     assert!(text.lines().last().unwrap().starts_with("1 "));
     let mut back: Vec<Brick> = parse_ldraw(&text, &library(), layout.dims)
         .into_iter()
@@ -159,10 +160,10 @@ fn a_chiral_model_keeps_its_handedness() {
 /// finished before) is one piece. Returns the bricks each step placed
 /// under a brick of its assembly that was already there.
 fn walk_steps(layout: &Layout, p: &BuildPlan) -> Vec<usize> {
-    let mut built: Vec<Vec<usize>> = vec![Vec::new(); p.assemblies.len()];
+    let mut built: Vec<Vec<usize>> = vec![Vec::new(); p.order.assemblies.len()];
     let mut under = Vec::new();
     let mut seen = vec![0; layout.bricks.len()];
-    for (s, step) in p.steps.iter().enumerate() {
+    for (s, step) in p.order.steps.iter().enumerate() {
         let a = step.assembly;
         assert!(!step.bricks.is_empty(), "step {s} is empty");
         for &i in &step.bricks {
@@ -183,9 +184,9 @@ fn walk_steps(layout: &Layout, p: &BuildPlan) -> Vec<usize> {
         }
         built[a].extend(&step.bricks);
         for &sub in &step.attaches {
-            assert_eq!(p.assemblies[sub].attached_to, Some((a, s)));
+            assert_eq!(p.order.assemblies[sub].attached_to, Some((a, s)));
             assert!(
-                p.assemblies[sub].steps.iter().all(|&t| t < s),
+                p.order.assemblies[sub].steps.iter().all(|&t| t < s),
                 "subassembly {sub} is finished before step {s} attaches it"
             );
             let sub_bricks = std::mem::take(&mut built[sub]);
@@ -237,13 +238,13 @@ fn every_prefix_of_the_build_order_is_connected() {
     );
     let p = default_plan(&layout, 6);
     let under = walk_steps(&layout, &p);
-    let mut counted = p.placed_below.clone();
+    let mut counted = p.order.placed_below.clone();
     counted.sort_unstable();
     let mut found = under;
     found.sort_unstable();
     assert_eq!(found, counted, "placed-below bricks are the ones reported");
     // Bottom-up: it starts on the lowest layer.
-    assert_eq!(p.steps[0].layer, 0);
+    assert_eq!(p.order.steps[0].layer, 0);
 }
 
 #[test]
@@ -344,15 +345,15 @@ fn the_stick_figure_is_built_upward() {
             layout.bricks[i]
         );
     }
-    let mut counted = p.placed_below.clone();
+    let mut counted = p.order.placed_below.clone();
     counted.sort_unstable();
     let mut found = under;
     found.sort_unstable();
     assert_eq!(found, counted);
     // Both legs start on the table: one in the main model, the other a
     // subassembly.
-    assert!(p.assemblies.iter().any(|a| a.attached_to.is_some()));
-    assert!(p.steps.iter().all(|s| s.bricks.len() <= 6));
+    assert!(p.order.assemblies.iter().any(|a| a.attached_to.is_some()));
+    assert!(p.order.steps.iter().all(|s| s.bricks.len() <= 6));
 }
 
 #[test]
@@ -366,7 +367,7 @@ fn steps_hold_at_most_the_configured_bricks_of_one_layer() {
         3,
     );
     let mut seen = 0;
-    for s in &p.steps {
+    for s in &p.order.steps {
         assert!(!s.bricks.is_empty() && s.bricks.len() <= 3);
         assert!(s.bricks.iter().all(|&i| layout.bricks[i].pos.y == s.layer));
         seen += s.bricks.len();
@@ -413,4 +414,206 @@ fn parts_list_and_wanted_list_add_up() {
         qty += field("MINQTY").parse::<usize>().unwrap();
     }
     assert_eq!(qty, layout.bricks.len());
+}
+
+/// The type-1 part lines a multi-part LDraw file places, its submodels
+/// expanded: each reference's rotation and offset applied to the lines of
+/// the file it names, colour 16 taking the reference's colour. Lines come
+/// back as (colour, position, rotation, part).
+fn expand_mpd(text: &str) -> Vec<(u16, [i64; 3], [i64; 9], String)> {
+    let mut files: Vec<(String, Vec<&str>)> = Vec::new();
+    for line in text.lines() {
+        if let Some(name) = line.strip_prefix("0 FILE ") {
+            files.push((name.trim().to_lowercase(), Vec::new()));
+        } else if let Some((_, lines)) = files.last_mut() {
+            lines.push(line);
+        }
+    }
+    assert!(!files.is_empty(), "an MPD starts with 0 FILE");
+    fn walk(
+        files: &[(String, Vec<&str>)],
+        name: &str,
+        color: u16,
+        at: [i64; 3],
+        rot: [i64; 9],
+        depth: usize,
+        out: &mut Vec<(u16, [i64; 3], [i64; 9], String)>,
+    ) {
+        assert!(depth < 16, "submodels nest in a cycle");
+        let (_, lines) = files
+            .iter()
+            .find(|(n, _)| n == name)
+            .unwrap_or_else(|| panic!("no 0 FILE {name}"));
+        for l in lines.iter().filter(|l| l.starts_with("1 ")) {
+            let w: Vec<&str> = l.split_whitespace().collect();
+            assert_eq!(w.len(), 15, "type-1 line: {l}");
+            let c: u16 = w[1].parse().unwrap();
+            let c = if c == 16 { color } else { c };
+            let n: Vec<i64> = w[2..14].iter().map(|v| v.parse().unwrap()).collect();
+            let p = [n[0], n[1], n[2]];
+            let m: [i64; 9] = n[3..12].try_into().unwrap();
+            // Parent rotation times child position, plus the parent's offset.
+            let pos: [i64; 3] =
+                std::array::from_fn(|r| at[r] + (0..3).map(|k| rot[3 * r + k] * p[k]).sum::<i64>());
+            let m2: [i64; 9] = std::array::from_fn(|i| {
+                let (r, c) = (i / 3, i % 3);
+                (0..3).map(|k| rot[3 * r + k] * m[3 * k + c]).sum()
+            });
+            let file = w[14].to_lowercase();
+            if file.ends_with(".dat") {
+                out.push((c, pos, m2, file));
+            } else {
+                walk(files, &file, c, pos, m2, depth + 1, out);
+            }
+        }
+    }
+    let mut out = Vec::new();
+    let main = files[0].0.clone();
+    walk(
+        &files,
+        &main,
+        16,
+        [0; 3],
+        [1, 0, 0, 0, 1, 0, 0, 0, 1],
+        0,
+        &mut out,
+    );
+    out
+}
+
+#[test]
+fn the_mpd_places_the_same_bricks_as_the_flat_file() {
+    let mut app = run(asset("stick-figure.obj"), settings(24, 1, &[]));
+    let layout = layout(&mut app);
+    let p = default_plan(&layout, 6);
+    assert!(p.order.subassemblies() > 0, "the figure has a subassembly");
+    let doc = LdrawDoc {
+        title: "test",
+        file_name: "test.mpd",
+        author: "tests",
+        notes: &[],
+        default_color: 71,
+    };
+    let mpd = to_mpd(&doc, &layout, &p.order, &library());
+    // One file for the model and one a subassembly.
+    assert_eq!(
+        mpd.matches("0 FILE ").count(),
+        p.order.assemblies.len(),
+        "{mpd}"
+    );
+    let mut from_mpd = expand_mpd(&mpd);
+    let mut flat = expand_mpd(&format!("0 FILE flat.ldr\n{}", write(&layout, &p)));
+    assert_eq!(flat.len(), layout.bricks.len());
+    from_mpd.sort();
+    flat.sort();
+    assert_eq!(from_mpd, flat);
+}
+
+/// The pixels of a PNG, decoded by the image crate.
+fn pixels(png: &[u8]) -> image::RgbaImage {
+    image::load_from_memory_with_format(png, image::ImageFormat::Png)
+        .expect("a PNG")
+        .to_rgba8()
+}
+
+/// The corners, on screen, of a brick's box with its studs, by the
+/// projection's documented formula (computed here, not by the crate).
+fn screen_corners(b: &Brick, proj: &Projection) -> Vec<(f32, f32)> {
+    let d = proj.dims.as_vec3();
+    let turn = |p: glam::Vec3| match proj.view {
+        0 => p,
+        1 => glam::Vec3::new(d.z - p.z, p.y, p.x),
+        2 => glam::Vec3::new(d.x - p.x, p.y, d.z - p.z),
+        _ => glam::Vec3::new(p.z, p.y, d.x - p.x),
+    };
+    let lo = b.pos.as_vec3();
+    // Studs stand 1.7 mm on a 9.6 mm brick.
+    let hi = b.end().as_vec3() + glam::Vec3::new(0.0, 1.7 / 9.6, 0.0);
+    let mut out = Vec::new();
+    for k in 0..8 {
+        let c = glam::Vec3::new(
+            if k & 1 == 0 { lo.x } else { hi.x },
+            if k & 2 == 0 { lo.y } else { hi.y },
+            if k & 4 == 0 { lo.z } else { hi.z },
+        );
+        let t = turn(c);
+        let x = (t.x - t.z) * 30f32.to_radians().cos();
+        let y = (t.x + t.z) * 0.5 - t.y * LAYER_HEIGHT * (2.0f32 / 3.0).sqrt();
+        out.push((
+            proj.origin.x + proj.scale * x,
+            proj.origin.y + proj.scale * y,
+        ));
+    }
+    out
+}
+
+/// Whether (x, y) lies in the convex hull of `points`, within `slack`
+/// pixels.
+fn in_hull(points: &[(f32, f32)], x: f32, y: f32, slack: f32) -> bool {
+    // The hull of a box's projection is the convex polygon of its corners:
+    // the point is inside when no direction separates it from them.
+    (0..72).all(|k| {
+        let a = (k as f32 * 5.0).to_radians();
+        let (dx, dy) = (a.cos(), a.sin());
+        let most = points
+            .iter()
+            .map(|&(px, py)| px * dx + py * dy)
+            .fold(f32::MIN, f32::max);
+        x * dx + y * dy <= most + slack
+    })
+}
+
+#[test]
+fn the_booklet_has_a_picture_a_step_outlining_its_new_bricks() {
+    let mut app = run(asset("figure.obj"), settings(24, 1, &[]));
+    let layout = layout(&mut app);
+    let s = Settings::embedded_default();
+    let p = default_plan(&layout, 6);
+    let booklet = make_booklet(&layout, &p.order, &library(), &s.full_palette, 71, "figure")
+        .expect("a booklet");
+    assert_eq!(booklet.pages.len(), p.order.steps.len());
+    let html = to_html(&booklet);
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    assert_eq!(
+        html.matches("<img class=\"model\"").count(),
+        p.order.steps.len() + 1,
+        "the cover and one picture a step"
+    );
+    assert_eq!(
+        html.matches("class=\"page step\"").count(),
+        p.order.steps.len()
+    );
+    assert!(html.contains("page-break-after: always"));
+    // Every part of the model is on the cover with its count.
+    let total: usize = booklet.parts.iter().map(|(_, n)| n).sum();
+    assert_eq!(total, layout.bricks.len());
+    for page in &booklet.pages {
+        let step = &p.order.steps[page.step];
+        assert!(step.bricks.iter().all(|i| page.new_bricks.contains(i)));
+        let counted: usize = page.parts.iter().map(|(_, n)| n).sum();
+        assert_eq!(counted, step.bricks.len());
+        let img = pixels(&page.picture.png);
+        assert_eq!(
+            (img.width(), img.height()),
+            (page.picture.width, page.picture.height)
+        );
+        let hulls: Vec<Vec<(f32, f32)>> = page
+            .new_bricks
+            .iter()
+            .map(|&i| screen_corners(&layout.bricks[i], &page.picture.projection))
+            .collect();
+        let mut lit = 0;
+        for (x, y, px) in img.enumerate_pixels() {
+            if px.0[..3] == OUTLINE {
+                lit += 1;
+                let (cx, cy) = (x as f32 + 0.5, y as f32 + 0.5);
+                assert!(
+                    hulls.iter().any(|h| in_hull(h, cx, cy, 1.5)),
+                    "step {}: outline pixel ({x}, {y}) is not on a new brick",
+                    page.step
+                );
+            }
+        }
+        assert!(lit > 0, "step {} outlines nothing", page.step);
+    }
 }

@@ -203,6 +203,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
     let color = color_table(&mut md, seeds, options.quick)?;
     let fidelity = fidelity_table(&mut md, &models, options.quick)?;
     let formats = formats_table(&mut md, &options.model_dirs)?;
+    let instructions = instructions_table(&mut md, &models, options.quick)?;
     if !options.quick {
         seed_tables(&mut md, &options.model_dirs)?;
     }
@@ -222,6 +223,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
         "color": color,
         "fidelity": fidelity,
         "formats": formats,
+        "instructions": instructions,
         "scaling": scaling,
     });
     Ok(BenchReport {
@@ -414,6 +416,82 @@ fn formats_table(md: &mut String, dirs: &[PathBuf]) -> Result<serde_json::Value,
     }
     let _ = std::fs::remove_dir_all(&dir);
     Ok(json!({"model": name, "rows": out}))
+}
+
+/// Issue 14's table: the build order's steps and the booklet, per model at
+/// resolution 32 (16 when quick), seed 1.
+fn instructions_table(
+    md: &mut String,
+    models: &[PathBuf],
+    quick: bool,
+) -> Result<serde_json::Value, String> {
+    use crate::instruct::BuildPlan;
+    use crate::instruct::booklet::{make_booklet, to_html};
+    use crate::pipeline::{PipelineRequest, headless_app, run_to_end};
+    let resolution = if quick { 16 } else { 32 };
+    let _ = writeln!(
+        md,
+        "\n## Building instructions, resolution {resolution}, seed 1, {} bricks a step\n\nSteps and their bricks (median, fewest–most); subassemblies built apart and attached in one step; bricks placed under a brick already there, and how many of those have no brick beneath them at all (nothing else could hold them; an order without them does not exist). Booklet: drawing its pictures and writing the HTML. Targets: the bunny at 32 in under 10 s with a median of at least 4.\n",
+        Settings::embedded_default().config.instruct.bricks_per_step
+    );
+    let _ = writeln!(
+        md,
+        "| model | bricks | steps | bricks/step | subassemblies | placed below | with nothing beneath | booklet (s) | booklet (MiB) |\n|---|---:|---:|---|---:|---:|---:|---:|---:|"
+    );
+    let mut out = Vec::new();
+    for model in models {
+        let name = model
+            .file_stem()
+            .map_or("?".into(), |s| s.to_string_lossy().to_string());
+        let s = settings(resolution, 1);
+        let mut app = headless_app(PipelineRequest {
+            input: model.clone(),
+            settings: s.clone(),
+        });
+        run_to_end(&mut app, |_| {}).map_err(|e| format!("{}: {e}", model.display()))?;
+        let plan = app.world().resource::<BuildPlan>().clone();
+        let start = std::time::Instant::now();
+        let booklet = make_booklet(
+            &plan.layout,
+            &plan.order,
+            &s.library,
+            &s.full_palette,
+            s.config.instruct.default_color,
+            &name,
+        )
+        .map_err(|e| e.to_string())?;
+        let html = to_html(&booklet);
+        let seconds = start.elapsed().as_secs_f64();
+        let layout = &plan.layout;
+        let index = layout.index();
+        let unsupported: Vec<[i32; 3]> = plan
+            .order
+            .placed_below
+            .iter()
+            .map(|&i| &layout.bricks[i])
+            .filter(|b| {
+                b.footprint_at(b.pos.y - 1)
+                    .all(|c| crate::brick::BrickGrid::key_at(&index, c).is_none())
+            })
+            .map(|b| b.pos.to_array())
+            .collect();
+        let sizes = plan.order.step_sizes();
+        let _ = writeln!(
+            md,
+            "| {name} | {} | {} | {} ({}–{}) | {} | {} | {} | {seconds:.2} | {:.1} |",
+            layout.bricks.len(),
+            sizes.steps,
+            sizes.median,
+            sizes.min,
+            sizes.max,
+            plan.order.subassemblies(),
+            plan.order.placed_below.len(),
+            unsupported.len(),
+            html.len() as f64 / (1 << 20) as f64
+        );
+        out.push(json!({"model": name, "resolution": resolution, "bricks": layout.bricks.len(), "steps": sizes, "subassemblies": plan.order.subassemblies(), "placed_below": plan.order.placed_below.len(), "with_nothing_beneath": unsupported, "booklet_s": seconds, "booklet_bytes": html.len()}));
+    }
+    Ok(json!(out))
 }
 
 /// Issue 12's table: how each voxelization method keeps each mesh's shape.

@@ -7,6 +7,7 @@ use crate::brick::{BrickColor, Layout, VoxelColors};
 use crate::config::Settings;
 use crate::connect::ConnectReport;
 use crate::instruct::BuildPlan;
+use crate::instruct::booklet::{make_booklet, to_html};
 use crate::instruct::ldraw::plan_to_ldraw;
 use crate::instruct::parts::{part_counts, to_bricklink_xml, to_csv};
 use crate::instruct::report::{ReportInput, report_json};
@@ -27,9 +28,14 @@ use std::path::{Path, PathBuf};
 pub struct BuildArgs {
     /// A mesh (.obj) or voxel model (.vox, .binvox, .json).
     pub input: PathBuf,
-    /// The model: LDraw (.ldr) with building steps, or the layout as JSON.
+    /// The model: LDraw (.ldr) with building steps, multi-part LDraw (.mpd)
+    /// with a submodel a subassembly, or the layout as JSON.
     #[arg(short, long)]
     pub output: PathBuf,
+    /// The picture booklet (HTML): a cover with the model and its parts,
+    /// then a page a step.
+    #[arg(long)]
+    pub instructions: Option<PathBuf>,
     /// Parts list (CSV): part, name, colour, quantity.
     #[arg(long)]
     pub parts: Option<PathBuf>,
@@ -50,6 +56,7 @@ pub struct BuildArgs {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum ModelFormat {
     Ldraw,
+    MultiPartLdraw,
     LayoutJson,
 }
 
@@ -63,11 +70,13 @@ fn extension_is(path: &Path, ext: &str) -> bool {
 fn check_outputs(args: &BuildArgs) -> Result<ModelFormat, String> {
     let format = if extension_is(&args.output, "ldr") {
         ModelFormat::Ldraw
+    } else if extension_is(&args.output, "mpd") {
+        ModelFormat::MultiPartLdraw
     } else if extension_is(&args.output, "json") {
         ModelFormat::LayoutJson
     } else {
         return Err(format!(
-            "{}: unsupported output type\n  fix: name the model .ldr (LDraw) or .json (layout)",
+            "{}: unsupported output type\n  fix: name the model .ldr (LDraw), .mpd (LDraw with subassemblies) or .json (layout)",
             args.output.display()
         ));
     };
@@ -75,6 +84,7 @@ fn check_outputs(args: &BuildArgs) -> Result<ModelFormat, String> {
         (&args.parts, "csv", "--parts"),
         (&args.bricklink, "xml", "--bricklink"),
         (&args.report, "json", "--report"),
+        (&args.instructions, "html", "--instructions"),
     ] {
         if let Some(p) = path
             && !extension_is(p, ext)
@@ -89,10 +99,15 @@ fn check_outputs(args: &BuildArgs) -> Result<ModelFormat, String> {
     // the set is written whole or not at all.
     let outputs: Vec<&Path> = std::iter::once(args.output.as_path())
         .chain(
-            [&args.parts, &args.bricklink, &args.report]
-                .into_iter()
-                .flatten()
-                .map(|p| p.as_path()),
+            [
+                &args.parts,
+                &args.bricklink,
+                &args.report,
+                &args.instructions,
+            ]
+            .into_iter()
+            .flatten()
+            .map(|p| p.as_path()),
         )
         .collect();
     for (i, p) in outputs.iter().enumerate() {
@@ -234,7 +249,8 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
         .file_name()
         .map_or("model.ldr".into(), |s| s.to_string_lossy().to_string());
     let model = match format {
-        ModelFormat::Ldraw => plan_to_ldraw(&plan, &settings, &title, &file_name),
+        ModelFormat::Ldraw => plan_to_ldraw(&plan, &settings, &title, &file_name, false),
+        ModelFormat::MultiPartLdraw => plan_to_ldraw(&plan, &settings, &title, &file_name, true),
         ModelFormat::LayoutJson => layout_json(&plan.layout, &spec, &settings, &stats),
     };
     let parts = part_counts(
@@ -250,6 +266,20 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
     }
     if let Some(p) = &args.bricklink {
         files.add(p, to_bricklink_xml(&parts).into_bytes());
+    }
+    if let Some(p) = &args.instructions {
+        let start = std::time::Instant::now();
+        let booklet = make_booklet(
+            &plan.layout,
+            &plan.order,
+            &settings.library,
+            &settings.full_palette,
+            default_color,
+            &title,
+        )
+        .map_err(|e| format!("{}: {e}", p.display()))?;
+        files.add(p, to_html(&booklet).into_bytes());
+        times.record("booklet", start.elapsed());
     }
     if let Some(p) = &args.report {
         let report = report_json(&ReportInput {
@@ -300,14 +330,15 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
         refine.voxels_added.len(),
         connect.bridging_voxels.len(),
     );
-    let (steps, median, fewest, most) = plan.step_sizes();
+    let sizes = plan.order.step_sizes();
     say!(
-        "instructions: {steps} steps of {median} bricks (median; {fewest} to {most}), {} subassemblies, {} bricks placed under one already there",
-        plan.assemblies
-            .iter()
-            .filter(|a| a.attached_to.is_some())
-            .count(),
-        plan.placed_below.len()
+        "instructions: {} steps of {} bricks (median; {} to {}), {} subassemblies, {} bricks placed under one already there",
+        sizes.steps,
+        sizes.median,
+        sizes.min,
+        sizes.max,
+        plan.order.subassemblies(),
+        plan.order.placed_below.len()
     );
     say!(
         "components: {} after the automaton, {} after refinement, {} after connecting ({} rounds); {} weak points",

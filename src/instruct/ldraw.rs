@@ -49,6 +49,77 @@ pub fn to_ldraw(doc: &LdrawDoc, layout: &Layout, steps: &[Step], library: &Brick
     out
 }
 
+/// A multi-part LDraw file (`.mpd`): the main model first, then one
+/// submodel a subassembly, each a `0 FILE` of its own with its steps. The
+/// step that attaches a subassembly places it with a type-1 line (colour
+/// 16, the identity: its bricks keep the model's coordinates). Parts that
+/// never attach are placed in a last step of the main model.
+pub fn to_mpd(
+    doc: &LdrawDoc,
+    layout: &Layout,
+    order: &super::order::BuildOrder,
+    library: &BrickLibrary,
+) -> String {
+    let stem = doc
+        .file_name
+        .rsplit_once('.')
+        .map_or(doc.file_name, |(s, _)| s);
+    let sub_name = |a: usize| one_line(&format!("{stem}-part{a}.ldr")).replace(' ', "_");
+    let reference = |a: usize| format!("1 16 0 0 0 1 0 0 0 1 0 0 0 1 {}", sub_name(a));
+    let mut out = String::new();
+    for (a, assembly) in order.assemblies.iter().enumerate() {
+        let name = if a == 0 {
+            one_line(doc.file_name).replace(' ', "_")
+        } else {
+            sub_name(a)
+        };
+        let _ = writeln!(out, "0 FILE {name}");
+        if a == 0 {
+            let _ = writeln!(out, "0 {}", one_line(doc.title));
+        } else {
+            let _ = writeln!(out, "0 {} — part {a}", one_line(doc.title));
+        }
+        let _ = writeln!(out, "0 Name: {name}");
+        let _ = writeln!(out, "0 Author: {}", one_line(doc.author));
+        if a == 0 {
+            for note in doc.notes {
+                let _ = writeln!(out, "0 // {}", one_line(note));
+            }
+        }
+        for (n, &s) in assembly.steps.iter().enumerate() {
+            if n > 0 {
+                let _ = writeln!(out, "0 STEP");
+            }
+            let step = &order.steps[s];
+            for &sub in &step.attaches {
+                let _ = writeln!(out, "{}", reference(sub));
+            }
+            for &i in &step.bricks {
+                let _ = writeln!(
+                    out,
+                    "{}",
+                    part_line(&layout.bricks[i], layout.dims, library, doc.default_color)
+                );
+            }
+        }
+        if a == 0 {
+            let loose: Vec<usize> = (1..order.assemblies.len())
+                .filter(|&p| order.assemblies[p].attached_to.is_none())
+                .collect();
+            if !loose.is_empty() {
+                if !assembly.steps.is_empty() {
+                    let _ = writeln!(out, "0 STEP");
+                }
+                for p in loose {
+                    let _ = writeln!(out, "{}", reference(p));
+                }
+            }
+        }
+        let _ = writeln!(out, "0 NOFILE");
+    }
+    out
+}
+
 /// Text for one LDraw line: control characters (a newline would start a
 /// line of its own, even a part line) become spaces.
 pub fn one_line(text: &str) -> String {
@@ -80,12 +151,15 @@ pub fn part_line(b: &Brick, dims: UVec3, library: &BrickLibrary, default_color: 
 }
 
 /// The LDraw file of a finished plan, titled after the model, with the
-/// buildability lines in its header.
+/// buildability lines in its header: flat (`.ldr`, every step in order,
+/// each subassembly's before the step that attaches it) or multi-part
+/// (`.mpd`, one submodel a subassembly).
 pub fn plan_to_ldraw(
     plan: &super::BuildPlan,
     settings: &crate::config::Settings,
     model_stem: &str,
     file_name: &str,
+    multi_part: bool,
 ) -> String {
     let notes = plan.diagnosis.header_notes();
     let doc = LdrawDoc {
@@ -95,5 +169,9 @@ pub fn plan_to_ldraw(
         notes: &notes,
         default_color: settings.config.instruct.default_color,
     };
-    to_ldraw(&doc, &plan.layout, &plan.steps, &settings.library)
+    if multi_part {
+        to_mpd(&doc, &plan.layout, &plan.order, &settings.library)
+    } else {
+        to_ldraw(&doc, &plan.layout, &plan.order.steps, &settings.library)
+    }
 }

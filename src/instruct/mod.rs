@@ -1,6 +1,7 @@
 //! Building instructions: the build order and its steps, the diagnosis, and
 //! the files a person builds from (LDraw, parts list, wanted list, report).
 
+pub mod booklet;
 mod diagnosis;
 pub mod ldraw;
 mod order;
@@ -8,7 +9,7 @@ pub mod parts;
 pub mod report;
 
 pub use diagnosis::{Diagnosis, LoosePart, diagnose};
-pub use order::{Assembly, BuildOrder, Step, build_order};
+pub use order::{Assembly, BuildOrder, Step, StepSizes, build_order};
 
 use crate::brick::{Brick, Layout, TypeCounts, name_colors, world_layout};
 use crate::color::LegoPalette;
@@ -24,29 +25,9 @@ use std::time::Instant;
 pub struct BuildPlan {
     pub layout: Layout,
     pub components: BrickComponents,
-    /// Every brick in placing order.
-    pub order: Vec<usize>,
-    /// The steps of a flat instruction file: each subassembly's just before
-    /// the step that attaches it.
-    pub steps: Vec<Step>,
-    /// The main model (0), its subassemblies and any loose parts.
-    pub assemblies: Vec<Assembly>,
-    /// Bricks placed under a brick already there.
-    pub placed_below: Vec<usize>,
+    /// The steps, subassemblies and bricks placed below.
+    pub order: BuildOrder,
     pub diagnosis: Diagnosis,
-}
-
-impl BuildPlan {
-    /// Steps, and the median, fewest and most bricks a step.
-    pub fn step_sizes(&self) -> (usize, usize, usize, usize) {
-        let mut sizes: Vec<usize> = self.steps.iter().map(|s| s.bricks.len()).collect();
-        sizes.sort_unstable();
-        let n = sizes.len();
-        if n == 0 {
-            return (0, 0, 0, 0);
-        }
-        (n, sizes[n / 2], sizes[0], sizes[n - 1])
-    }
 }
 
 /// Computes the plan for a layout, with its obstacles and weak points.
@@ -82,7 +63,7 @@ pub fn plan_with(
     weak: &[Brick],
 ) -> BuildPlan {
     let components = brick_components(&layout);
-    let build = build_order(&layout, bricks_per_step);
+    let order = build_order(&layout, bricks_per_step);
     let mut shortfalls = TypeCounts::of(&layout.index(), library).shortfalls();
     name_colors(&mut shortfalls, palette);
     let mut diagnosis = diagnose(&layout, &components, shortfalls, obstacles, weak);
@@ -90,10 +71,7 @@ pub fn plan_with(
     BuildPlan {
         layout,
         components,
-        order: build.bricks(),
-        steps: build.steps,
-        assemblies: build.assemblies,
-        placed_below: build.placed_below,
+        order,
         diagnosis,
     }
 }

@@ -61,6 +61,40 @@ impl BuildOrder {
             .flat_map(|s| s.bricks.iter().copied())
             .collect()
     }
+
+    /// The steps' sizes: how many steps, and the median, fewest and most
+    /// bricks a step (zeros without steps).
+    pub fn step_sizes(&self) -> StepSizes {
+        let mut sizes: Vec<usize> = self.steps.iter().map(|s| s.bricks.len()).collect();
+        sizes.sort_unstable();
+        let n = sizes.len();
+        if n == 0 {
+            return StepSizes::default();
+        }
+        StepSizes {
+            steps: n,
+            median: sizes[n / 2],
+            min: sizes[0],
+            max: sizes[n - 1],
+        }
+    }
+
+    /// Subassemblies: the assemblies some step attaches.
+    pub fn subassemblies(&self) -> usize {
+        self.assemblies
+            .iter()
+            .filter(|a| a.attached_to.is_some())
+            .count()
+    }
+}
+
+/// How many bricks the steps hold, for the report and the bench.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct StepSizes {
+    pub steps: usize,
+    pub median: usize,
+    pub min: usize,
+    pub max: usize,
 }
 
 /// A piece while the layers go up.

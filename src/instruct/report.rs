@@ -27,6 +27,7 @@ pub struct ReportInput<'a> {
 }
 
 pub fn report_json(r: &ReportInput) -> Value {
+    let sizes = r.plan.order.step_sizes();
     let per_type: Vec<Value> = r
         .stats
         .per_type
@@ -75,17 +76,17 @@ pub fn report_json(r: &ReportInput) -> Value {
         "per_type": per_type,
         "energy": r.stats.energy,
         "total_energy": r.stats.total_energy,
-        "steps": r.plan.steps.len(),
+        "steps": r.plan.order.steps.len(),
         "instructions": {
-            "steps": r.plan.steps.len(),
+            "steps": sizes.steps,
             "bricks_per_step": {
-                "median": r.plan.step_sizes().1,
-                "min": r.plan.step_sizes().2,
-                "max": r.plan.step_sizes().3,
+                "median": sizes.median,
+                "min": sizes.min,
+                "max": sizes.max,
             },
-            "subassemblies": r.plan.assemblies.iter().filter(|a| a.attached_to.is_some()).count(),
-            "placed_below": r.plan.placed_below.len(),
-            "placed_below_at": r.plan.placed_below.iter().map(|&i| r.plan.layout.bricks[i].pos.to_array()).collect::<Vec<_>>(),
+            "subassemblies": r.plan.order.subassemblies(),
+            "placed_below": r.plan.order.placed_below.len(),
+            "placed_below_at": r.plan.order.placed_below.iter().map(|&i| r.plan.layout.bricks[i].pos.to_array()).collect::<Vec<_>>(),
         },
         "refinement": {
             "components_before": r.refine.components_before,

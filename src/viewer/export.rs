@@ -1,10 +1,12 @@
-//! The viewer's export button: the same files `legolizer build` writes,
-//! named after the model, in the working directory.
+//! The viewer's export button: the same files `legolizer build` writes
+//! (LDraw, parts list, wanted list, report and picture booklet), named
+//! after the model, in the working directory.
 
 use crate::atomic_write::write_atomic;
 use crate::brick::VoxelColors;
 use crate::connect::ConnectReport;
 use crate::instruct::BuildPlan;
+use crate::instruct::booklet::{make_booklet, to_html};
 use crate::instruct::ldraw::plan_to_ldraw;
 use crate::instruct::parts::{part_counts, to_bricklink_xml, to_csv};
 use crate::instruct::report::{ReportInput, report_json};
@@ -56,11 +58,23 @@ pub fn export(world: &World, plan: &BuildPlan) -> String {
         model_voxels,
         times: &world.resource::<RunTimes>().0,
     });
+    let booklet = match make_booklet(
+        &plan.layout,
+        &plan.order,
+        &settings.library,
+        &settings.full_palette,
+        default_color,
+        &stem,
+    ) {
+        Ok(b) => to_html(&b),
+        Err(e) => return e.to_string(),
+    };
     let files = [
         (
             PathBuf::from(&ldr_name),
-            plan_to_ldraw(plan, settings, &stem, &ldr_name),
+            plan_to_ldraw(plan, settings, &stem, &ldr_name, false),
         ),
+        (PathBuf::from(format!("{stem}-instructions.html")), booklet),
         (PathBuf::from(format!("{stem}-parts.csv")), to_csv(&parts)),
         (
             PathBuf::from(format!("{stem}-wanted.xml")),

@@ -82,7 +82,7 @@ fn outlines(
         }
     }
     if let (Some(plan), Some(s)) = (plan, view.build_step)
-        && let Some(step) = plan.steps.get(s)
+        && let Some(step) = plan.order.steps.get(s)
     {
         for &i in &step.bricks {
             let b = plan.layout.bricks[i];

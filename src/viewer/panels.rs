@@ -429,22 +429,22 @@ fn build_panel(world: &mut World, ui: &mut egui::Ui) {
     let mut on = view.build_step.is_some();
     ui.checkbox(&mut on, "show the build up to a step");
     if on {
-        let last = plan.steps.len().saturating_sub(1);
+        let last = plan.order.steps.len().saturating_sub(1);
         let mut s = view.build_step.unwrap_or(last).min(last);
         ui.add(egui::Slider::new(&mut s, 0..=last).text("step"));
         ui.label(format!(
             "step {} of {}: {} bricks on layer {}",
             s + 1,
-            plan.steps.len(),
-            plan.steps[s].bricks.len(),
-            plan.steps[s].layer
+            plan.order.steps.len(),
+            plan.order.steps[s].bricks.len(),
+            plan.order.steps[s].layer
         ));
         view.build_step = Some(s);
     } else {
         view.build_step = None;
     }
     ui.horizontal(|ui| {
-        if ui.button("export LDraw, parts, report").clicked() {
+        if ui.button("export LDraw, parts, booklet, report").clicked() {
             let note = super::export::export(world, &plan);
             world.resource_mut::<ConfigEditor>().saved_note = Some(note);
         }

@@ -250,7 +250,8 @@ fn apply_slice(
     let shown_by_plan: Option<bevy::platform::collections::HashSet<IVec3>> =
         match (&plan, view.build_step) {
             (Some(plan), Some(s)) => Some(
-                plan.steps
+                plan.order
+                    .steps
                     .iter()
                     .take(s + 1)
                     .flat_map(|st| st.bricks.iter().map(|&i| plan.layout.bricks[i].pos))

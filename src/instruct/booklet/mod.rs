@@ -1,0 +1,375 @@
+//! The picture booklet: a cover with the finished model and its parts,
+//! then a page a step with the model so far, the step's new bricks
+//! outlined and the rest faded, and the step's parts. Every picture comes
+//! from the project's own isometric rasterizer (tiny-skia fills, no GPU,
+//! window or external program); the HTML embeds them as PNG.
+
+mod html;
+mod painter;
+mod picture;
+mod projection;
+
+pub use html::to_html;
+pub use picture::{OUTLINE, Picture};
+pub use projection::{LAYER_HEIGHT, Projection};
+
+use super::BuildOrder;
+use crate::brick::{Brick, BrickColor, Layout};
+use crate::color::LegoPalette;
+use crate::config::BrickLibrary;
+use glam::{IVec3, UVec3, Vec2};
+use painter::{MAX_BRICKS, draw_ids};
+use picture::{Look, compose};
+use std::collections::BTreeMap;
+use thiserror::Error;
+
+/// Why there is no booklet.
+#[derive(Debug, Error)]
+pub enum BookletError {
+    #[error(
+        "{bricks} bricks are more than a booklet's pictures can tell apart ({MAX_BRICKS})\n  fix: build at a lower --resolution"
+    )]
+    TooManyBricks { bricks: usize },
+}
+
+/// The largest picture of the model, in pixels, and the most pixels a stud
+/// gets (so a small model is not drawn huge).
+const MODEL_WIDTH: f32 = 720.0;
+const MODEL_HEIGHT: f32 = 600.0;
+const MAX_STUD_PX: f32 = 36.0;
+/// A part's picture: pixels a stud.
+const PART_STUD_PX: f32 = 16.0;
+/// Blank pixels around a picture.
+const MARGIN: f32 = 6.0;
+
+/// One kind of part in one colour, with its picture.
+#[derive(Debug, Clone)]
+pub struct PartPicture {
+    /// LDraw part number, e.g. `3001`.
+    pub part: String,
+    pub name: String,
+    pub color_name: String,
+    pub picture: Picture,
+}
+
+/// A page of the booklet for one step.
+#[derive(Debug, Clone)]
+pub struct StepPage {
+    /// Index into the plan's steps.
+    pub step: usize,
+    /// The assembly the step builds (0 is the main model).
+    pub assembly: usize,
+    pub layer: i32,
+    /// Bricks the picture outlines: the step's own and those of the
+    /// subassemblies it attaches.
+    pub new_bricks: Vec<usize>,
+    /// Subassemblies the step attaches.
+    pub attaches: Vec<usize>,
+    /// Whether the step's bricks go in under bricks already there.
+    pub placed_below: bool,
+    /// The step's own bricks by part (index into `Booklet::parts`), with
+    /// counts.
+    pub parts: Vec<(usize, usize)>,
+    pub picture: Picture,
+}
+
+/// The whole booklet, before it is written as HTML.
+#[derive(Debug, Clone)]
+pub struct Booklet {
+    pub title: String,
+    pub cover: Picture,
+    /// Every part and colour the model uses, with its count.
+    pub parts: Vec<(PartPicture, usize)>,
+    pub pages: Vec<StepPage>,
+    /// The assemblies' names, by index: the model, subassemblies, parts.
+    pub assemblies: Vec<String>,
+}
+
+/// Draws the booklet of a layout built in `order`. Steps are drawn in parallel; each picture
+/// depends only on its step, so the bytes are the same every run.
+pub fn make_booklet(
+    layout: &Layout,
+    order: &BuildOrder,
+    library: &BrickLibrary,
+    palette: &LegoPalette,
+    default_color: u16,
+    title: &str,
+) -> Result<Booklet, BookletError> {
+    if layout.bricks.len() > MAX_BRICKS {
+        return Err(BookletError::TooManyBricks {
+            bricks: layout.bricks.len(),
+        });
+    }
+    let code = |b: &Brick| match b.color {
+        BrickColor::Ldraw(c) => c,
+        BrickColor::Wildcard => default_color,
+    };
+    let rgb_of = |c: u16| palette.get(c).map_or([160, 165, 169], |c| c.rgb);
+    let colors: Vec<[u8; 3]> = layout.bricks.iter().map(|b| rgb_of(code(b))).collect();
+    let frame = Frame::fit(layout);
+
+    // The parts, in library order then colour.
+    let mut part_keys: BTreeMap<(u8, u16), usize> = BTreeMap::new();
+    for b in &layout.bricks {
+        let ty = library.find(b.dims).expect("library size");
+        *part_keys.entry((ty, code(b))).or_default() += 1;
+    }
+    let part_index: BTreeMap<(u8, u16), usize> =
+        part_keys.keys().enumerate().map(|(n, &k)| (k, n)).collect();
+    let parts: Vec<(PartPicture, usize)> = part_keys
+        .iter()
+        .map(|(&(ty, color), &count)| {
+            let t = library.get(ty);
+            (
+                PartPicture {
+                    part: t.part.clone(),
+                    name: t.name.clone(),
+                    color_name: palette.name_of(color).to_string(),
+                    picture: part_picture(t.length, t.height, t.width, rgb_of(color)),
+                },
+                count,
+            )
+        })
+        .collect();
+
+    let all: Vec<usize> = (0..layout.bricks.len()).collect();
+    let cover = frame.draw(layout, 0, &all, None, |i| colors[i], |_| Look::Full);
+
+    // What each step's picture shows: its assembly so far.
+    let mut built: Vec<Vec<usize>> = vec![Vec::new(); order.assemblies.len()];
+    let mut jobs: Vec<(usize, Vec<usize>, Vec<usize>)> = Vec::with_capacity(order.steps.len());
+    for (s, step) in order.steps.iter().enumerate() {
+        let a = step.assembly;
+        let mut new = step.bricks.clone();
+        for &sub in &step.attaches {
+            new.extend(std::mem::take(&mut built[sub]));
+        }
+        built[a].extend(&new);
+        jobs.push((s, built[a].clone(), new));
+    }
+    let pictures = parallel_map(&jobs, |(_, drawn, new)| {
+        let mut is_new = vec![false; layout.bricks.len()];
+        for &i in new {
+            is_new[i] = true;
+        }
+        let view = frame.best_view(layout, drawn, &is_new);
+        frame.draw(
+            layout,
+            view,
+            drawn,
+            Some(new),
+            |i| colors[i],
+            |i| {
+                if is_new[i] { Look::Full } else { Look::Dimmed }
+            },
+        )
+    });
+    let below: std::collections::HashSet<usize> = order.placed_below.iter().copied().collect();
+    let pages = jobs
+        .into_iter()
+        .zip(pictures)
+        .map(|((s, _, new), picture)| {
+            let step = &order.steps[s];
+            let mut counts: BTreeMap<usize, usize> = BTreeMap::new();
+            for &i in &step.bricks {
+                let b = &layout.bricks[i];
+                let ty = library.find(b.dims).expect("library size");
+                *counts.entry(part_index[&(ty, code(b))]).or_default() += 1;
+            }
+            StepPage {
+                step: s,
+                assembly: step.assembly,
+                layer: step.layer,
+                new_bricks: new,
+                attaches: step.attaches.clone(),
+                placed_below: step.bricks.iter().all(|i| below.contains(i)),
+                parts: counts.into_iter().collect(),
+                picture,
+            }
+        })
+        .collect();
+    let mut sub = 0;
+    let mut loose = 0;
+    let assemblies = order
+        .assemblies
+        .iter()
+        .enumerate()
+        .map(|(a, asm)| {
+            if a == 0 {
+                "the model".to_string()
+            } else if asm.attached_to.is_some() {
+                sub += 1;
+                format!("subassembly {sub}")
+            } else {
+                loose += 1;
+                format!("separate part {loose}")
+            }
+        })
+        .collect();
+    Ok(Booklet {
+        title: title.to_string(),
+        cover,
+        parts,
+        pages,
+        assemblies,
+    })
+}
+
+/// The size and scale every picture of the model shares, so the model
+/// neither moves nor changes size from page to page.
+struct Frame {
+    width: u32,
+    height: u32,
+    /// The projection of each view.
+    views: [Projection; 4],
+}
+
+impl Frame {
+    fn fit(layout: &Layout) -> Frame {
+        let lo = layout
+            .bricks
+            .iter()
+            .map(|b| b.pos)
+            .fold(IVec3::splat(i32::MAX), IVec3::min);
+        let hi = layout
+            .bricks
+            .iter()
+            .map(|b| b.end() + IVec3::Y)
+            .fold(IVec3::splat(i32::MIN), IVec3::max);
+        let (lo, hi) = if layout.bricks.is_empty() {
+            (IVec3::ZERO, IVec3::ONE)
+        } else {
+            (lo, hi)
+        };
+        let extents: Vec<(Vec2, Vec2)> = (0..4u8)
+            .map(|v| Projection::extent(v, layout.dims, lo, hi))
+            .collect();
+        let size = extents
+            .iter()
+            .map(|(a, b)| *b - *a)
+            .fold(Vec2::splat(1e-3), Vec2::max);
+        let scale = (MODEL_WIDTH / size.x)
+            .min(MODEL_HEIGHT / size.y)
+            .min(MAX_STUD_PX);
+        let width = (size.x * scale + 2.0 * MARGIN).ceil() as u32;
+        let height = (size.y * scale + 2.0 * MARGIN).ceil() as u32;
+        let views = std::array::from_fn(|v| {
+            let (a, b) = extents[v];
+            // The model's box centred in the picture.
+            let centre = (a + b) * 0.5 * scale;
+            Projection {
+                view: v as u8,
+                dims: layout.dims,
+                scale,
+                origin: Vec2::new(width as f32, height as f32) * 0.5 - centre,
+            }
+        });
+        Frame {
+            width,
+            height,
+            views,
+        }
+    }
+
+    /// The view that shows the most pixels of the new bricks (the first of
+    /// equals).
+    fn best_view(&self, layout: &Layout, drawn: &[usize], is_new: &[bool]) -> u8 {
+        (0..4u8)
+            .map(|v| {
+                let ids = draw_ids(
+                    layout,
+                    drawn,
+                    &self.views[v as usize],
+                    self.width,
+                    self.height,
+                );
+                let shown = ids
+                    .raw()
+                    .iter()
+                    .filter(|&&id| painter::decode(id).is_some_and(|(b, _)| is_new[b]))
+                    .count();
+                (v, shown)
+            })
+            .fold(
+                (0, 0),
+                |best, (v, n)| if n > best.1 { (v, n) } else { best },
+            )
+            .0
+    }
+
+    /// The bricks `drawn` in view `view`, the rim of `new` (a subset)
+    /// outlined.
+    fn draw(
+        &self,
+        layout: &Layout,
+        view: u8,
+        drawn: &[usize],
+        new: Option<&[usize]>,
+        color: impl Fn(usize) -> [u8; 3],
+        look: impl Fn(usize) -> Look,
+    ) -> Picture {
+        let projection = self.views[view as usize];
+        let ids = draw_ids(layout, drawn, &projection, self.width, self.height);
+        let mask = new.map(|n| draw_ids(layout, n, &projection, self.width, self.height));
+        compose(&ids, mask.as_ref(), projection, color, look)
+    }
+}
+
+/// A part alone, long side across, at the parts' common scale.
+fn part_picture(length: u32, height: u32, width: u32, rgb: [u8; 3]) -> Picture {
+    let layout = Layout {
+        dims: UVec3::new(length, height + 1, width),
+        bricks: vec![Brick::wildcard([0, 0, 0], [length, height, width])],
+    };
+    let projection = Projection {
+        view: 0,
+        dims: layout.dims,
+        scale: PART_STUD_PX,
+        origin: Vec2::ZERO,
+    };
+    let (a, b) = Projection::extent(0, layout.dims, IVec3::ZERO, layout.dims.as_ivec3());
+    let size = (b - a) * PART_STUD_PX + Vec2::splat(2.0 * MARGIN);
+    let projection = Projection {
+        origin: Vec2::splat(MARGIN) - a * PART_STUD_PX,
+        ..projection
+    };
+    let ids = draw_ids(
+        &layout,
+        &[0],
+        &projection,
+        size.x.ceil() as u32,
+        size.y.ceil() as u32,
+    );
+    compose(&ids, None, projection, |_| rgb, |_| Look::Full)
+}
+
+/// `f` over `items` on every core, in order. Thread t takes items t,
+/// t + threads, ...: later steps draw more bricks, so each thread gets its
+/// share of them.
+fn parallel_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(items.len().max(1));
+    let mut parts: Vec<std::vec::IntoIter<R>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..threads)
+            .map(|t| {
+                let f = &f;
+                scope.spawn(move || {
+                    items
+                        .iter()
+                        .skip(t)
+                        .step_by(threads)
+                        .map(f)
+                        .collect::<Vec<R>>()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("a picture thread").into_iter())
+            .collect()
+    });
+    (0..items.len())
+        .map(|k| parts[k % threads].next().expect("one result an item"))
+        .collect()
+}

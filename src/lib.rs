@@ -14,6 +14,7 @@ pub mod color;
 pub mod config;
 pub mod connect;
 pub mod connectivity;
+pub(crate) mod hidden_column;
 pub mod input;
 pub mod instruct;
 pub mod layout_stats;
@@ -22,6 +23,8 @@ pub mod paint;
 pub mod pipeline;
 pub mod prepare;
 pub mod refine;
+pub(crate) mod retile;
+pub mod stability;
 pub mod stage_times;
 pub mod union_find;
 #[cfg(feature = "viewer")]

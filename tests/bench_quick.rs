@@ -56,6 +56,19 @@ fn the_quick_benchmark_produces_every_row() {
                 <= row["placed_below"].as_u64().unwrap()
         );
     }
+    // Every sample has its stability row; a repair never raises the
+    // largest share, and the samples all stand.
+    let stability = doc["stability"].as_array().unwrap();
+    assert_eq!(stability.len(), 5);
+    for row in stability {
+        assert_eq!(row["stands"], true, "{row}");
+        if let (Some(before), Some(after)) = (
+            row["utilisation_before"].as_f64(),
+            row["utilisation"].as_f64(),
+        ) {
+            assert!(after <= before, "{row}");
+        }
+    }
     for run in doc["runs"].as_array().unwrap() {
         assert!(run["bricks"].as_u64().unwrap() > 0);
         assert!(run["voxels"].as_u64().unwrap() >= run["bricks"].as_u64().unwrap());

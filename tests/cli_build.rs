@@ -266,3 +266,60 @@ fn bad_bench_and_view_arguments_fail_cleanly() {
         assert!(String::from_utf8_lossy(&o.stderr).contains("no such file"));
     }
 }
+
+#[test]
+fn analyze_agrees_with_the_build_report_on_the_file_build_wrote() {
+    let dir = scratch("analyze");
+    let p = |f: &str| dir.join(f).to_str().unwrap().to_string();
+    let o = legolizer(&[
+        "build",
+        &asset("stick-figure.obj"),
+        "-o",
+        &p("figure.mpd"),
+        "--report",
+        &p("build.json"),
+        "-r",
+        "24",
+    ]);
+    assert!(o.status.code() == Some(0) || o.status.code() == Some(3));
+    let build: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(p("build.json")).unwrap()).unwrap();
+    let verdict = &build["stability"]["verdict"];
+    let o = legolizer(&[
+        "analyze",
+        &p("figure.mpd"),
+        "--report",
+        &p("analyze.json"),
+        "--heatmap",
+        &p("heat.ldr"),
+    ]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    let analyzed: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(p("analyze.json")).unwrap()).unwrap();
+    let a = &analyzed["analysis"];
+    assert_eq!(a["stands"], verdict["stands"], "{out}");
+    assert_eq!(analyzed["bricks"], build["bricks"]);
+    let (x, y) = (
+        a["max_utilisation"].as_f64().unwrap(),
+        verdict["max_utilisation"].as_f64().unwrap(),
+    );
+    assert!((x - y).abs() < 1e-4, "{x} vs {y}");
+    let stands = verdict["stands"].as_bool().unwrap() && a["pieces"] == 1;
+    assert_eq!(o.status.code(), Some(if stands { 0 } else { 3 }), "{out}");
+    assert!(out.contains("weakest joints:"), "{out}");
+    // The heat map has every part, in direct colours.
+    let heat = std::fs::read_to_string(p("heat.ldr")).unwrap();
+    let parts = heat.lines().filter(|l| l.starts_with("1 0x2")).count();
+    assert_eq!(parts as u64, build["bricks"].as_u64().unwrap());
+}
+
+#[test]
+fn analyze_refuses_what_it_cannot_read_with_exit_1() {
+    let dir = scratch("analyze-bad");
+    let bad = dir.join("bad.ldr");
+    std::fs::write(&bad, "1 4 0 0 0 1 0 0 0 1 0 0 0 1 3062b.dat\n").unwrap();
+    let o = legolizer(&["analyze", bad.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("bad.ldr:1:") && err.contains("fix:"), "{err}");
+}

@@ -50,12 +50,24 @@ pub struct Run {
     pub nearest_delta_e: f64,
     /// Distinct LDraw colours of the bricks.
     pub colors_used: usize,
+    /// The largest share of clutch before and after repair (`None`: no
+    /// equilibrium, or not analysed).
+    pub utilisation_before: Option<f64>,
+    pub utilisation: Option<f64>,
+    /// Standing before and after repair (`None`: not analysed).
+    pub stands_before: Option<bool>,
+    pub stands: Option<bool>,
+    pub repairs: usize,
     #[serde(skip)]
     pub stats: LayoutStats,
+    /// The finished layout.
+    #[serde(skip)]
+    pub layout: Layout,
 }
 
 /// Runs the pipeline and checks that the layout covers the model's voxels
-/// (plus those refinement added) exactly with library sizes.
+/// (plus those refinement, bridging and repairs added) exactly with
+/// library sizes.
 pub fn measure(input: &Path, settings: &Settings) -> Result<Run, String> {
     memory::reset_peak();
     let start = Instant::now();
@@ -71,6 +83,9 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, String> {
     let data = world.resource::<VoxelData>().clone();
     let refine = world.resource::<RefineReport>().clone();
     let connect = world.resource::<ConnectReport>().clone();
+    let stability = world
+        .resource::<crate::stability::StabilityReport>()
+        .clone();
     let plan = world.resource::<BuildPlan>().clone();
     let times: StageTimes = world.resource::<RunTimes>().0.clone();
     let cell_updates = world.resource::<crate::automaton::CaClock>().cell_updates;
@@ -92,6 +107,11 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, String> {
     let mut expected: Vec<glam::IVec3> = hollow.occupied().map(|c| c.as_ivec3()).collect();
     expected.extend(refine.voxels_added.iter().copied());
     expected.extend(connect.bridging_voxels.iter().copied());
+    for r in &stability.repairs {
+        if let crate::stability::Repair::Hidden(v) | crate::stability::Repair::Ground(v) = r {
+            expected.extend(v.iter().copied());
+        }
+    }
     check_cover(&layout, &expected, settings)?;
     let stats = layout_stats(
         &layout,
@@ -123,7 +143,13 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, String> {
         delta_e: fidelity.mean_delta_e,
         nearest_delta_e: nearest.iter().sum::<f64>() / nearest.len().max(1) as f64,
         colors_used: fidelity.bricks_per_color.len(),
+        utilisation_before: stability.before.and_then(|b| b.max_utilisation),
+        utilisation: stability.analysis.as_ref().and_then(|a| a.max_utilisation),
+        stands_before: stability.before.map(|b| b.stands),
+        stands: stability.analysis.as_ref().map(|a| a.stands),
+        repairs: stability.repairs.len(),
         stats,
+        layout,
     })
 }
 

@@ -58,7 +58,18 @@ fn meshes_in(dirs: &[PathBuf]) -> Vec<PathBuf> {
     out
 }
 
+/// The default settings at `resolution` and `seed`, without the
+/// stability stage: its program takes seconds where the rest takes
+/// milliseconds, so the tables about the other stages leave it out, and
+/// the suite's main table and the stability table measure it.
 fn settings(resolution: u32, seed: u64) -> Settings {
+    let mut s = with_stability(resolution, seed);
+    s.config.stability.enabled = false;
+    s
+}
+
+/// The default settings at `resolution` and `seed`, all stages on.
+fn with_stability(resolution: u32, seed: u64) -> Settings {
     let mut s = Settings::embedded_default();
     s.config.grid.resolution = resolution;
     s.config.optimizer.seed = seed;
@@ -149,11 +160,11 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
     let _ = writeln!(md, "## Every model, seed 1\n");
     let _ = writeln!(
         md,
-        "| model | res | grid | voxels | bricks | voxels/brick | components | weak points | missing bricks | load | voxelize | preprocess | optimize | refine | connect | order | total (ms) | peak MiB |"
+        "| model | res | grid | voxels | bricks | voxels/brick | components | weak points | missing bricks | load | voxelize | preprocess | optimize | refine | connect | stability | order | total (ms) | peak MiB |"
     );
     let _ = writeln!(
         md,
-        "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+        "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
     );
     for model in &models {
         let is_block = model.extension().is_some_and(|e| e == "vox");
@@ -161,12 +172,12 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
             if is_block && r != resolutions[0] {
                 continue; // voxel input ignores the resolution
             }
-            let run =
-                measure(model, &settings(r, 1)).map_err(|e| format!("{}: {e}", model.display()))?;
+            let run = measure(model, &with_stability(r, 1))
+                .map_err(|e| format!("{}: {e}", model.display()))?;
             let g = run.grid;
             let _ = writeln!(
                 md,
-                "| {} | {} | {}x{}x{} | {} | {} | {:.2} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                "| {} | {} | {}x{}x{} | {} | {} | {:.2} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
                 run.model,
                 if is_block {
                     "—".to_string()
@@ -188,6 +199,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
                 ms(run.stage("optimize")),
                 ms(run.stage("refine")),
                 ms(run.stage("connect")),
+                ms(run.stage("stability")),
                 ms(run.stage("order")),
                 ms(run.total_seconds),
                 run.peak_mib.map_or("—".into(), |m| format!("{m:.0}")),
@@ -204,6 +216,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
     let fidelity = fidelity_table(&mut md, &models, options.quick)?;
     let formats = formats_table(&mut md, &options.model_dirs)?;
     let instructions = instructions_table(&mut md, &models, options.quick)?;
+    let stability = stability_table(&mut md, &models, options.quick)?;
     if !options.quick {
         seed_tables(&mut md, &options.model_dirs)?;
     }
@@ -224,6 +237,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
         "fidelity": fidelity,
         "formats": formats,
         "instructions": instructions,
+        "stability": stability,
         "scaling": scaling,
     });
     Ok(BenchReport {
@@ -494,6 +508,52 @@ fn instructions_table(
     Ok(json!(out))
 }
 
+/// Issue 13's table: whether each model stands on a table, the largest
+/// share of a contact point's clutch before and after repair, the repairs
+/// and the stage's time; and `analyze` alone on the built layout.
+fn stability_table(
+    md: &mut String,
+    models: &[PathBuf],
+    quick: bool,
+) -> Result<serde_json::Value, String> {
+    use crate::stability::{analyze, bodies_of};
+    let resolutions: &[u32] = if quick { &[16] } else { &[16, 32, 64] };
+    let _ = writeln!(
+        md,
+        "\n## Stability on a table, seed 1\n\nLargest share of a contact point's clutch (StableLego's force model, docs/stability.md) on the layout the connect stage hands over and after the stage's repairs (—: no forces hold it); stands after; repairs kept; the stage's time (analysis and repairs); `analyze` alone: the same analysis of the final layout. Target: `analyze` of the bunny at 64 under 2 s.\n"
+    );
+    let _ = writeln!(
+        md,
+        "| model | res | bricks | share before | share after | stands | repairs | stage (s) | analyze (s) |\n|---|---:|---:|---:|---:|---|---:|---:|---:|"
+    );
+    let share = |u: Option<f64>| u.map_or("—".to_string(), |u| format!("{:.0}%", u * 100.0));
+    let mut out = Vec::new();
+    for model in models {
+        for &r in resolutions {
+            let s = with_stability(r, 1);
+            let run = measure(model, &s).map_err(|e| format!("{}: {e}", model.display()))?;
+            let start = std::time::Instant::now();
+            let bodies = bodies_of(&run.layout, &s.library, &s.physics);
+            analyze(&bodies, s.config.stability.support, &s.physics).map_err(|e| e.to_string())?;
+            let analyze_s = start.elapsed().as_secs_f64();
+            let _ = writeln!(
+                md,
+                "| {} | {r} | {} | {} | {} | {} | {} | {:.2} | {analyze_s:.2} |",
+                run.model,
+                run.bricks,
+                share(run.utilisation_before),
+                share(run.utilisation),
+                run.stands
+                    .map_or("not analysed", |s| if s { "yes" } else { "no" }),
+                run.repairs,
+                run.stage("stability"),
+            );
+            out.push(json!({"model": run.model, "resolution": r, "bricks": run.bricks, "utilisation_before": run.utilisation_before, "utilisation": run.utilisation, "stands": run.stands, "repairs": run.repairs, "stage_s": run.stage("stability"), "analyze_s": analyze_s}));
+        }
+    }
+    Ok(json!(out))
+}
+
 /// Issue 12's table: how each voxelization method keeps each mesh's shape.
 fn fidelity_table(
     md: &mut String,
@@ -739,7 +799,10 @@ fn scaling_section(
         );
         return Ok((json!(null), None));
     };
-    let _ = writeln!(md, "\n## Scaling: the Stanford bunny, full pipeline\n");
+    let _ = writeln!(
+        md,
+        "\n## Scaling: the Stanford bunny, full pipeline without the stability stage\n"
+    );
     let _ = writeln!(
         md,
         "| resolution | voxels | voxelize | optimize | cell updates/s | refine | connect | total (ms) | µs per voxel | peak MiB |"

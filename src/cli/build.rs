@@ -18,6 +18,7 @@ use crate::pipeline::{
 };
 use crate::prepare::Prepared;
 use crate::refine::RefineReport;
+use crate::stability::StabilityReport;
 use crate::voxel::GridSpec;
 use bevy::prelude::*;
 use clap::Args;
@@ -205,6 +206,10 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
                 "connect: round {}",
                 world.resource::<ConnectReport>().rounds + 1
             ),
+            PipelineState::Stability => format!(
+                "stability: repair {}",
+                world.resource::<StabilityReport>().rounds + 1
+            ),
             other => format!("{other:?}").to_lowercase(),
         };
         bar.set_message(message);
@@ -218,6 +223,7 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
     let data = world.resource::<VoxelData>().clone();
     let refine = world.resource::<RefineReport>().clone();
     let connect = world.resource::<ConnectReport>().clone();
+    let stability = world.resource::<StabilityReport>().clone();
     let paint = world.resource::<PaintReport>().clone();
     let colors = world.resource::<VoxelColors>().clone();
     let mut times = world.resource::<RunTimes>().0.clone();
@@ -290,6 +296,7 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
             stats: &stats,
             refine: &refine,
             connect: &connect,
+            stability: &stability,
             paint: &paint,
             fidelity: &fidelity,
             model_voxels,
@@ -340,6 +347,24 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
         plan.order.subassemblies(),
         plan.order.placed_below.len()
     );
+    if !plan.tipping_steps.is_empty() {
+        let shown: Vec<String> = plan
+            .tipping_steps
+            .iter()
+            .take(10)
+            .map(|s| (s + 1).to_string())
+            .collect();
+        say!(
+            "  {} steps would tip over on the table as they are built (step {}{}): hold the model until later steps balance it",
+            plan.tipping_steps.len(),
+            shown.join(", "),
+            if plan.tipping_steps.len() > 10 {
+                ", …"
+            } else {
+                ""
+            }
+        );
+    }
     say!(
         "components: {} after the automaton, {} after refinement, {} after connecting ({} rounds); {} weak points",
         refine.components_before,
@@ -348,6 +373,35 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
         connect.rounds,
         plan.diagnosis.weak_points.len()
     );
+    if let Some(n) = stability.skipped {
+        say!(
+            "stability: not analysed, {n} bricks are more than stability.max_bricks ({}); raise it in the config to analyse (the time grows faster than the bricks)",
+            settings.config.stability.max_bricks
+        );
+    }
+    if let Some(a) = &stability.analysis {
+        let (hidden, ground) = stability.added_voxels();
+        say!(
+            "stability: {}, the most loaded knob at {} of its clutch{}; {} repairs ({} hidden voxels, {} support voxels to the table)",
+            if a.stands { "stands" } else { "does not stand" },
+            a.max_utilisation
+                .map_or("—".to_string(), |u| format!("{:.0}%", u * 100.0)),
+            match stability.before {
+                Some(b) if stability.rounds > 0 => format!(
+                    " ({} before repair)",
+                    b.max_utilisation
+                        .map_or("no equilibrium".to_string(), |u| format!(
+                            "{:.0}%",
+                            u * 100.0
+                        ))
+                ),
+                _ => String::new(),
+            },
+            stability.repairs.len(),
+            hidden,
+            ground
+        );
+    }
     say!("time: {} (total {:.1} ms)", times, times.total() * 1e3);
     for path in &written {
         say!("wrote {}", path.display());

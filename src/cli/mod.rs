@@ -1,10 +1,12 @@
-//! The command line: `voxelize`, `build` and `check-config`.
+//! The command line: `voxelize`, `build`, `analyze`, `bench`, `view` and
+//! `check-config`.
 //!
 //! Exit status: 0 on success, 1 on an error (bad input, bad config, a file
 //! that cannot be written), 2 on bad usage (from clap), 3 when `build`
 //! finished but the sculpture is not buildable (its files are written and
 //! marked so).
 
+mod analyze;
 mod bench;
 mod build;
 #[cfg(feature = "viewer")]
@@ -65,6 +67,10 @@ pub enum Command {
     },
     /// Turn a model into a brick layout with building instructions.
     Build(build::BuildArgs),
+    /// Whether a model stands and its knobs hold: pieces, the largest share
+    /// of clutch used, the weakest joints (exit 0: one piece that stands,
+    /// 3: not).
+    Analyze(analyze::AnalyzeArgs),
     /// Run the benchmark suite and write docs/benchmarks.md.
     Bench(bench::BenchArgs),
     /// Open the live viewer on a model.
@@ -216,6 +222,7 @@ fn execute(command: Command) -> Result<Outcome, String> {
         } => voxelize::voxelize(&input, &output, stage, &overrides).map(|()| Outcome::Success),
         Command::Build(args) => build::build(&args),
         Command::Bench(args) => bench::bench(&args),
+        Command::Analyze(args) => analyze::analyze(&args),
         #[cfg(feature = "viewer")]
         Command::View(args) => view::view(&args),
         Command::CheckConfig { file } => {

@@ -4,6 +4,7 @@
 use super::error::ConfigError;
 use super::inventory::load_inventory;
 use super::library::{BrickLibrary, LibraryFile, Stock};
+use super::physics::Physics;
 use super::schema::PipelineConfig;
 use super::validate::{check_library, check_palette, check_pipeline};
 use crate::color::{DEFAULT_PALETTE_NAME, LegoPalette, PaletteFile};
@@ -36,6 +37,8 @@ pub struct Settings {
     /// Only the object (OBJ group, glTF node, `.vox` model) of this name,
     /// as `--object` says; `None` loads the whole model.
     pub object: Option<String>,
+    /// The force model's constants (`stability.physics`).
+    pub physics: Physics,
 }
 
 /// Reads a file a config names: its location and text.
@@ -95,6 +98,13 @@ impl Settings {
             }
         };
         check_pipeline(&config, path, source, &full_palette)?;
+        let physics = match &config.stability.physics {
+            None => Physics::stablelego(),
+            Some(p) => {
+                let (at, text) = read(p).map_err(|e| e.at_field(path, source, "physics"))?;
+                Physics::parse(&at, &text)?
+            }
+        };
         let mut config = config;
         // An older config's `remove_isolated` becomes the `isolated` it means.
         config.preprocess.isolated = config.preprocess.isolated();
@@ -129,6 +139,7 @@ impl Settings {
             inventory_path: None,
             warnings,
             object: None,
+            physics,
         };
         if let Some(inventory) = settings.config.inventory.clone() {
             let (at, _) = read(&inventory).map_err(|e| e.at_field(path, source, "inventory"))?;

@@ -7,6 +7,7 @@ mod error;
 mod inventory;
 mod library;
 mod load;
+mod physics;
 mod schema;
 mod validate;
 
@@ -14,8 +15,9 @@ pub use error::ConfigError;
 pub use inventory::load_inventory;
 pub use library::{BrickLibrary, BrickType, BrickTypeId, LibraryEntry, LibraryFile, Owned, Stock};
 pub use load::{DEFAULT_CONFIG_NAME, Settings};
+pub use physics::{PartMass, Physics, PlatePart};
 pub use schema::{
     ColorConfig, ColorSource, ConnectConfig, EnergyWeights, GridConfig, InstructConfig, Isolated,
     LConflictFill, OptimizerConfig, PipelineConfig, PreprocessConfig, RefineConfig, ShellThickness,
-    UpAxis, VoxelAspect, VoxelMethod, VoxelizeConfig,
+    StabilityConfig, Support, UpAxis, VoxelAspect, VoxelMethod, VoxelizeConfig,
 };

@@ -14,6 +14,11 @@ pub struct PipelineConfig {
     pub refine: RefineConfig,
     pub connect: ConnectConfig,
     pub instruct: InstructConfig,
+    /// Whether the sculpture stands, and repairing it where it would not.
+    /// Configs written before the stage existed leave it out and get the
+    /// defaults.
+    #[serde(default)]
+    pub stability: StabilityConfig,
     /// Painting the sculpture in the model's colours. Configs written
     /// before colour existed leave it out and get the defaults.
     #[serde(default)]
@@ -286,6 +291,54 @@ pub struct InstructConfig {
     pub default_color: u16,
     /// The `0 Author:` line of the LDraw file.
     pub author: String,
+}
+
+/// What the sculpture stands on.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+pub enum Support {
+    /// The ground only pushes: a sculpture that leans too far tips over.
+    #[default]
+    Table,
+    /// The ground's knobs hold like any knob.
+    Baseplate,
+}
+
+/// The stability stage after connect.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct StabilityConfig {
+    /// Analyse the forces; off, `build` judges by connection alone.
+    pub enabled: bool,
+    pub support: Support,
+    /// Re-tile around joints over capacity and add hidden supports where
+    /// that lowers the largest share of capacity used.
+    pub repair: bool,
+    /// At most this many repair rounds, each one analysis or a few.
+    pub max_repairs: u32,
+    /// Sculptures of more bricks are not analysed (the verdict says so):
+    /// the program's time grows faster than its size, about 3 s at 4,400
+    /// bricks on two cores.
+    pub max_bricks: u32,
+    /// Support voxels below a foot that does not reach the ground, which
+    /// add bricks the model does not have (counted in the report).
+    pub ground_supports: bool,
+    /// The force model's constants, relative to the config file; `None`:
+    /// the built-in `config/stability/stablelego.ron`.
+    pub physics: Option<PathBuf>,
+}
+
+impl Default for StabilityConfig {
+    fn default() -> Self {
+        Self {
+            enabled: true,
+            support: Support::Table,
+            repair: true,
+            max_repairs: 20,
+            max_bricks: 6_000,
+            ground_supports: false,
+            physics: None,
+        }
+    }
 }
 
 /// The connect stage after refinement.

@@ -4,14 +4,10 @@
 //! the sculpture hangs by. One round runs per frame, so a viewer can watch
 //! the pieces join.
 
-mod bridging;
-mod exact_tiling;
 mod feasibility;
-mod greedy_tiling;
 mod reinforce;
 mod relayout;
 mod weak_points;
-mod window;
 
 pub use feasibility::{Obstacle, ObstacleKind, Proof, Prover, obstacles};
 use relayout::largest_piece;
@@ -23,11 +19,11 @@ use crate::brick::{
     Brick, BrickColor, BrickGrid, LayoutIndex, TypeCounts, VoxelColors, sync_world, world_layout,
 };
 use crate::config::BrickLibrary;
+use crate::hidden_column::hidden_column;
 use crate::pipeline::{PipelineRequest, PipelineState, RunTimes, VoxelData, not_held};
 use crate::voxel::VoxelGrid;
 use bevy::platform::collections::HashSet;
 use bevy::prelude::*;
-use bridging::bridge_column;
 use reinforce::reinforce_pass;
 use std::time::Instant;
 
@@ -125,7 +121,7 @@ fn bridge(
     };
     let Some(column) = proofs
         .iter()
-        .filter_map(|p| bridge_column(&p.part, index, solid, settled))
+        .filter_map(|p| hidden_column(&p.part, index, solid, settled))
         .find(|c| counts.fits(&units(c)))
     else {
         return false;
@@ -216,7 +212,7 @@ fn connect_round(world: &mut World) {
         report.weak_points = weak_points(&layout);
         world
             .resource_mut::<NextState<PipelineState>>()
-            .set(PipelineState::Instruct);
+            .set(PipelineState::Stability);
     }
     world.insert_resource(report);
     let elapsed = start.elapsed();

@@ -3,14 +3,12 @@
 //! when the whole layout then has fewer weak points, no more pieces and no
 //! deeper shortfall.
 
-use super::exact_tiling::best_tilings;
-use super::relayout::{MAX_EXACT_CELLS, RelayoutOutcome, labels};
+use super::relayout::{RelayoutOutcome, labels};
 use super::weak_points::weak_points_in;
-use super::window::{Tiling, Window};
 use crate::brick::{BrickGrid, LayoutIndex, TypeCounts, VoxelColors};
 use crate::config::BrickLibrary;
-use crate::union_find::UnionFind;
-use bevy::platform::collections::{HashMap, HashSet};
+use crate::retile::{AroundSearch, contact_pairs, retile_around};
+use bevy::platform::collections::HashSet;
 use glam::IVec3;
 
 /// Search nodes per reinforcing window: a quick look, since most weak
@@ -49,7 +47,7 @@ pub fn reinforce_pass(
     let (_, pieces) = labels(index);
     let mut counts = TypeCounts::of(index, library);
     let mut any = false;
-    'points: for w in &weak {
+    for w in &weak {
         if tried.len() >= max_tries || out.relayouts_tried >= max_searches {
             break;
         }
@@ -61,109 +59,38 @@ pub fn reinforce_pass(
         let Some(k) = index.key_at(w.pos).filter(|&k| index.brick(k) == *w) else {
             continue;
         };
-        let mut region = vec![k];
-        region.extend(index.horizontal_neighbours(w));
-        region.extend(index.vertical_neighbours(w));
-        // Tall bricks stay: the window is re-tiled in single layers.
-        region.retain(|&r| index.brick(r).dims.y == 1);
-        if !region.contains(&k) {
-            continue;
-        }
-        region.sort_unstable();
-        region.dedup();
-        let cells: u32 = region.iter().map(|&r| index.brick(r).volume()).sum();
-        if cells as usize > MAX_EXACT_CELLS {
-            continue;
-        }
-        let before = contacts(index, &region);
-        let pieces_before = local_pieces(index, &region);
-        let window = Window::take_out(index, &region);
-        let limit = window.counts_without(&counts.allowing_current_use());
-        let outside: HashMap<IVec3, u32> = window
-            .cells
-            .iter()
-            .flat_map(|&c| [c + IVec3::Y, c - IVec3::Y])
-            .filter_map(|v| index.key_at(v).map(|k| (v, k)))
-            .collect();
-        let tilings = best_tilings(
-            &window.cells,
-            &outside,
+        let search = AroundSearch {
+            budget: REINFORCE_BUDGET,
+            candidates: CANDIDATES,
+            checked: CHECKED,
+        };
+        let kept = retile_around(
+            index,
+            k,
             library,
-            limit,
-            REINFORCE_BUDGET,
             colors,
-            CANDIDATES,
-        );
-        let mut ranked: Vec<(usize, Tiling)> = tilings
-            .into_iter()
-            .filter(|t| t.local_components <= pieces_before)
-            .map(|t| {
-                let keys = window.place(index, &t.bricks);
-                let n = contacts(index, &keys);
-                window.withdraw(index, keys);
-                (n, t)
-            })
-            .filter(|(n, _)| *n >= before)
-            .collect();
-        ranked.sort_by_key(|(n, _)| std::cmp::Reverse(*n));
-        for (_, t) in ranked.into_iter().take(CHECKED) {
-            let keys = window.place(index, &t.bricks);
-            if t.local_components == 1 || labels(index).1 <= pieces {
-                let now = weak_points_in(index).len();
-                if now < current {
-                    current = now;
-                    counts = TypeCounts::of(index, library);
-                    out.reinforcements += 1;
-                    any = true;
-                    continue 'points;
+            &counts,
+            &search,
+            contact_pairs,
+            |index, t| {
+                if t.local_components != 1 && labels(index).1 > pieces {
+                    return false;
                 }
-            }
-            window.withdraw(index, keys);
+                let now = weak_points_in(index).len();
+                let fewer = now < current;
+                if fewer {
+                    current = now;
+                }
+                fewer
+            },
+        );
+        if kept {
+            counts = TypeCounts::of(index, library);
+            out.reinforcements += 1;
+            any = true;
         }
-        window.restore(index);
     }
     any
-}
-
-/// Pieces among `keys` and the bricks they touch, joined only through
-/// contacts of `keys`: what the window search scores.
-fn local_pieces(index: &LayoutIndex, keys: &[u32]) -> usize {
-    let mut nodes: HashMap<u32, u32> = HashMap::new();
-    let mut edges = Vec::new();
-    for &k in keys {
-        for n in index.vertical_neighbours(&index.brick(k)) {
-            edges.push((k, n));
-        }
-    }
-    for &(a, b) in &edges {
-        for k in [a, b] {
-            let next = nodes.len() as u32;
-            nodes.entry(k).or_insert(next);
-        }
-    }
-    for &k in keys {
-        let next = nodes.len() as u32;
-        nodes.entry(k).or_insert(next);
-    }
-    let mut uf = UnionFind::new(nodes.len());
-    let mut pieces = nodes.len();
-    for (a, b) in edges {
-        if uf.union(nodes[&a], nodes[&b]) {
-            pieces -= 1;
-        }
-    }
-    pieces
-}
-
-/// Distinct pairs of bricks in vertical contact with at least one of `keys`.
-fn contacts(index: &LayoutIndex, keys: &[u32]) -> usize {
-    let mut pairs: HashSet<(u32, u32)> = HashSet::new();
-    for &k in keys {
-        for n in index.vertical_neighbours(&index.brick(k)) {
-            pairs.insert((k.min(n), k.max(n)));
-        }
-    }
-    pairs.len()
 }
 
 #[cfg(test)]

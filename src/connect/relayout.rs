@@ -8,13 +8,11 @@
 //! without deepening a shortfall, so the stage never makes a layout worse
 //! (a layout already short of bricks may go shorter to become one piece).
 
-use super::exact_tiling::best_tilings;
 use super::feasibility::Prover;
-use super::greedy_tiling::greedy_tiling;
-use super::window::{Tiling, Window, outside_labels};
 use crate::automaton::rules::merge_rule::try_merge;
 use crate::brick::{BrickGrid, BrickStore, LayoutIndex, TypeCounts, VoxelColors};
 use crate::config::BrickLibrary;
+use crate::retile::{MAX_EXACT_CELLS, Tiling, Window, best_tilings, greedy_tiling, outside_labels};
 use crate::union_find::UnionFind;
 use bevy::platform::collections::{HashMap, HashSet};
 
@@ -299,8 +297,6 @@ fn try_relayout(
 const WINDOW_GROWTHS: usize = 6;
 /// The largest window re-tiled at all.
 const MAX_WINDOW_CELLS: usize = 600;
-/// The largest window the exact search takes on.
-pub(super) const MAX_EXACT_CELLS: usize = 48;
 /// Seeds of the greedy re-tiling tried on a window of `cells` voxels: at
 /// least a few of each order, and more on small windows, where a restart
 /// costs little and the exact search alone has too little room.

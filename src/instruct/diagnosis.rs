@@ -4,6 +4,7 @@
 use crate::brick::{Brick, Layout, Shortfall};
 use crate::connect::Obstacle;
 use crate::connectivity::BrickComponents;
+use crate::stability::StabilityVerdict;
 use serde::Serialize;
 
 /// A component other than the main one: bricks that are not attached.
@@ -27,6 +28,9 @@ pub struct Diagnosis {
     pub weak_points: Vec<[i32; 3]>,
     /// Whether the bricks were limited to an inventory.
     pub within_inventory: bool,
+    /// Whether it stands and holds by the force model; `None` when the
+    /// stability stage is off.
+    pub stability: Option<StabilityVerdict>,
 }
 
 pub fn diagnose(
@@ -35,6 +39,7 @@ pub fn diagnose(
     shortfalls: Vec<Shortfall>,
     obstacles: Vec<Obstacle>,
     weak_points: &[Brick],
+    stability: Option<StabilityVerdict>,
 ) -> Diagnosis {
     let loose_parts = (1..components.count() as u32)
         .map(|c| {
@@ -51,13 +56,16 @@ pub fn diagnose(
         .collect();
     Diagnosis {
         // A sculpture of no bricks is never buildable.
-        buildable: components.count() == 1 && shortfalls.is_empty(),
+        buildable: components.count() == 1
+            && shortfalls.is_empty()
+            && stability.as_ref().is_none_or(|s| s.stands),
         components: components.count(),
         shortfalls,
         loose_parts,
         obstacles,
         weak_points: weak_points.iter().map(|b| b.pos.to_array()).collect(),
         within_inventory: false,
+        stability,
     }
 }
 
@@ -111,13 +119,20 @@ impl Diagnosis {
                 shown.join("; ")
             ));
         }
+        if let Some(s) = &self.stability {
+            out.extend(s.reasons());
+        }
         out
     }
 
     /// The lines the LDraw header carries: buildable or not, and why.
     pub fn header_notes(&self) -> Vec<String> {
         let mut notes = vec![if self.buildable {
-            format!("BUILDABLE: one connected piece{}", self.owned_note())
+            format!(
+                "BUILDABLE: one connected piece{}{}",
+                self.stands_note(),
+                self.owned_note()
+            )
         } else {
             "NOT BUILDABLE".to_string()
         }];
@@ -127,7 +142,11 @@ impl Diagnosis {
 
     pub fn summary(&self) -> String {
         if self.buildable {
-            format!("this builds: one connected piece{}", self.owned_note())
+            format!(
+                "this builds: one connected piece{}{}",
+                self.stands_note(),
+                self.owned_note()
+            )
         } else {
             format!("not buildable: {}", self.reasons().join("; "))
         }
@@ -135,6 +154,20 @@ impl Diagnosis {
 }
 
 impl Diagnosis {
+    fn stands_note(&self) -> String {
+        match &self.stability {
+            Some(s) => format!(
+                " that stands on {} (its most loaded knob at {:.0}% of its clutch)",
+                match s.support {
+                    crate::config::Support::Table => "a table",
+                    crate::config::Support::Baseplate => "a baseplate",
+                },
+                s.max_utilisation.unwrap_or(0.0) * 100.0
+            ),
+            None => String::new(),
+        }
+    }
+
     fn owned_note(&self) -> &'static str {
         if self.within_inventory {
             ", within the bricks you own"

@@ -6,10 +6,12 @@ mod diagnosis;
 pub mod ldraw;
 mod order;
 pub mod parts;
+mod prefix_balance;
 pub mod report;
 
 pub use diagnosis::{Diagnosis, LoosePart, diagnose};
 pub use order::{Assembly, BuildOrder, Step, StepSizes, build_order};
+pub use prefix_balance::tipping_steps;
 
 use crate::brick::{Brick, Layout, TypeCounts, name_colors, world_layout};
 use crate::color::LegoPalette;
@@ -17,6 +19,7 @@ use crate::config::Stock;
 use crate::connect::{ConnectReport, Obstacle, Prover, obstacles, weak_points};
 use crate::connectivity::{BrickComponents, brick_components};
 use crate::pipeline::{PipelineRequest, PipelineState, RunTimes};
+use crate::stability::{StabilityReport, StabilityVerdict};
 use bevy::prelude::*;
 use std::time::Instant;
 
@@ -28,9 +31,13 @@ pub struct BuildPlan {
     /// The steps, subassemblies and bricks placed below.
     pub order: BuildOrder,
     pub diagnosis: Diagnosis,
+    /// Steps after which what stands on the table would tip over (only
+    /// judged when the stability stage runs on a table).
+    pub tipping_steps: Vec<usize>,
 }
 
-/// Computes the plan for a layout, with its obstacles and weak points.
+/// Computes the plan for a layout, with its obstacles and weak points (and
+/// no stability verdict).
 pub fn plan(
     layout: Layout,
     library: &crate::config::BrickLibrary,
@@ -50,7 +57,15 @@ pub fn plan(
             .map(|p| p.obstacle),
     );
     let weak = weak_points(&layout);
-    plan_with(layout, library, palette, bricks_per_step, proof, &weak)
+    plan_with(
+        layout,
+        library,
+        palette,
+        bricks_per_step,
+        proof,
+        &weak,
+        None,
+    )
 }
 
 /// The plan when the connect stage has found the obstacles and weak points.
@@ -61,18 +76,20 @@ pub fn plan_with(
     bricks_per_step: usize,
     obstacles: Vec<Obstacle>,
     weak: &[Brick],
+    stability: Option<StabilityVerdict>,
 ) -> BuildPlan {
     let components = brick_components(&layout);
     let order = build_order(&layout, bricks_per_step);
     let mut shortfalls = TypeCounts::of(&layout.index(), library).shortfalls();
     name_colors(&mut shortfalls, palette);
-    let mut diagnosis = diagnose(&layout, &components, shortfalls, obstacles, weak);
+    let mut diagnosis = diagnose(&layout, &components, shortfalls, obstacles, weak, stability);
     diagnosis.within_inventory = matches!(*library.stock, Stock::Owned { .. });
     BuildPlan {
         layout,
         components,
         order,
         diagnosis,
+        tipping_steps: Vec::new(),
     }
 }
 
@@ -85,14 +102,29 @@ fn make_plan(world: &mut World) {
     let layout = world_layout(world).layout();
     let settings = &world.resource::<PipelineRequest>().settings;
     let connect = world.resource::<ConnectReport>();
-    let plan = plan_with(
+    let stability = world
+        .resource::<StabilityReport>()
+        .analysis
+        .as_ref()
+        .map(|a| StabilityVerdict::of(a, settings.config.stability.support));
+    let mut plan = plan_with(
         layout,
         &settings.library,
         &settings.full_palette,
         settings.config.instruct.bricks_per_step as usize,
         connect.obstacles.clone(),
         &connect.weak_points,
+        stability,
     );
+    let stability = &settings.config.stability;
+    if stability.enabled && stability.support == crate::config::Support::Table {
+        plan.tipping_steps = tipping_steps(
+            &plan.layout,
+            &plan.order,
+            &settings.library,
+            &settings.physics,
+        );
+    }
     world.insert_resource(plan);
     world
         .resource_mut::<RunTimes>()

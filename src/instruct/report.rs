@@ -7,6 +7,7 @@ use crate::connect::ConnectReport;
 use crate::layout_stats::LayoutStats;
 use crate::paint::{ColorFidelity, PaintReport};
 use crate::refine::RefineReport;
+use crate::stability::{Repair, StabilityReport};
 use crate::stage_times::StageTimes;
 use serde_json::{Value, json};
 use std::path::Path;
@@ -19,6 +20,7 @@ pub struct ReportInput<'a> {
     pub stats: &'a LayoutStats,
     pub refine: &'a RefineReport,
     pub connect: &'a ConnectReport,
+    pub stability: &'a StabilityReport,
     pub paint: &'a PaintReport,
     pub fidelity: &'a ColorFidelity,
     /// Voxels of the hollow model before refinement.
@@ -86,6 +88,7 @@ pub fn report_json(r: &ReportInput) -> Value {
             },
             "subassemblies": r.plan.order.subassemblies(),
             "placed_below": r.plan.order.placed_below.len(),
+            "steps_that_tip": r.plan.tipping_steps.iter().map(|s| s + 1).collect::<Vec<_>>(),
             "placed_below_at": r.plan.order.placed_below.iter().map(|&i| r.plan.layout.bricks[i].pos.to_array()).collect::<Vec<_>>(),
         },
         "refinement": {
@@ -114,6 +117,16 @@ pub fn report_json(r: &ReportInput) -> Value {
             "used": colors_used,
             "delta_e_mean": r.fidelity.mean_delta_e,
             "delta_e_p95": r.fidelity.p95_delta_e,
+        },
+        "stability": {
+            "verdict": d.stability,
+            "before_repair": r.stability.before,
+            "not_analysed_bricks": r.stability.skipped,
+            "repair_rounds": r.stability.rounds,
+            "retilings": r.stability.repairs.iter().filter(|x| matches!(x, Repair::Retiled(_))).count(),
+            "hidden_voxels_added": r.stability.added_voxels().0,
+            "support_voxels_added": r.stability.added_voxels().1,
+            "support_voxels_at": r.stability.repairs.iter().filter_map(|x| match x { Repair::Ground(v) => Some(v.iter().map(|v| v.to_array()).collect::<Vec<_>>()), _ => None }).flatten().collect::<Vec<_>>(),
         },
         "weak_points": d.weak_points,
         "obstacles": d.obstacles,

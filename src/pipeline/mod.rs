@@ -27,6 +27,7 @@ pub enum PipelineState {
     Optimize,
     Refine,
     Connect,
+    Stability,
     Instruct,
     Done,
     Failed,
@@ -89,6 +90,7 @@ impl Plugin for LegolizerPlugin {
             optimize_stage::plugin,
             crate::refine::plugin,
             crate::connect::plugin,
+            crate::stability::plugin,
             crate::instruct::plugin,
         ));
     }

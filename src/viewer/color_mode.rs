@@ -26,10 +26,13 @@ pub enum ColorMode {
     Layer,
     /// Phase 2's potential mergeable clusters.
     Clusters,
+    /// The stability stage's share of clutch each brick's most used joint
+    /// needs: black (none) to red (all), white over capacity or not held.
+    Stress,
 }
 
 impl ColorMode {
-    pub const ALL: [ColorMode; 8] = [
+    pub const ALL: [ColorMode; 9] = [
         ColorMode::Brick,
         ColorMode::Source,
         ColorMode::ColorError,
@@ -38,6 +41,7 @@ impl ColorMode {
         ColorMode::Risk,
         ColorMode::Layer,
         ColorMode::Clusters,
+        ColorMode::Stress,
     ];
 
     pub fn label(self) -> &'static str {
@@ -50,6 +54,7 @@ impl ColorMode {
             ColorMode::Risk => "risk of disconnection",
             ColorMode::Layer => "layer",
             ColorMode::Clusters => "merge clusters",
+            ColorMode::Stress => "stress (share of clutch)",
         }
     }
 }

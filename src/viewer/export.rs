@@ -53,6 +53,7 @@ pub fn export(world: &World, plan: &BuildPlan) -> String {
         stats: &stats,
         refine: world.resource::<RefineReport>(),
         connect: world.resource::<ConnectReport>(),
+        stability: world.resource::<crate::stability::StabilityReport>(),
         paint: world.resource::<PaintReport>(),
         fidelity: &fidelity,
         model_voxels,

@@ -1,6 +1,7 @@
 //! Teaching overlays drawn with gizmos: the ground grid, phase 1's best
 //! merge of every active cell as an arrow, the bricks the last step made,
-//! the selected brick, the weak points, the current build step.
+//! the selected brick, the weak points, the joints that use most of their
+//! clutch, the current build step.
 
 use super::render::{aspect, brick_center};
 use super::view::{Selected, ViewSettings};
@@ -8,7 +9,11 @@ use crate::brick::{ActiveLayer, BestMerge, BrickDims, GridPos, Occupancy};
 use crate::connect::ConnectReport;
 use crate::instruct::BuildPlan;
 use crate::pipeline::PipelineRequest;
+use crate::stability::StabilityReport;
 use bevy::prelude::*;
+
+/// How many of the most used joints are outlined.
+const WEAKEST_OUTLINED: usize = 5;
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(Update, (ground, arrows, outlines));
@@ -62,6 +67,7 @@ fn outlines(
     added: Query<(&GridPos, &BrickDims), Added<GridPos>>,
     bricks: Query<(&GridPos, &BrickDims)>,
     connect: Option<Res<ConnectReport>>,
+    stability: Option<Res<StabilityReport>>,
     plan: Option<Res<BuildPlan>>,
     mut gizmos: Gizmos,
 ) {
@@ -79,6 +85,25 @@ fn outlines(
     {
         for b in &report.weak_points {
             outline(&mut gizmos, b.pos, b.dims, a, Color::srgb(1.0, 0.2, 0.8));
+        }
+    }
+    // The bricks above the joints that use the most of their clutch: red
+    // over capacity, yellow otherwise.
+    if view.show_weak_joints
+        && let Some(report) = stability
+        && let Some(analysis) = &report.analysis
+    {
+        for (j, b) in analysis
+            .weakest(WEAKEST_OUTLINED)
+            .iter()
+            .zip(report.weakest_bricks(WEAKEST_OUTLINED))
+        {
+            let color = if j.utilisation > 1.0 {
+                Color::srgb(1.0, 0.1, 0.1)
+            } else {
+                Color::srgb(1.0, 0.9, 0.2)
+            };
+            outline(&mut gizmos, b.pos, b.dims, a, color);
         }
     }
     if let (Some(plan), Some(s)) = (plan, view.build_step)

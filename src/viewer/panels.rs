@@ -94,6 +94,7 @@ pub fn stage_line(world: &World) -> String {
                 r.bridging_voxels.len()
             )
         }
+        PipelineState::Stability => "stability".into(),
         PipelineState::Instruct => "order".into(),
         PipelineState::Done => match world.get_resource::<BuildPlan>() {
             Some(plan) if plan.diagnosis.buildable => "done: buildable, one piece".into(),
@@ -120,6 +121,7 @@ fn stage_panel(world: &mut World, ui: &mut egui::Ui) {
         "optimize",
         "refine",
         "connect",
+        "stability",
         "order",
         "done",
     ];
@@ -131,8 +133,9 @@ fn stage_panel(world: &mut World, ui: &mut egui::Ui) {
         PipelineState::Optimize => 3,
         PipelineState::Refine => 4,
         PipelineState::Connect => 5,
-        PipelineState::Instruct => 6,
-        PipelineState::Done | PipelineState::Failed => 7,
+        PipelineState::Stability => 6,
+        PipelineState::Instruct => 7,
+        PipelineState::Done | PipelineState::Failed => 8,
     };
     ui.horizontal_wrapped(|ui| {
         for (i, s) in stages.iter().enumerate() {
@@ -242,6 +245,7 @@ fn view_panel(world: &mut World, ui: &mut egui::Ui) {
     ui.checkbox(&mut view.show_arrows, "best-merge arrows (phase 1)");
     ui.checkbox(&mut view.show_changes, "outline what the last step made");
     ui.checkbox(&mut view.show_weak_points, "outline weak points");
+    ui.checkbox(&mut view.show_weak_joints, "outline the most loaded joints");
     ui.checkbox(&mut view.show_source, "source mesh overlay");
     let current = view.voxel_stage.map_or("bricks", |s| s.label());
     egui::ComboBox::from_label("show")

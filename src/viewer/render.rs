@@ -112,7 +112,11 @@ fn recolor(world: &mut World) {
     let dt = world.resource::<Time>().delta_secs();
     let needs_layout = matches!(
         mode,
-        ColorMode::Component | ColorMode::Risk | ColorMode::Source | ColorMode::ColorError
+        ColorMode::Component
+            | ColorMode::Risk
+            | ColorMode::Source
+            | ColorMode::ColorError
+            | ColorMode::Stress
     );
     let refresh = {
         let mut cache = world.resource_mut::<ColorCache>();
@@ -161,7 +165,8 @@ fn recolor(world: &mut World) {
                 ColorMode::Component
                 | ColorMode::Risk
                 | ColorMode::Source
-                | ColorMode::ColorError => *by_pivot.get(&pos.0).unwrap_or(&[200, 200, 200]),
+                | ColorMode::ColorError
+                | ColorMode::Stress => *by_pivot.get(&pos.0).unwrap_or(&[200, 200, 200]),
             };
             wanted.push((e, rgb));
         }
@@ -185,6 +190,12 @@ fn layout_colors(world: &mut World, mode: ColorMode) -> HashMap<IVec3, [u8; 3]> 
     let index = world_layout(world);
     let layout = index.layout();
     match mode {
+        ColorMode::Stress => world
+            .resource::<crate::stability::StabilityReport>()
+            .brick_shares()
+            .into_iter()
+            .map(|(b, share)| (b.pos, crate::stability::ldraw_model::heat_color(share)))
+            .collect(),
         ColorMode::Component => {
             let c = crate::connectivity::brick_components(&layout);
             layout

@@ -55,6 +55,8 @@ pub struct ViewSettings {
     pub show_changes: bool,
     /// Weak points (articulation bricks) outlined.
     pub show_weak_points: bool,
+    /// The bricks above the joints that use most of their clutch outlined.
+    pub show_weak_joints: bool,
     /// Build-order scrubber: show steps up to this one.
     pub build_step: Option<usize>,
     pub voxel_stage: Option<VoxelStageView>,

@@ -1,8 +1,7 @@
 //! The window a re-tiling takes out of the layout: its bricks are removed,
 //! a search is offered its cells (each with the colour it must keep), and
-//! the old bricks go back unless a tiling is kept. Joining components
-//! (`relayout`) and reinforcing weak points (`reinforce`) both work
-//! through it.
+//! the old bricks go back unless a tiling is kept. Joining components,
+//! reinforcing weak points and strengthening joints all work through it.
 
 use crate::brick::{Brick, BrickGrid, LayoutIndex, TypeCounts, VoxelColors};
 use crate::config::BrickLibrary;
@@ -11,13 +10,13 @@ use glam::{IVec3, UVec3};
 
 /// A tiling of a window: its bricks and the component count it leads to
 /// among the window and the outside parts it touches.
-pub struct Tiling {
+pub(crate) struct Tiling {
     pub bricks: Vec<Brick>,
     pub local_components: usize,
 }
 
 /// A region taken out of a layout.
-pub struct Window {
+pub(crate) struct Window {
     saved: Vec<Brick>,
     /// The voxels to re-tile.
     pub cells: Vec<IVec3>,
@@ -62,7 +61,7 @@ impl Window {
 
 /// The library's one-layer footprints in both orientations, with their
 /// type, largest first: a re-tiled window keeps to single layers.
-pub fn flat_footprints(library: &BrickLibrary) -> Vec<(UVec3, u8)> {
+pub(crate) fn flat_footprints(library: &BrickLibrary) -> Vec<(UVec3, u8)> {
     let mut footprints: Vec<(UVec3, u8)> = library
         .types
         .iter()
@@ -84,7 +83,7 @@ pub fn flat_footprints(library: &BrickLibrary) -> Vec<(UVec3, u8)> {
 
 /// The brick of footprint `dims` at `pos` in the colour its voxels must
 /// keep, if they agree on one.
-pub fn painted(pos: IVec3, dims: UVec3, colors: &VoxelColors) -> Option<Brick> {
+pub(crate) fn painted(pos: IVec3, dims: UVec3, colors: &VoxelColors) -> Option<Brick> {
     let mut brick = Brick::unit(pos, colors.color_at(pos));
     brick.dims = dims;
     brick.color = colors.merged(brick.cells())?;
@@ -93,7 +92,11 @@ pub fn painted(pos: IVec3, dims: UVec3, colors: &VoxelColors) -> Option<Brick> {
 
 /// The labels (indexed by brick key) of the outside bricks at the voxels
 /// directly above and below `cells`.
-pub fn outside_labels(index: &LayoutIndex, cells: &[IVec3], labels: &[u32]) -> HashMap<IVec3, u32> {
+pub(crate) fn outside_labels(
+    index: &LayoutIndex,
+    cells: &[IVec3],
+    labels: &[u32],
+) -> HashMap<IVec3, u32> {
     let inside: HashSet<IVec3> = cells.iter().copied().collect();
     let mut out = HashMap::new();
     for c in cells {

@@ -62,7 +62,7 @@ struct Search {
 /// `outside` gives the component label of outside bricks at voxels
 /// vertically next to the cells. Only bricks with room in `counts` are
 /// used. Returns up to `keep` tilings, all of the fewest components found.
-pub fn best_tilings(
+pub(crate) fn best_tilings(
     cells: &[IVec3],
     outside: &HashMap<IVec3, u32>,
     library: &BrickLibrary,

@@ -1,8 +1,10 @@
-//! Bridging voxels: where a part of the shell provably cannot join the
-//! rest (a one-layer lid whose middle no brick from the rim reaches, say),
-//! a column of voxels that hollowing took out of the solid can hold it up
-//! from below, or hang it from above. Only voxels whose six neighbours
-//! all lie in the solid qualify, so a bridge never shows on the surface.
+//! Hidden columns: a column of voxels that hollowing took out of the solid
+//! can hold a part up from below, or hang it from above. The connect stage
+//! bridges a part that provably cannot join the rest with one (a one-layer
+//! lid whose middle no brick from the rim reaches, say); the stability
+//! stage props up an overhang whose joint is over capacity. Only voxels
+//! whose six neighbours all lie in the solid qualify, so a column never
+//! shows on the surface.
 
 use crate::brick::{BrickGrid, LayoutIndex};
 use crate::voxel::VoxelGrid;
@@ -18,7 +20,7 @@ use glam::IVec3;
 /// A pillar at the edge of the stuck part that stands on the main piece
 /// lets the bricks around the stuck voxel reach it; one from the stuck
 /// voxel itself would often land on another part just as stuck.
-pub fn bridge_column(
+pub(crate) fn hidden_column(
     part: &[IVec3],
     index: &LayoutIndex,
     solid: &VoxelGrid,
@@ -81,7 +83,7 @@ mod tests {
         let index = layout.index();
         let centre = IVec3::new(2, 4, 2);
         let anywhere = |_: IVec3| true;
-        let column = bridge_column(&[centre], &index, &solid, anywhere).expect("a bridge");
+        let column = hidden_column(&[centre], &index, &solid, anywhere).expect("a bridge");
         assert_eq!(
             column,
             vec![
@@ -93,13 +95,13 @@ mod tests {
         // A column onto the settled piece beats one from the stuck voxel.
         let part = [centre, IVec3::new(3, 4, 2)];
         let settled = |v: IVec3| v == IVec3::new(3, 0, 2);
-        let column = bridge_column(&part, &index, &solid, settled).expect("a bridge");
+        let column = hidden_column(&part, &index, &solid, settled).expect("a bridge");
         assert_eq!(column[0], IVec3::new(3, 3, 2));
         // Next to the walls the voxels show on the surface: no bridge there.
         let edge = [IVec3::new(0, 4, 2)];
-        assert_eq!(bridge_column(&edge, &index, &solid, anywhere), None);
+        assert_eq!(hidden_column(&edge, &index, &solid, anywhere), None);
         // A part whose column would only land on itself gets none either.
         let both = [centre, IVec3::new(2, 0, 2)];
-        assert_eq!(bridge_column(&both, &index, &solid, anywhere), None);
+        assert_eq!(hidden_column(&both, &index, &solid, anywhere), None);
     }
 }

@@ -30,7 +30,7 @@ use std::collections::BinaryHeap;
 /// `outside_mass` the voxels of each component by label; only bricks with
 /// room in `counts` are used. `None` when the pieces cannot all end as
 /// library bricks within the counts.
-pub fn greedy_tiling(
+pub(crate) fn greedy_tiling(
     cells: &[IVec3],
     outside: &HashMap<IVec3, u32>,
     outside_mass: &[u32],

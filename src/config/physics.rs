@@ -1,0 +1,125 @@
+//! The force model's constants: gravity, the brick's size in millimetres,
+//! the clutch capacity of a knob and what each part weighs. They live in
+//! RON (`config/stability/stablelego.ron`) so a researcher can measure
+//! their own bricks and rerun.
+
+use super::error::ConfigError;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// The name the built-in constants report as their file.
+pub const STABLELEGO_NAME: &str = "config/stability/stablelego.ron";
+const STABLELEGO: &str = include_str!("../../config/stability/stablelego.ron");
+
+/// A part's mass, by its LDraw number.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PartMass {
+    pub part: String,
+    pub grams: f64,
+}
+
+/// A plate `legolizer analyze` reads from LDraw: a third of a brick high.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlatePart {
+    pub part: String,
+    pub width: u32,
+    pub length: u32,
+    pub grams: f64,
+}
+
+/// The constants of the force model, in the units their sources give.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Physics {
+    pub name: String,
+    /// m/s².
+    pub gravity: f64,
+    pub stud_pitch_mm: f64,
+    pub brick_height_mm: f64,
+    /// Newtons one knob's clutch holds.
+    pub clutch_capacity_n: f64,
+    pub masses: Vec<PartMass>,
+    /// Grams per stud of footprint and brick of height, for parts the list
+    /// does not name.
+    pub fallback_grams_per_stud: f64,
+    pub plates: Vec<PlatePart>,
+}
+
+impl Physics {
+    /// StableLego's constants, compiled in.
+    pub fn stablelego() -> Self {
+        Self::parse(Path::new(STABLELEGO_NAME), STABLELEGO).expect("the shipped constants parse")
+    }
+
+    /// Parses constants from RON text read from `path`.
+    pub(crate) fn parse(path: &Path, text: &str) -> Result<Self, ConfigError> {
+        let physics: Self = ron::from_str(text).map_err(|e| ConfigError::from_ron(path, &e))?;
+        let positive = [
+            ("gravity", physics.gravity),
+            ("stud_pitch_mm", physics.stud_pitch_mm),
+            ("brick_height_mm", physics.brick_height_mm),
+            ("clutch_capacity_n", physics.clutch_capacity_n),
+            ("fallback_grams_per_stud", physics.fallback_grams_per_stud),
+        ]
+        .into_iter()
+        .chain(physics.masses.iter().map(|m| ("masses", m.grams)))
+        .chain(physics.plates.iter().map(|p| ("plates", p.grams)));
+        for (field, value) in positive {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(ConfigError::new(
+                    path,
+                    (0, 0),
+                    format!("`{field}` must be a positive number, not {value}"),
+                    format!("compare with {STABLELEGO_NAME}"),
+                ));
+            }
+        }
+        Ok(physics)
+    }
+
+    /// The mass in grams of a brick of LDraw number `part` with `studs` of
+    /// footprint and `layers` bricks high.
+    pub fn grams(&self, part: &str, studs: u32, layers: u32) -> f64 {
+        self.masses.iter().find(|m| m.part == part).map_or(
+            self.fallback_grams_per_stud * (studs * layers) as f64,
+            |m| m.grams,
+        )
+    }
+
+    /// What one knob holds, as the mass in grams that weighs that much.
+    pub fn capacity_grams(&self) -> f64 {
+        self.clutch_capacity_n / self.gravity * 1000.0
+    }
+
+    /// A plate's height in stud pitches, the model's unit of length.
+    pub fn plate_height(&self) -> f64 {
+        self.brick_height_mm / 3.0 / self.stud_pitch_mm
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_shipped_constants_are_stablelegos() {
+        let p = Physics::stablelego();
+        assert_eq!(p.grams("3001", 8, 1), 2.16);
+        assert_eq!(p.grams("3004", 2, 1), 0.81);
+        // 0.98 N at 9.8 m/s² is 100 g.
+        assert!((p.capacity_grams() - 100.0).abs() < 1e-9);
+        // 9.6 mm / 3 / 7.8 mm.
+        assert!((p.plate_height() - 0.410_256).abs() < 1e-6);
+        // Not listed: 0.36 g a stud and brick.
+        assert!((p.grams("9999", 6, 2) - 4.32).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_negative_mass_is_refused_with_the_field() {
+        let text = STABLELEGO.replace("grams: 0.43", "grams: -0.43");
+        let err = Physics::parse(Path::new("m.ron"), &text).unwrap_err();
+        assert!(err.message.contains("`masses`"), "{err}");
+    }
+}

@@ -1,0 +1,36 @@
+//! Whether the sculpture stands on the table at every step of its build,
+//! not only at the end: the lever rule on each assembly that touches the
+//! table, as its bricks and the subassemblies attached so far add up.
+
+use super::order::BuildOrder;
+use crate::brick::Layout;
+use crate::config::{BrickLibrary, Physics};
+use crate::stability::{Balance, bodies_of};
+
+/// The steps (indices into `order.steps`) after which the assembly they
+/// build stands on the table and would tip over: its centre of mass lies
+/// outside what it stands on. Assemblies built off the table (held in the
+/// hand until attached) are not judged.
+pub fn tipping_steps(
+    layout: &Layout,
+    order: &BuildOrder,
+    library: &BrickLibrary,
+    physics: &Physics,
+) -> Vec<usize> {
+    let bodies = bodies_of(layout, library, physics);
+    let mut built: Vec<Vec<usize>> = vec![Vec::new(); order.assemblies.len()];
+    let mut out = Vec::new();
+    for (s, step) in order.steps.iter().enumerate() {
+        let mut members = std::mem::take(&mut built[step.assembly]);
+        members.extend(&step.bricks);
+        for &a in &step.attaches {
+            members.append(&mut built[a]);
+        }
+        let balance = Balance::of(&bodies, &members, physics.plate_height());
+        if !balance.hull.is_empty() && !balance.stands() {
+            out.push(s);
+        }
+        built[step.assembly] = members;
+    }
+    out
+}

@@ -1,0 +1,124 @@
+//! The lever rule for a piece on a table: it stands only if its centre of
+//! mass lies over the convex hull of what touches the table.
+
+use super::body::Body;
+use glam::DVec2;
+
+/// Where a piece's weight acts and the hull it must fall within.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Balance {
+    /// Its centre of mass in (x, z), studs.
+    pub centre: DVec2,
+    /// The hull of its footprint on the table, counter-clockwise; empty
+    /// when nothing of it touches the table.
+    pub hull: Vec<DVec2>,
+}
+
+impl Balance {
+    /// The balance of the bodies `members`.
+    pub fn of(bodies: &[Body], members: &[usize], plate_height: f64) -> Self {
+        let mass: f64 = members.iter().map(|&i| bodies[i].grams).sum();
+        let centre = members
+            .iter()
+            .map(|&i| {
+                let c = bodies[i].centre(plate_height);
+                DVec2::new(c.x, c.z) * bodies[i].grams
+            })
+            .sum::<DVec2>()
+            / mass.max(f64::MIN_POSITIVE);
+        let corners: Vec<DVec2> = members
+            .iter()
+            .map(|&i| bodies[i])
+            .filter(|b| b.min.y == 0)
+            .flat_map(|b| {
+                let (lo, hi) = (b.min.as_dvec3(), b.max().as_dvec3());
+                [(lo.x, lo.z), (hi.x, lo.z), (lo.x, hi.z), (hi.x, hi.z)]
+                    .map(|(x, z)| DVec2::new(x, z))
+            })
+            .collect();
+        Self {
+            centre,
+            hull: convex_hull(corners),
+        }
+    }
+
+    /// Whether the centre lies inside the hull or on its edge.
+    pub fn stands(&self) -> bool {
+        let h = &self.hull;
+        !h.is_empty()
+            && (0..h.len()).all(|i| {
+                let (a, b) = (h[i], h[(i + 1) % h.len()]);
+                (b - a).perp_dot(self.centre - a) >= -1e-9
+            })
+    }
+}
+
+/// Andrew's monotone chain: the hull counter-clockwise, without collinear
+/// points.
+pub(super) fn convex_hull(mut points: Vec<DVec2>) -> Vec<DVec2> {
+    points.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    points.dedup();
+    if points.len() < 3 {
+        return points;
+    }
+    let mut hull: Vec<DVec2> = Vec::with_capacity(points.len() * 2);
+    for pass in 0..2 {
+        let start = hull.len();
+        let ordered: Box<dyn Iterator<Item = &DVec2>> = if pass == 0 {
+            Box::new(points.iter())
+        } else {
+            Box::new(points.iter().rev())
+        };
+        for &p in ordered {
+            while hull.len() >= start + 2
+                && (hull[hull.len() - 1] - hull[hull.len() - 2]).perp_dot(p - hull[hull.len() - 2])
+                    <= 0.0
+            {
+                hull.pop();
+            }
+            hull.push(p);
+        }
+        hull.pop();
+    }
+    hull
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::IVec3;
+
+    fn body(min: [i32; 3], size: [i32; 3], grams: f64) -> Body {
+        Body {
+            min: IVec3::from_array(min),
+            size: IVec3::from_array(size),
+            grams,
+        }
+    }
+
+    #[test]
+    fn the_hull_of_an_l_is_its_five_corners() {
+        let bodies = [
+            body([0, 0, 0], [4, 3, 1], 1.0),
+            body([0, 0, 1], [1, 3, 3], 1.0),
+        ];
+        let b = Balance::of(&bodies, &[0, 1], 0.41);
+        assert_eq!(b.hull.len(), 5, "{:?}", b.hull);
+        // Equal masses at (2, 0.5) and (0.5, 2.5).
+        assert_eq!(b.centre, DVec2::new(1.25, 1.5));
+        assert!(b.stands());
+    }
+
+    #[test]
+    fn a_centre_past_the_edge_tips() {
+        // A 1x1 foot under a 1x4 arm of four times its mass, reaching out
+        // along x: the centre is at (0.5 + 4 · 2) / 5 = 1.7, past x = 1.
+        let bodies = [
+            body([0, 0, 0], [1, 3, 1], 1.0),
+            body([0, 3, 0], [4, 3, 1], 4.0),
+        ];
+        let b = Balance::of(&bodies, &[0, 1], 0.41);
+        assert!((b.centre.x - 1.7).abs() < 1e-12);
+        assert!(!b.stands());
+    }
+}

@@ -1,0 +1,69 @@
+//! What a build keeps of the analysis: the verdict, the largest share of
+//! capacity, the joints over it and the weakest ones, and the parts that
+//! cannot be held, for the diagnosis, the report and the LDraw header.
+
+use super::analysis::{Analysis, Joint, Unheld, describe_place};
+use crate::config::Support;
+use serde::Serialize;
+
+/// How many of the most used joints a verdict keeps.
+const WEAKEST_KEPT: usize = 5;
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StabilityVerdict {
+    pub support: Support,
+    pub stands: bool,
+    /// The largest share of a knob's clutch used; `None`: nothing holds it.
+    pub max_utilisation: Option<f64>,
+    /// Every joint that would need more than its knobs hold.
+    pub over_capacity: Vec<Joint>,
+    /// The most used joints.
+    pub weakest: Vec<Joint>,
+    pub unheld: Vec<Unheld>,
+}
+
+impl StabilityVerdict {
+    pub fn of(analysis: &Analysis, support: Support) -> Self {
+        Self {
+            support,
+            stands: analysis.stands,
+            max_utilisation: analysis.max_utilisation,
+            over_capacity: analysis
+                .joints
+                .iter()
+                .take_while(|j| j.utilisation > 1.0 + 1e-6)
+                .cloned()
+                .collect(),
+            weakest: analysis.weakest(WEAKEST_KEPT).to_vec(),
+            unheld: analysis.unheld.clone(),
+        }
+    }
+
+    /// One sentence per reason it does not stand.
+    pub fn reasons(&self) -> Vec<String> {
+        let mut out: Vec<String> = self
+            .unheld
+            .iter()
+            .take(5)
+            .map(|u| {
+                format!(
+                    "it does not stand: the part of {} brick{} from {} cannot be held, {}",
+                    u.bodies.len(),
+                    if u.bodies.len() == 1 { "" } else { "s" },
+                    describe_place(u.at),
+                    u.why
+                )
+            })
+            .collect();
+        if let Some(j) = self.over_capacity.first() {
+            out.push(format!(
+                "it would tear apart: {} joint{} need more than their knobs hold, the worst {:.0}% of a knob's clutch at {}",
+                self.over_capacity.len(),
+                if self.over_capacity.len() == 1 { "" } else { "s" },
+                j.utilisation * 100.0,
+                describe_place(j.at)
+            ));
+        }
+        out
+    }
+}

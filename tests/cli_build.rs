@@ -181,7 +181,9 @@ fn disconnected_parts_are_located() {
     ]);
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert_eq!(o.status.code(), Some(3), "{stdout}");
-    assert!(stdout.contains("3 components: 1 brick at layer 0 around (x 1, z 0); 1 brick at layer 0 around (x 2, z 0) hang free"), "{stdout}");
+    // Each loose part says whether it is proven stuck: the one at x 1 is,
+    // (its obstacle is named), the one at x 2 was neither joined nor proven.
+    assert!(stdout.contains("3 components: 1 brick at layer 0 around (x 1, z 0) (proven: no layout joins it); 1 brick at layer 0 around (x 2, z 0) (not joined, not proven) hang free"), "{stdout}");
 }
 
 #[test]

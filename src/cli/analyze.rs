@@ -118,8 +118,8 @@ fn print_summary(analysis: &Analysis, bricks: usize, support: Support, seconds: 
     for u in &analysis.unheld {
         say!(
             "  cannot hold the part of {} brick{} from {}: {}",
-            u.bodies.len(),
-            if u.bodies.len() == 1 { "" } else { "s" },
+            u.piece.len(),
+            if u.piece.len() == 1 { "" } else { "s" },
             describe_place(u.at),
             u.why
         );

@@ -5,6 +5,7 @@ use crate::brick::{Brick, Layout, Shortfall};
 use crate::connect::Obstacle;
 use crate::connectivity::BrickComponents;
 use crate::stability::StabilityVerdict;
+use glam::IVec3;
 use serde::Serialize;
 
 /// A component other than the main one: bricks that are not attached.
@@ -14,6 +15,9 @@ pub struct LoosePart {
     pub lowest_layer: i32,
     /// Centre of its bricks' pivots in the layer plane.
     pub around: [i32; 2],
+    /// Proven stuck: no layout of the voxels joins it (an obstacle lies in
+    /// it); otherwise the connect stage neither joined it nor proved it.
+    pub proven: bool,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -44,6 +48,10 @@ pub fn diagnose(
     let loose_parts = (1..components.count() as u32)
         .map(|c| {
             let bricks: Vec<_> = components.bricks_of(c).map(|i| layout.bricks[i]).collect();
+            let proven = obstacles.iter().any(|o| {
+                let at = IVec3::from_array(o.at);
+                bricks.iter().any(|b| b.cells().any(|c| c == at))
+            });
             let n = bricks.len() as i32;
             let sx: i32 = bricks.iter().map(|b| b.pos.x).sum();
             let sz: i32 = bricks.iter().map(|b| b.pos.z).sum();
@@ -51,6 +59,7 @@ pub fn diagnose(
                 bricks: bricks.len(),
                 lowest_layer: bricks.iter().map(|b| b.pos.y).min().unwrap_or(0),
                 around: [sx / n, sz / n],
+                proven,
             }
         })
         .collect();
@@ -98,12 +107,17 @@ impl Diagnosis {
                 .take(5)
                 .map(|p| {
                     format!(
-                        "{} brick{} at layer {} around (x {}, z {})",
+                        "{} brick{} at layer {} around (x {}, z {}){}",
                         p.bricks,
                         if p.bricks == 1 { "" } else { "s" },
                         p.lowest_layer,
                         p.around[0],
-                        p.around[1]
+                        p.around[1],
+                        if p.proven {
+                            " (proven: no layout joins it)"
+                        } else {
+                            " (not joined, not proven)"
+                        }
                     )
                 })
                 .collect();

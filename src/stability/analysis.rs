@@ -38,7 +38,7 @@ pub struct Unheld {
     /// Every body of the piece they belong to.
     #[serde(skip)]
     pub piece: Vec<usize>,
-    /// The lowest corner of the lowest of them (studs, plates).
+    /// The lowest corner of the piece's lowest body (studs, plates).
     pub at: [i32; 3],
     /// Why, in a sentence: its centre of mass lies outside its support, or
     /// nothing is below it.
@@ -178,7 +178,7 @@ fn unheld(
             let members: Vec<usize> = (0..bodies.len())
                 .filter(|&i| labels[i] == label)
                 .collect();
-            let lowest = group
+            let lowest = members
                 .iter()
                 .map(|&i| bodies[i].min)
                 .min_by_key(|m| (m.y, m.z, m.x))

@@ -48,8 +48,8 @@ impl StabilityVerdict {
             .map(|u| {
                 format!(
                     "it does not stand: the part of {} brick{} from {} cannot be held, {}",
-                    u.bodies.len(),
-                    if u.bodies.len() == 1 { "" } else { "s" },
+                    u.piece.len(),
+                    if u.piece.len() == 1 { "" } else { "s" },
                     describe_place(u.at),
                     u.why
                 )

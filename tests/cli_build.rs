@@ -309,9 +309,15 @@ fn analyze_agrees_with_the_build_report_on_the_file_build_wrote() {
     let stands = verdict["stands"].as_bool().unwrap() && a["pieces"] == 1;
     assert_eq!(o.status.code(), Some(if stands { 0 } else { 3 }), "{out}");
     assert!(out.contains("weakest joints:"), "{out}");
-    // The heat map has every part, in direct colours.
+    // The heat map has every part, in a heat colour.
     let heat = std::fs::read_to_string(p("heat.ldr")).unwrap();
-    let parts = heat.lines().filter(|l| l.starts_with("1 0x2")).count();
+    let parts = heat
+        .lines()
+        .filter(|l| {
+            l.starts_with("1 ")
+                && ["0", "308", "320", "4", "15"].contains(&l.split_whitespace().nth(1).unwrap())
+        })
+        .count();
     assert_eq!(parts as u64, build["bricks"].as_u64().unwrap());
 }
 

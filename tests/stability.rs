@@ -7,7 +7,7 @@ mod common;
 use glam::IVec3;
 use legolizer::brick::{Brick, Layout, TypeCounts};
 use legolizer::config::{Physics, Settings, Support};
-use legolizer::stability::ldraw_model::{heat_color, heatmap_ldraw, read_model};
+use legolizer::stability::ldraw_model::{heat_code, heat_color, heatmap_ldraw, read_model};
 use legolizer::stability::{Analysis, Body, analyze};
 use legolizer::stability::{Repair, RepairInput, StabilityReport, analyze_index, repair_round};
 use std::path::Path;
@@ -364,9 +364,18 @@ fn the_heat_map_goes_black_to_red_and_white_past_capacity() {
         &model,
         &[Some(0.1), Some(0.5), None, Some(0.0), Some(1.0)],
         "t",
+        "heat.ldr",
     );
-    assert!(text.contains("1 0x2800000 "), "{text}");
-    assert!(text.contains("1 0x2FFFFFF "), "{text}");
+    assert!(text.contains("0 Name: heat.ldr\n"), "{text}");
+    // 10% black, 50% dark red, not held white, 0% black, 100% red.
+    let codes: Vec<&str> = text
+        .lines()
+        .filter(|l| l.starts_with("1 "))
+        .map(|l| l.split_whitespace().nth(1).unwrap())
+        .collect();
+    assert_eq!(codes, ["0", "320", "15", "0", "4"]);
+    assert_eq!(heat_code(Some(0.3)), 308);
+    assert_eq!(heat_code(Some(1.01)), 15);
     let p = write(dir.path(), "heat.ldr", &text);
     let back = read_model(&p, &s.library, &s.physics).unwrap();
     let shift = bodies[0].min - back.bodies[0].min;

@@ -68,12 +68,16 @@ pub(super) fn analyze(args: &AnalyzeArgs) -> Result<Outcome, String> {
         );
     }
     if let Some(path) = &args.heatmap {
-        let shares = shares(&analysis);
+        let shares = analysis.heat_shares();
         let title = format!(
             "{} — stress heat map",
             args.model.file_stem().unwrap_or_default().to_string_lossy()
         );
-        outputs.add(path, heatmap_ldraw(&model, &shares, &title).into_bytes());
+        let file_name = path.file_name().unwrap_or_default().to_string_lossy();
+        outputs.add(
+            path,
+            heatmap_ldraw(&model, &shares, &title, &file_name).into_bytes(),
+        );
     }
     outputs.commit().map_err(|e| e.to_string())?;
     Ok(if analysis.pieces == 1 && analysis.stands {
@@ -81,17 +85,6 @@ pub(super) fn analyze(args: &AnalyzeArgs) -> Result<Outcome, String> {
     } else {
         Outcome::NotBuildable
     })
-}
-
-/// Each body's share for the heat map: `None` where it cannot be held.
-pub(super) fn shares(analysis: &Analysis) -> Vec<Option<f64>> {
-    let mut shares: Vec<Option<f64>> = analysis.utilisation.iter().map(|&u| Some(u)).collect();
-    for u in &analysis.unheld {
-        for &b in &u.bodies {
-            shares[b] = None;
-        }
-    }
-    shares
 }
 
 fn print_summary(analysis: &Analysis, bricks: usize, support: Support, seconds: f64) {

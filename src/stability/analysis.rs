@@ -64,7 +64,18 @@ pub struct Analysis {
 }
 
 impl Analysis {
-    /// The joints over capacity, or the most used ones when none are.
+    /// Each body's share for a heat map: `None` where it cannot be held.
+    pub fn heat_shares(&self) -> Vec<Option<f64>> {
+        let mut shares: Vec<Option<f64>> = self.utilisation.iter().map(|&u| Some(u)).collect();
+        for u in &self.unheld {
+            for &b in &u.bodies {
+                shares[b] = None;
+            }
+        }
+        shares
+    }
+
+    /// The most used joints, at most `count`.
     pub fn weakest(&self, count: usize) -> &[Joint] {
         &self.joints[..count.min(self.joints.len())]
     }

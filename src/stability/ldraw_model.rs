@@ -421,18 +421,37 @@ pub fn heat_color(share: Option<f64>) -> [u8; 3] {
     }
 }
 
-/// The model as LDraw, each part in its heat-map colour (LDraw's direct
-/// colours, `0x2RRGGBB`).
-pub fn heatmap_ldraw(model: &Model, shares: &[Option<f64>], title: &str) -> String {
+/// The heat map's LDraw colour of a share: LEGO's own colours from black
+/// through dark brown and dark red to red in quarters of the capacity,
+/// white past it or where nothing holds the part. Every LDraw program
+/// shows these (LeoCAD ignores direct `0x2RRGGBB` colours).
+pub fn heat_code(share: Option<f64>) -> u16 {
+    match share {
+        Some(s) if s <= 1.0 + 1e-6 => [0, 308, 320, 4][((s.max(0.0) * 4.0) as usize).min(3)],
+        _ => 15,
+    }
+}
+
+/// The model as LDraw, each part in its heat-map colour (`heat_code`).
+pub fn heatmap_ldraw(
+    model: &Model,
+    shares: &[Option<f64>],
+    title: &str,
+    file_name: &str,
+) -> String {
     let mut out = String::new();
-    let _ = writeln!(out, "0 {title}");
-    let _ = writeln!(out, "0 Name: heatmap.ldr");
+    let _ = writeln!(out, "0 {}", crate::instruct::ldraw::one_line(title));
     let _ = writeln!(
         out,
-        "0 // Colour: each part's largest share of a knob's clutch, black 0% to red 100%; white: over capacity or not held"
+        "0 Name: {}",
+        crate::instruct::ldraw::one_line(file_name)
+    );
+    let _ = writeln!(
+        out,
+        "0 // Colour: each part's largest share of a contact point's clutch: black under 25%, dark brown under 50%, dark red under 75%, red up to 100%; white: over capacity or not held"
     );
     for (b, (part, share)) in model.bodies.iter().zip(model.parts.iter().zip(shares)) {
-        let [r, g, bl] = heat_color(*share);
+        let code = heat_code(*share);
         // Whole LDU; `+ 0.0` writes −0 as 0.
         let centre_x = (2 * b.min.x + b.size.x) as f64 * LDU_PER_STUD / 2.0 + 0.0;
         let centre_z = -((2 * b.min.z + b.size.z) as f64) * LDU_PER_STUD / 2.0 + 0.0;
@@ -444,7 +463,7 @@ pub fn heatmap_ldraw(model: &Model, shares: &[Option<f64>], title: &str) -> Stri
         };
         let _ = writeln!(
             out,
-            "1 0x2{r:02X}{g:02X}{bl:02X} {centre_x} {top} {centre_z} {rotation} {part}.dat"
+            "1 {code} {centre_x} {top} {centre_z} {rotation} {part}.dat"
         );
     }
     out

@@ -61,13 +61,7 @@ impl StabilityReport {
         let Some(a) = &self.analysis else {
             return Vec::new();
         };
-        let mut shares: Vec<Option<f64>> = a.utilisation.iter().map(|&u| Some(u)).collect();
-        for u in &a.unheld {
-            for &b in &u.bodies {
-                shares[b] = None;
-            }
-        }
-        self.bricks.iter().copied().zip(shares).collect()
+        self.bricks.iter().copied().zip(a.heat_shares()).collect()
     }
 
     /// The upper bricks of the most used joints, most used first.

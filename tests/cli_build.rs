@@ -330,4 +330,17 @@ fn analyze_refuses_what_it_cannot_read_with_exit_1() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(err.contains("bad.ldr:1:") && err.contains("fix:"), "{err}");
+    // More parts than stability.max_bricks: refused before any solving.
+    let many: String = (0..6001)
+        .map(|i| format!("1 4 {} 0 0 1 0 0 0 1 0 0 0 1 3005.dat\n", 20 * i))
+        .collect();
+    let big = dir.join("big.ldr");
+    std::fs::write(&big, many).unwrap();
+    let o = legolizer(&["analyze", big.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("6001 parts are more than stability.max_bricks (6000)"),
+        "{err}"
+    );
 }

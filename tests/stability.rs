@@ -151,6 +151,19 @@ fn a_brick_beside_the_rest_with_nothing_below_is_named() {
     assert_eq!(a.pieces, 2);
     assert_eq!(a.unheld[0].bodies, [1]);
     assert!(a.unheld[0].why.contains("nothing is below it"));
+    // The rest is analysed on its own: the 2x2 rests on the table.
+    assert_eq!(a.max_utilisation, Some(0.0));
+    // With the one-stud cantilever beside it on a baseplate, the rest's
+    // share is the cantilever's.
+    let mut bodies = one_stud_cantilever(17);
+    bodies.push(brick(9, 1, 0, 2, 1, M1X2));
+    let a = run(&bodies, Support::Baseplate);
+    assert!(!a.stands);
+    assert_eq!(a.unheld.len(), 1);
+    assert_eq!(a.unheld[0].piece, [bodies.len() - 1]);
+    let share = a.max_utilisation.unwrap();
+    assert!((share - cantilever_share(17)).abs() < 2e-3, "{share}");
+    assert!((a.utilisation[1] - share).abs() < 1e-9);
 }
 
 #[test]

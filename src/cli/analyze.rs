@@ -46,6 +46,14 @@ pub(super) fn analyze(args: &AnalyzeArgs) -> Result<Outcome, String> {
     let start = Instant::now();
     let model =
         read_model(&args.model, &settings.library, &settings.physics).map_err(|e| e.to_string())?;
+    let most = settings.config.stability.max_bricks as usize;
+    if model.bodies.len() > most {
+        return Err(format!(
+            "{}: {} parts are more than stability.max_bricks ({most}); the analysis's time grows faster than the parts\n  fix: raise stability.max_bricks in a config and pass it with --config",
+            args.model.display(),
+            model.bodies.len()
+        ));
+    }
     let analysis = analyze_bodies(&model.bodies, support, &settings.physics)
         .map_err(|e| format!("{}: {e}", args.model.display()))?;
     let seconds = start.elapsed().as_secs_f64();
@@ -102,8 +110,14 @@ fn print_summary(analysis: &Analysis, bricks: usize, support: Support, seconds: 
             "stands: the most loaded knob uses {:.0}% of its clutch",
             max * 100.0
         ),
-        Some(max) => say!(
+        Some(max) if analysis.unheld.is_empty() => say!(
             "does not stand: a knob would need {:.0}% of its clutch",
+            max * 100.0
+        ),
+        Some(max) => say!(
+            "does not stand: {} part{} cannot be held; the rest on its own uses at most {:.0}% of a knob's clutch",
+            analysis.unheld.len(),
+            if analysis.unheld.len() == 1 { "" } else { "s" },
             max * 100.0
         ),
         None => say!("does not stand: no forces hold it"),

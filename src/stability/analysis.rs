@@ -52,8 +52,9 @@ pub struct Analysis {
     pub pieces: usize,
     /// Every body balances using at most all of every knob's capacity.
     pub stands: bool,
-    /// The largest share of a knob's capacity used; `None` when no forces
-    /// balance.
+    /// The largest share of a contact point's clutch used; where some
+    /// parts cannot be held, that of the rest on its own; `None` when no
+    /// part can be held.
     pub max_utilisation: Option<f64>,
     /// Each body's largest share over its joints (0 for one that only
     /// rests), in the order of the bodies.
@@ -97,31 +98,76 @@ pub fn analyze(
     Ok(match solution {
         Solution::Held { shares } => {
             let joints = joints(&contacts, &shares, support);
-            let mut utilisation = vec![0.0f64; bodies.len()];
-            for j in &joints {
-                for b in j.lower.into_iter().chain([j.upper]) {
-                    utilisation[b] = utilisation[b].max(j.utilisation);
-                }
-            }
             let max = joints.first().map_or(0.0, |j| j.utilisation);
             Analysis {
                 pieces,
                 stands: max <= 1.0 + TOLERANCE,
                 max_utilisation: Some(max),
-                utilisation,
+                utilisation: body_shares(bodies.len(), &joints),
                 joints,
                 unheld: Vec::new(),
             }
         }
-        Solution::Unheld { bodies: lacking } => Analysis {
-            pieces,
-            stands: false,
-            max_utilisation: None,
-            utilisation: vec![0.0; bodies.len()],
-            joints: Vec::new(),
-            unheld: unheld(bodies, &lacking, &labels, support, physics.plate_height()),
-        },
+        Solution::Unheld { bodies: lacking } => {
+            let unheld = unheld(bodies, &lacking, &labels, support, physics.plate_height());
+            let (max_utilisation, joints) = rest_without(bodies, &unheld, support, physics)?;
+            Analysis {
+                pieces,
+                stands: false,
+                max_utilisation,
+                utilisation: body_shares(bodies.len(), &joints),
+                joints,
+                unheld,
+            }
+        }
     })
+}
+
+/// Each body's largest share over its joints.
+fn body_shares(n: usize, joints: &[Joint]) -> Vec<f64> {
+    let mut utilisation = vec![0.0f64; n];
+    for j in joints {
+        for b in j.lower.into_iter().chain([j.upper]) {
+            utilisation[b] = utilisation[b].max(j.utilisation);
+        }
+    }
+    utilisation
+}
+
+/// The largest share and the joints of the pieces that can be held, on
+/// their own: what the rest of a sculpture needs once the parts nothing
+/// holds are taken away. `None` when nothing is left or the rest cannot
+/// be held either.
+fn rest_without(
+    bodies: &[Body],
+    unheld: &[Unheld],
+    support: Support,
+    physics: &Physics,
+) -> Result<(Option<f64>, Vec<Joint>), SolverFailed> {
+    let mut dropped = vec![false; bodies.len()];
+    for u in unheld {
+        for &i in &u.piece {
+            dropped[i] = true;
+        }
+    }
+    let kept: Vec<usize> = (0..bodies.len()).filter(|&i| !dropped[i]).collect();
+    if kept.is_empty() || kept.len() == bodies.len() {
+        return Ok((None, Vec::new()));
+    }
+    let rest: Vec<Body> = kept.iter().map(|&i| bodies[i]).collect();
+    let contacts = contacts(&rest);
+    let Solution::Held { shares } = solve(&rest, &contacts, support, physics)? else {
+        return Ok((None, Vec::new()));
+    };
+    let joints: Vec<Joint> = joints(&contacts, &shares, support)
+        .into_iter()
+        .map(|j| Joint {
+            lower: j.lower.map(|l| kept[l]),
+            upper: kept[j.upper],
+            ..j
+        })
+        .collect();
+    Ok((Some(joints.first().map_or(0.0, |j| j.utilisation)), joints))
 }
 
 /// Components over the knob joints between bodies.

@@ -1,0 +1,178 @@
+//! The stage as Bevy systems: the analysis on entering, then one repair
+//! a frame while the sculpture does not stand, so a viewer can watch and
+//! step the repairs like connect's rounds.
+
+use super::{Analysis, Repair, RepairInput, analyze, bodies_of, repair_round};
+use crate::brick::{Brick, VoxelColors, sync_world, world_layout};
+use crate::pipeline::{
+    PipelineFailure, PipelineRequest, PipelineState, RunTimes, VoxelData, not_held,
+};
+use bevy::prelude::*;
+use serde::Serialize;
+use std::time::Instant;
+
+/// The verdict on the layout the connect stage handed over.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BeforeRepair {
+    pub stands: bool,
+    pub max_utilisation: Option<f64>,
+    pub unheld: usize,
+}
+
+/// What the stability stage found and did.
+#[derive(Resource, Debug, Clone, Default)]
+pub struct StabilityReport {
+    /// Of the final layout; `None` when the stage is off
+    /// (`stability.enabled: false`).
+    pub analysis: Option<Analysis>,
+    /// The bricks `analysis` speaks of, in its order.
+    pub bricks: Vec<Brick>,
+    pub before: Option<BeforeRepair>,
+    /// The repairs kept, in order.
+    pub repairs: Vec<Repair>,
+    /// Not analysed: the sculpture has more bricks than
+    /// `stability.max_bricks` (this many).
+    pub skipped: Option<usize>,
+    /// Repair rounds run (kept or not).
+    pub rounds: usize,
+}
+
+impl StabilityReport {
+    /// Each analysed brick with its heat-map share (`None`: not held).
+    pub fn brick_shares(&self) -> Vec<(Brick, Option<f64>)> {
+        let Some(a) = &self.analysis else {
+            return Vec::new();
+        };
+        self.bricks.iter().copied().zip(a.heat_shares()).collect()
+    }
+
+    /// The upper bricks of the most used joints, most used first.
+    pub fn weakest_bricks(&self, count: usize) -> Vec<Brick> {
+        self.analysis.as_ref().map_or(Vec::new(), |a| {
+            a.weakest(count)
+                .iter()
+                .map(|j| self.bricks[j.upper])
+                .collect()
+        })
+    }
+
+    /// Voxels the repairs added: hidden ones inside, and support columns
+    /// down to the table.
+    pub fn added_voxels(&self) -> (usize, usize) {
+        self.repairs.iter().fold((0, 0), |(h, g), r| match r {
+            Repair::Hidden(v) => (h + v.len(), g),
+            Repair::Ground(v) => (h, g + v.len()),
+            Repair::Retiled(_) => (h, g),
+        })
+    }
+}
+
+/// Joints and parts the repair has tried, each once.
+#[derive(Resource, Default)]
+struct RepairWork {
+    tried: Vec<[i32; 3]>,
+}
+
+pub(crate) fn plugin(app: &mut App) {
+    app.init_resource::<StabilityReport>()
+        .add_systems(OnEnter(PipelineState::Stability), start_stability)
+        .add_systems(
+            Update,
+            repair_step
+                .run_if(in_state(PipelineState::Stability))
+                .run_if(not_held),
+        );
+}
+
+fn record_time(world: &mut World, start: Instant) {
+    let elapsed = start.elapsed().as_secs_f64();
+    let mut times = world.resource_mut::<RunTimes>();
+    match times.0.stages.iter_mut().find(|(n, _)| n == "stability") {
+        Some((_, t)) => *t += elapsed,
+        None => times.0.stages.push(("stability".into(), elapsed)),
+    }
+}
+
+/// Analyses the layout the connect stage handed over.
+fn start_stability(world: &mut World) {
+    let start = Instant::now();
+    let settings = world.resource::<PipelineRequest>().settings.clone();
+    let stability = &settings.config.stability;
+    world.insert_resource(RepairWork::default());
+    let mut report = StabilityReport::default();
+    let layout = world_layout(world).layout();
+    if stability.enabled && layout.bricks.len() > stability.max_bricks as usize {
+        report.skipped = Some(layout.bricks.len());
+    } else if stability.enabled {
+        let bodies = bodies_of(&layout, &settings.library, &settings.physics);
+        match analyze(&bodies, stability.support, &settings.physics) {
+            Ok(a) => {
+                report.before = Some(BeforeRepair {
+                    stands: a.stands,
+                    max_utilisation: a.max_utilisation,
+                    unheld: a.unheld.len(),
+                });
+                report.analysis = Some(a);
+                report.bricks = layout.bricks;
+            }
+            Err(e) => {
+                world.resource_mut::<PipelineFailure>().0 = Some(format!("stability: {e}"));
+                world
+                    .resource_mut::<NextState<PipelineState>>()
+                    .set(PipelineState::Failed);
+            }
+        }
+    }
+    world.insert_resource(report);
+    record_time(world, start);
+}
+
+/// One repair a frame while the sculpture does not stand; then on to the
+/// instructions.
+fn repair_step(world: &mut World) {
+    let start = Instant::now();
+    let settings = world.resource::<PipelineRequest>().settings.clone();
+    let stability = &settings.config.stability;
+    let mut report = world.resource::<StabilityReport>().clone();
+    let working = stability.repair && report.rounds < stability.max_repairs as usize;
+    let repaired = match &report.analysis {
+        Some(current) if working && !current.stands => {
+            let colors = world.resource::<VoxelColors>().clone();
+            let solid = world
+                .resource::<VoxelData>()
+                .preprocessed
+                .as_ref()
+                .map(|p| p.clean.clone());
+            let input = RepairInput {
+                library: &settings.library,
+                colors: &colors,
+                physics: &settings.physics,
+                support: stability.support,
+                solid: solid.as_ref(),
+                ground_supports: stability.ground_supports,
+            };
+            let mut index = world_layout(world);
+            let mut work = world.remove_resource::<RepairWork>().unwrap_or_default();
+            let found = repair_round(&mut index, current, &input, &mut work.tried);
+            world.insert_resource(work);
+            found.map(|(repair, analysis)| (repair, analysis, index.layout()))
+        }
+        _ => None,
+    };
+    match repaired {
+        Some((repair, analysis, layout)) => {
+            sync_world(world, &layout);
+            report.repairs.push(repair);
+            report.analysis = Some(analysis);
+            report.bricks = layout.bricks;
+            report.rounds += 1;
+        }
+        None => {
+            world
+                .resource_mut::<NextState<PipelineState>>()
+                .set(PipelineState::Instruct);
+        }
+    }
+    world.insert_resource(report);
+    record_time(world, start);
+}

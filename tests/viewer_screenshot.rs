@@ -13,12 +13,11 @@ fn have(tool: &str) -> bool {
 
 #[test]
 fn the_viewer_renders_bricks_into_a_screenshot() {
-    if !have("xvfb-run") {
-        // CI installs Xvfb (see .ci/run) and must never skip this.
-        assert!(std::env::var("CI").is_err(), "xvfb-run is missing in CI");
-        eprintln!("skipped: xvfb-run is not installed");
-        return;
-    }
+    // Never skipped: a test that passes when it cannot run proves nothing.
+    assert!(
+        have("xvfb-run"),
+        "xvfb-run is missing: install xvfb and Mesa's software Vulkan (apt-get install xvfb xauth mesa-vulkan-drivers libvulkan1), as .ci/run does"
+    );
     let dir = std::env::temp_dir().join("legolizer-viewer-shot");
     std::fs::create_dir_all(&dir).unwrap();
     let shot = dir.join("heart.png");

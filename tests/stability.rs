@@ -9,7 +9,9 @@ use legolizer::brick::{Brick, Layout, TypeCounts};
 use legolizer::config::{Physics, Settings, Support};
 use legolizer::stability::ldraw_model::{heat_code, heat_color, heatmap_ldraw, read_model};
 use legolizer::stability::{Analysis, Body, analyze};
-use legolizer::stability::{Repair, RepairInput, StabilityReport, analyze_index, repair_round};
+use legolizer::stability::{
+    Repair, RepairInput, RoundOutcome, StabilityReport, analyze_index, repair_round,
+};
 use std::path::Path;
 
 const BRICK: i32 = 3;
@@ -422,10 +424,15 @@ fn a_stair_that_tips_gets_a_support_column_to_the_table_when_allowed() {
     // Not allowed: nothing to do.
     assert_eq!(
         repair_round(&mut index, &before, &input, &mut Vec::new()),
-        None
+        RoundOutcome::Exhausted
     );
     input.ground_supports = true;
-    let (repair, after) = repair_round(&mut index, &before, &input, &mut Vec::new()).unwrap();
+    let mut tried = Vec::new();
+    let RoundOutcome::Repaired(repair, after) =
+        repair_round(&mut index, &before, &input, &mut tried)
+    else {
+        panic!("no repair");
+    };
     // The centre of mass is at x 6.1 (see the stair test): the column goes
     // under the first step's stud x 6, the one nearest it, one voxel tall,
     // and the hull then reaches x 7.

@@ -20,6 +20,6 @@ pub use forces::SolverFailed;
 pub use tipping::Balance;
 pub use verdict::StabilityVerdict;
 
-pub use repair::{Repair, RepairInput, analyze_index, repair_round};
+pub use repair::{Repair, RepairInput, RoundOutcome, analyze_index, repair_round};
 pub(crate) use stage::plugin;
 pub use stage::{BeforeRepair, StabilityReport};

@@ -62,16 +62,27 @@ fn pieces(index: &LayoutIndex) -> usize {
     brick_components(&index.layout()).count()
 }
 
-/// One repair of the worst joint over capacity (or, when a part cannot
-/// be held, of that part) not in `tried`; returns what it did and the new
-/// analysis, or `None` when no repair helps. `tried` collects the joints
-/// worked on, so each is tried once.
+/// What one round came to.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RoundOutcome {
+    /// A repair was kept; the analysis after it.
+    Repaired(Repair, Analysis),
+    /// A joint (or part) was tried and nothing helped; others remain.
+    Unchanged,
+    /// Nothing is left to try.
+    Exhausted,
+}
+
+/// One round: the worst joint over capacity not in `tried` (or, once none
+/// is left and the config allows, the first part that tips) is worked on
+/// and added to `tried`, so each is tried once and a round costs a few
+/// analyses at most.
 pub fn repair_round(
     index: &mut LayoutIndex,
     current: &Analysis,
     input: &RepairInput,
     tried: &mut Vec<[i32; 3]>,
-) -> Option<(Repair, Analysis)> {
+) -> RoundOutcome {
     let layout = index.layout();
     let pieces_before = pieces(index);
     let mut best: Option<Analysis> = None;
@@ -87,14 +98,12 @@ pub fn repair_round(
             _ => false,
         }
     };
-    for joint in current
+    let next = current
         .joints
         .iter()
         .take_while(|j| j.utilisation > 1.0 + 1e-6)
-    {
-        if tried.contains(&joint.at) {
-            continue;
-        }
+        .find(|j| !tried.contains(&j.at));
+    if let Some(joint) = next {
         tried.push(joint.at);
         let bricks: Vec<Brick> = joint
             .lower
@@ -117,8 +126,8 @@ pub fn repair_round(
                 shared_studs,
                 |index, _| better(index, &mut best),
             );
-            if kept {
-                return best.map(|a| (Repair::Retiled(joint.at), a));
+            if kept && let Some(a) = best {
+                return RoundOutcome::Repaired(Repair::Retiled(joint.at), a);
             }
         }
         if let Some(solid) = input.solid {
@@ -127,12 +136,15 @@ pub fn repair_round(
             if let Some(column) = hidden_column(&part, index, solid, |_| true)
                 && add_column(index, &column, input.library, BrickColor::Wildcard)
             {
-                if better(index, &mut best) {
-                    return best.map(|a| (Repair::Hidden(column), a));
+                if better(index, &mut best)
+                    && let Some(a) = best
+                {
+                    return RoundOutcome::Repaired(Repair::Hidden(column), a);
                 }
                 remove_column(index, &column);
             }
         }
+        return RoundOutcome::Unchanged;
     }
     if input.ground_supports && input.support == Support::Table && !current.unheld.is_empty() {
         let u = &current.unheld[0];
@@ -142,14 +154,17 @@ pub fn repair_round(
             if let Some(column) = ground_column(index, &layout, &u.piece, input)
                 && add_column(index, &column, input.library, BrickColor::Wildcard)
             {
-                if better(index, &mut best) {
-                    return best.map(|a| (Repair::Ground(column), a));
+                if better(index, &mut best)
+                    && let Some(a) = best
+                {
+                    return RoundOutcome::Repaired(Repair::Ground(column), a);
                 }
                 remove_column(index, &column);
             }
+            return RoundOutcome::Unchanged;
         }
     }
-    None
+    RoundOutcome::Exhausted
 }
 
 /// A key for a part in `tried`, apart from joints' (those lie on planes

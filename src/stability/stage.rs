@@ -2,7 +2,7 @@
 //! a frame while the sculpture does not stand, so a viewer can watch and
 //! step the repairs like connect's rounds.
 
-use super::{Analysis, Repair, RepairInput, analyze, bodies_of, repair_round};
+use super::{Analysis, Repair, RepairInput, RoundOutcome, analyze, bodies_of, repair_round};
 use crate::brick::{Brick, VoxelColors, sync_world, world_layout};
 use crate::pipeline::{
     PipelineFailure, PipelineRequest, PipelineState, RunTimes, VoxelData, not_held,
@@ -127,8 +127,8 @@ fn start_stability(world: &mut World) {
     record_time(world, start);
 }
 
-/// One repair a frame while the sculpture does not stand; then on to the
-/// instructions.
+/// One repair round a frame while the sculpture does not stand and rounds
+/// remain (`stability.max_repairs`); then on to the instructions.
 fn repair_step(world: &mut World) {
     let start = Instant::now();
     let settings = world.resource::<PipelineRequest>().settings.clone();
@@ -153,21 +153,22 @@ fn repair_step(world: &mut World) {
             };
             let mut index = world_layout(world);
             let mut work = world.remove_resource::<RepairWork>().unwrap_or_default();
-            let found = repair_round(&mut index, current, &input, &mut work.tried);
+            let outcome = repair_round(&mut index, current, &input, &mut work.tried);
             world.insert_resource(work);
-            found.map(|(repair, analysis)| (repair, analysis, index.layout()))
+            (outcome, index.layout())
         }
-        _ => None,
+        _ => (RoundOutcome::Exhausted, Default::default()),
     };
     match repaired {
-        Some((repair, analysis, layout)) => {
+        (RoundOutcome::Repaired(repair, analysis), layout) => {
             sync_world(world, &layout);
             report.repairs.push(repair);
             report.analysis = Some(analysis);
             report.bricks = layout.bricks;
             report.rounds += 1;
         }
-        None => {
+        (RoundOutcome::Unchanged, _) => report.rounds += 1,
+        (RoundOutcome::Exhausted, _) => {
             world
                 .resource_mut::<NextState<PipelineState>>()
                 .set(PipelineState::Instruct);

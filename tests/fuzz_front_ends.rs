@@ -224,3 +224,32 @@ fn config_library_palette_and_inventories() {
         });
     }
 }
+
+#[test]
+fn analyze_models_and_their_forces() {
+    let dir = scratch("analyze");
+    let s = Settings::embedded_default();
+    // A small MPD: a turned 1x4, a plate, a submodel with a 2x4 on them.
+    let mpd = b"0 FILE main.ldr\n\
+        1 4 0 0 -40 0 0 1 0 1 0 -1 0 0 3010.dat\n\
+        1 4 10 -8 -60 1 0 0 0 1 0 0 0 1 3022.dat\n\
+        1 16 0 -8 0 1 0 0 0 1 0 0 0 1 sub.ldr\n\
+        0 NOFILE\n\
+        0 FILE sub.ldr\n\
+        1 1 30 -24 -60 1 0 0 0 1 0 0 0 1 3001.dat\n";
+    let json = br#"{"bricks": [{"pos": [0, 0, 0], "dims": [2, 1, 4], "part": "3001"}, {"pos": [1, 1, 1], "dims": [2, 1, 2], "part": "3003"}, {"pos": [2, 2, 0], "dims": [4, 1, 1], "part": "3010"}]}"#;
+    for (name, bytes) in [("mpd", &mpd[..]), ("json", &json[..])] {
+        fuzz(name, bytes, &dir.join(format!("m.{name}")), |p| {
+            if let Ok(m) = legolizer::stability::ldraw_model::read_model(p, &s.library, &s.physics)
+                && m.bodies.len() <= 64
+            {
+                for support in [
+                    legolizer::config::Support::Table,
+                    legolizer::config::Support::Baseplate,
+                ] {
+                    let _ = legolizer::stability::analyze(&m.bodies, support, &s.physics);
+                }
+            }
+        });
+    }
+}

@@ -4,7 +4,7 @@
 //! Exit status: 0 on success, 1 on an error (bad input, bad config, a file
 //! that cannot be written), 2 on bad usage (from clap), 3 when `build`
 //! finished but the sculpture is not buildable (its files are written and
-//! marked so).
+//! marked so) or `analyze` finds a model that is not one piece standing.
 
 mod analyze;
 mod bench;

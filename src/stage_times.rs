@@ -22,6 +22,15 @@ impl StageTimes {
         self.stages.push((name.to_string(), elapsed.as_secs_f64()));
     }
 
+    /// Adds `elapsed` to the time of `name`, recording it first if need
+    /// be: for stages that run a pass per frame.
+    pub fn add(&mut self, name: &str, elapsed: Duration) {
+        match self.stages.iter_mut().find(|(n, _)| n == name) {
+            Some((_, t)) => *t += elapsed.as_secs_f64(),
+            None => self.record(name, elapsed),
+        }
+    }
+
     pub fn get(&self, name: &str) -> Option<f64> {
         self.stages.iter().find(|(n, _)| n == name).map(|(_, t)| *t)
     }

@@ -216,9 +216,5 @@ fn connect_round(world: &mut World) {
     }
     world.insert_resource(report);
     let elapsed = start.elapsed();
-    let mut times = world.resource_mut::<RunTimes>();
-    match times.0.stages.iter_mut().find(|(n, _)| n == "connect") {
-        Some((_, t)) => *t += elapsed.as_secs_f64(),
-        None => times.0.record("connect", elapsed),
-    }
+    world.resource_mut::<RunTimes>().0.add("connect", elapsed);
 }

@@ -64,11 +64,7 @@ fn drive(world: &mut World) {
         steps += 1;
     }
     let elapsed = start.elapsed();
-    let mut times = world.resource_mut::<RunTimes>();
-    match times.0.stages.iter_mut().find(|(n, _)| n == "optimize") {
-        Some((_, t)) => *t += elapsed.as_secs_f64(),
-        None => times.0.record("optimize", elapsed),
-    }
+    world.resource_mut::<RunTimes>().0.add("optimize", elapsed);
     if world.resource::<CaClock>().finished {
         world
             .resource_mut::<NextState<PipelineState>>()

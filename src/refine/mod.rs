@@ -115,11 +115,7 @@ fn run_pass(
     f(world, &mut index);
     sync_world(world, &index.layout());
     let elapsed = start.elapsed();
-    let mut times = world.resource_mut::<RunTimes>();
-    match times.0.stages.iter_mut().find(|(n, _)| n == "refine") {
-        Some((_, t)) => *t += elapsed.as_secs_f64(),
-        None => times.0.record("refine", elapsed),
-    }
+    world.resource_mut::<RunTimes>().0.add("refine", elapsed);
     match pass.next() {
         Some(next) => world.resource_mut::<NextRefinePass>().0 = next,
         None => world

@@ -84,15 +84,6 @@ pub(crate) fn plugin(app: &mut App) {
         );
 }
 
-fn record_time(world: &mut World, start: Instant) {
-    let elapsed = start.elapsed().as_secs_f64();
-    let mut times = world.resource_mut::<RunTimes>();
-    match times.0.stages.iter_mut().find(|(n, _)| n == "stability") {
-        Some((_, t)) => *t += elapsed,
-        None => times.0.stages.push(("stability".into(), elapsed)),
-    }
-}
-
 /// Analyses the layout the connect stage handed over.
 fn start_stability(world: &mut World) {
     let start = Instant::now();
@@ -124,7 +115,10 @@ fn start_stability(world: &mut World) {
         }
     }
     world.insert_resource(report);
-    record_time(world, start);
+    world
+        .resource_mut::<RunTimes>()
+        .0
+        .add("stability", start.elapsed());
 }
 
 /// One repair round a frame while the sculpture does not stand and rounds
@@ -175,5 +169,8 @@ fn repair_step(world: &mut World) {
         }
     }
     world.insert_resource(report);
-    record_time(world, start);
+    world
+        .resource_mut::<RunTimes>()
+        .0
+        .add("stability", start.elapsed());
 }

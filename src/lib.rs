@@ -18,6 +18,7 @@ pub(crate) mod hidden_column;
 pub mod input;
 pub mod instruct;
 pub mod layout_stats;
+pub mod ldraw_format;
 pub mod mesh;
 pub mod paint;
 pub mod pipeline;

@@ -10,11 +10,9 @@
 use super::order::Step;
 use crate::brick::{Brick, BrickColor, Layout};
 use crate::config::BrickLibrary;
+use crate::ldraw_format::{LDU_PER_HEIGHT, LDU_PER_STUD, one_line};
 use glam::UVec3;
 use std::fmt::Write;
-
-pub const LDU_PER_STUD: i32 = 20;
-pub const LDU_PER_HEIGHT: i32 = 24;
 
 /// The header lines and bricks of one model.
 pub struct LdrawDoc<'a> {
@@ -118,14 +116,6 @@ pub fn to_mpd(
         let _ = writeln!(out, "0 NOFILE");
     }
     out
-}
-
-/// Text for one LDraw line: control characters (a newline would start a
-/// line of its own, even a part line) become spaces.
-pub fn one_line(text: &str) -> String {
-    text.chars()
-        .map(|c| if c.is_control() { ' ' } else { c })
-        .collect()
 }
 
 /// The type-1 line of one brick of a grid of `dims` voxels.

@@ -4,13 +4,14 @@
 
 use super::body::{Body, PLATES_PER_BRICK};
 use crate::config::{BrickLibrary, Physics};
+use crate::ldraw_format;
 use bevy::platform::collections::{HashMap, HashSet};
 use glam::{DMat3, DVec3, IVec3};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-const LDU_PER_STUD: f64 = 20.0;
-const LDU_PER_PLATE: f64 = 8.0;
+const LDU_PER_STUD: f64 = ldraw_format::LDU_PER_STUD as f64;
+const LDU_PER_PLATE: f64 = ldraw_format::LDU_PER_PLATE as f64;
 /// Submodels nested deeper than this are taken for a cycle.
 const MAX_DEPTH: usize = 32;
 
@@ -440,12 +441,8 @@ pub fn heatmap_ldraw(
     file_name: &str,
 ) -> String {
     let mut out = String::new();
-    let _ = writeln!(out, "0 {}", crate::instruct::ldraw::one_line(title));
-    let _ = writeln!(
-        out,
-        "0 Name: {}",
-        crate::instruct::ldraw::one_line(file_name)
-    );
+    let _ = writeln!(out, "0 {}", ldraw_format::one_line(title));
+    let _ = writeln!(out, "0 Name: {}", ldraw_format::one_line(file_name));
     let _ = writeln!(
         out,
         "0 // Colour: each part's largest share of a contact point's clutch: black under 25%, dark brown under 50%, dark red under 75%, red up to 100%; white: over capacity or not held"

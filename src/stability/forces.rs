@@ -16,7 +16,7 @@
 //! few variables a joint, however many knobs it has.
 
 use super::body::Body;
-use super::contact::{Below, Contacts, KnobJoint};
+use super::contact::{Below, Contacts, KnobJoint, Side};
 use super::tipping::convex_hull;
 use crate::config::{Physics, Support};
 use bevy::platform::collections::HashMap;
@@ -181,35 +181,29 @@ fn table_forces(p: &mut Program, b: &Bodies, i: usize) {
 /// Side faces press, never pull, anywhere in the hull of the middles of
 /// the columns two bodies share.
 fn side_forces(p: &mut Program, b: &Bodies, contacts: &Contacts) {
-    let mut faces: Vec<((usize, usize, usize), Vec<DVec2>)> = Vec::new();
+    // Each pair of faces, in the order its first column comes, with the
+    // middles of its columns in (across, y).
+    let mut faces: Vec<(&Side, Vec<DVec2>)> = Vec::new();
     let mut index: HashMap<(usize, usize, usize), usize> = HashMap::new();
     for s in &contacts.sides {
-        let across = 2 - s.axis;
         let point = DVec2::new(
-            s.at[across] as f64 + 0.5,
+            s.at[2 - s.axis] as f64 + 0.5,
             (s.ys.0 + s.ys.1) as f64 / 2.0 * b.plate_height,
         );
-        let key = (s.low, s.high, s.axis);
-        let i = *index.entry(key).or_insert_with(|| {
-            faces.push((key, Vec::new()));
+        let i = *index.entry((s.low, s.high, s.axis)).or_insert_with(|| {
+            faces.push((s, Vec::new()));
             faces.len() - 1
         });
         faces[i].1.push(point);
     }
-    for s in &contacts.sides {
-        let key = (s.low, s.high, s.axis);
-        let Some(i) = index.remove(&key) else {
-            continue;
-        };
-        let (_, points) = std::mem::take(&mut faces[i]);
-        let across = 2 - s.axis;
+    for (s, points) in faces {
+        let mut dir = DVec3::ZERO;
+        dir[s.axis] = 1.0;
         for corner in convex_hull(points) {
             let mut at = DVec3::ZERO;
             at[s.axis] = s.at[s.axis] as f64;
-            at[across] = corner.x;
+            at[2 - s.axis] = corner.x;
             at.y = corner.y;
-            let mut dir = DVec3::ZERO;
-            dir[s.axis] = 1.0;
             let press = p.var(true);
             b.push(p, s.high, press, at, dir);
             b.push(p, s.low, press, at, -dir);

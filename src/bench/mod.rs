@@ -136,6 +136,7 @@ fn today() -> String {
 pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
     let mut md = String::new();
     let mut runs_json = Vec::new();
+    let mut runs = Vec::new();
     let _ = writeln!(md, "# Legolizer benchmarks\n");
     let _ = writeln!(
         md,
@@ -205,6 +206,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
                 run.peak_mib.map_or("—".into(), |m| format!("{m:.0}")),
             );
             runs_json.push(serde_json::to_value(&run).expect("run serializes"));
+            runs.push(run);
         }
     }
 
@@ -216,7 +218,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
     let fidelity = fidelity_table(&mut md, &models, options.quick)?;
     let formats = formats_table(&mut md, &options.model_dirs)?;
     let instructions = instructions_table(&mut md, &models, options.quick)?;
-    let stability = stability_table(&mut md, &models, options.quick)?;
+    let stability = stability_table(&mut md, &runs)?;
     if !options.quick {
         seed_tables(&mut md, &options.model_dirs)?;
     }
@@ -508,19 +510,17 @@ fn instructions_table(
     Ok(json!(out))
 }
 
-/// Issue 13's table: whether each model stands on a table, the largest
-/// share of a contact point's clutch before and after repair, the repairs
-/// and the stage's time; and `analyze` alone on the built layout.
-fn stability_table(
-    md: &mut String,
-    models: &[PathBuf],
-    quick: bool,
-) -> Result<serde_json::Value, String> {
+/// Issue 13's table, from the suite's runs (every stage on): whether each
+/// model stands on a table, the largest share of a contact point's clutch
+/// before and after repair, the repairs and the stage's time; and
+/// `analyze` alone on the finished layout.
+fn stability_table(md: &mut String, runs: &[Run]) -> Result<serde_json::Value, String> {
     use crate::stability::{analyze, bodies_of};
-    let resolutions: &[u32] = if quick { &[16] } else { &[16, 32, 64] };
+    let s = Settings::embedded_default();
     let _ = writeln!(
         md,
-        "\n## Stability on a table, seed 1\n\nLargest share of a contact point's clutch (StableLego's force model, docs/stability.md) on the layout the connect stage hands over and after the stage's repairs (—: no forces hold it); stands after; repairs kept; the stage's time (analysis and repairs); `analyze` alone: the same analysis of the final layout. Target: `analyze` of the bunny at 64 under 2 s.\n"
+        "\n## Stability on a table, seed 1\n\nThe suite's runs above. Largest share of a contact point's clutch (StableLego's force model, docs/stability.md) on the layout the connect stage hands over and after the stage's repairs (—: no part can be held); stands after (not analysed: more than {} bricks); repairs kept; the stage's time (analysis and repairs); `analyze` alone: the same analysis of the final layout. Target: `analyze` of the bunny at 64 under 2 s.\n",
+        s.config.stability.max_bricks
     );
     let _ = writeln!(
         md,
@@ -528,28 +528,33 @@ fn stability_table(
     );
     let share = |u: Option<f64>| u.map_or("—".to_string(), |u| format!("{:.0}%", u * 100.0));
     let mut out = Vec::new();
-    for model in models {
-        for &r in resolutions {
-            let s = with_stability(r, 1);
-            let run = measure(model, &s).map_err(|e| format!("{}: {e}", model.display()))?;
-            let start = std::time::Instant::now();
-            let bodies = bodies_of(&run.layout, &s.library, &s.physics);
-            analyze(&bodies, s.config.stability.support, &s.physics).map_err(|e| e.to_string())?;
-            let analyze_s = start.elapsed().as_secs_f64();
-            let _ = writeln!(
-                md,
-                "| {} | {r} | {} | {} | {} | {} | {} | {:.2} | {analyze_s:.2} |",
-                run.model,
-                run.bricks,
-                share(run.utilisation_before),
-                share(run.utilisation),
-                run.stands
-                    .map_or("not analysed", |s| if s { "yes" } else { "no" }),
-                run.repairs,
-                run.stage("stability"),
-            );
-            out.push(json!({"model": run.model, "resolution": r, "bricks": run.bricks, "utilisation_before": run.utilisation_before, "utilisation": run.utilisation, "stands": run.stands, "repairs": run.repairs, "stage_s": run.stage("stability"), "analyze_s": analyze_s}));
-        }
+    for run in runs {
+        // Layouts the stage did not analyse are not timed alone either.
+        let analyze_s = match run.stands {
+            Some(_) => {
+                let start = std::time::Instant::now();
+                let bodies = bodies_of(&run.layout, &s.library, &s.physics);
+                analyze(&bodies, s.config.stability.support, &s.physics)
+                    .map_err(|e| e.to_string())?;
+                Some(start.elapsed().as_secs_f64())
+            }
+            None => None,
+        };
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {} | {} | {:.2} | {} |",
+            run.model,
+            run.resolution,
+            run.bricks,
+            share(run.utilisation_before),
+            share(run.utilisation),
+            run.stands
+                .map_or("not analysed", |s| if s { "yes" } else { "no" }),
+            run.repairs,
+            run.stage("stability"),
+            analyze_s.map_or("—".to_string(), |t| format!("{t:.2}")),
+        );
+        out.push(json!({"model": run.model, "resolution": run.resolution, "bricks": run.bricks, "utilisation_before": run.utilisation_before, "utilisation": run.utilisation, "stands": run.stands, "repairs": run.repairs, "stage_s": run.stage("stability"), "analyze_s": analyze_s}));
     }
     Ok(json!(out))
 }

@@ -293,3 +293,58 @@ fn refine_and_connect_fields_are_typed() {
     assert!(e.message.contains("bridging"), "{e}");
     assert!(e.fix.contains("add the field `bridging`"), "{e}");
 }
+
+#[test]
+fn stability_fields_and_the_force_constants_file_are_checked() {
+    let dir = tempfile::tempdir().unwrap();
+    let lib_dir = dir.path().join("bricks");
+    std::fs::create_dir_all(&lib_dir).unwrap();
+    std::fs::write(lib_dir.join("basic.ron"), LIBRARY).unwrap();
+    let config = dir.path().join("c.ron");
+    // The shipped config with one of its stability fields changed.
+    let with = |field: &str, value: &str| {
+        let text = DEFAULT.replacen(
+            &format!("        {field}: "),
+            &format!("        {field}: {value}, // was: "),
+            1,
+        );
+        std::fs::write(&config, text).unwrap();
+        Settings::load(&config).expect_err("config should be rejected")
+    };
+    // A constants file that is not there: the config's field is named.
+    let err = with("physics", "Some(\"phys.ron\")");
+    assert!(err.file.ends_with("c.ron"), "{err}");
+    assert!(err.message.contains("phys.ron"), "{err}");
+    assert_eq!(
+        err.line,
+        line_of(&std::fs::read_to_string(&config).unwrap(), "phys.ron")
+    );
+    // One with a typo: its own file and line.
+    let shipped = include_str!("../config/stability/stablelego.ron");
+    std::fs::write(
+        dir.path().join("phys.ron"),
+        shipped.replace("gravity:", "gravty:"),
+    )
+    .unwrap();
+    let err = with("physics", "Some(\"phys.ron\")");
+    assert!(err.file.ends_with("phys.ron"), "{err}");
+    assert_eq!(err.line, line_of(shipped, "gravity:"));
+    assert!(err.fix.contains("gravity"), "{err}");
+    // One whose gravity is not positive.
+    std::fs::write(
+        dir.path().join("phys.ron"),
+        shipped.replace("gravity: 9.8", "gravity: -9.8"),
+    )
+    .unwrap();
+    let err = with("physics", "Some(\"phys.ron\")");
+    assert!(
+        err.message.contains("`gravity` must be a positive number"),
+        "{err}"
+    );
+    // A support the model does not know lists the choices.
+    let err = with("support", "Floor");
+    assert!(
+        err.fix.contains("Table") && err.fix.contains("Baseplate"),
+        "{err}"
+    );
+}

@@ -7,6 +7,7 @@
 
 use super::analysis::{Analysis, analyze};
 use super::body::bodies_of;
+use super::tipping::Balance;
 use crate::brick::{Brick, BrickColor, BrickGrid, LayoutIndex, TypeCounts, VoxelColors};
 use crate::config::{BrickLibrary, Physics, Support};
 use crate::connectivity::brick_components;
@@ -212,17 +213,8 @@ fn ground_column(
     part: &[usize],
     input: &RepairInput,
 ) -> Option<Vec<IVec3>> {
-    let physics = input.physics;
-    let bodies = bodies_of(layout, input.library, physics);
-    let mass: f64 = part.iter().map(|&i| bodies[i].grams).sum();
-    let centre = part
-        .iter()
-        .map(|&i| {
-            let c = bodies[i].centre(physics.plate_height());
-            DVec2::new(c.x, c.z) * bodies[i].grams
-        })
-        .sum::<DVec2>()
-        / mass.max(f64::MIN_POSITIVE);
+    let bodies = bodies_of(layout, input.library, input.physics);
+    let centre = Balance::of(&bodies, part, input.physics.plate_height()).centre;
     let mut best: Option<((i64, i32), Vec<IVec3>)> = None;
     for &i in part {
         let b = layout.bricks[i];

@@ -16,6 +16,13 @@ use serde::Serialize;
 /// tolerance, not a margin.
 const TOLERANCE: f64 = 1e-6;
 
+/// Whether a share of a contact point's clutch is more than it holds (past
+/// the solver's tolerance): the one test the verdict, the repairs, the
+/// heat maps and the overlay share.
+pub fn over_capacity(share: f64) -> bool {
+    share > 1.0 + TOLERANCE
+}
+
 /// Where two bodies (or a body and the baseplate) hold each other by
 /// their knobs.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -101,7 +108,7 @@ pub fn analyze(
             let max = joints.first().map_or(0.0, |j| j.utilisation);
             Analysis {
                 pieces,
-                stands: max <= 1.0 + TOLERANCE,
+                stands: !over_capacity(max),
                 max_utilisation: Some(max),
                 utilisation: body_shares(bodies.len(), &joints),
                 joints,

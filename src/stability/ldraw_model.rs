@@ -2,6 +2,7 @@
 //! with submodels) made of basic bricks and plates, and the layout JSON
 //! `build -o OUT.json` writes; and the heat map it writes back as LDraw.
 
+use super::analysis::over_capacity;
 use super::body::{Body, PLATES_PER_BRICK};
 use crate::config::{BrickLibrary, Physics};
 use crate::ldraw_format;
@@ -417,7 +418,7 @@ fn from_layout_json(
 /// or a part cannot be held at all (`None`).
 pub fn heat_color(share: Option<f64>) -> [u8; 3] {
     match share {
-        Some(s) if s <= 1.0 + 1e-6 => [(s.clamp(0.0, 1.0) * 255.0).round() as u8, 0, 0],
+        Some(s) if !over_capacity(s) => [(s.clamp(0.0, 1.0) * 255.0).round() as u8, 0, 0],
         _ => [255, 255, 255],
     }
 }
@@ -428,7 +429,7 @@ pub fn heat_color(share: Option<f64>) -> [u8; 3] {
 /// shows these (LeoCAD ignores direct `0x2RRGGBB` colours).
 pub fn heat_code(share: Option<f64>) -> u16 {
     match share {
-        Some(s) if s <= 1.0 + 1e-6 => [0, 308, 320, 4][((s.max(0.0) * 4.0) as usize).min(3)],
+        Some(s) if !over_capacity(s) => [0, 308, 320, 4][((s.max(0.0) * 4.0) as usize).min(3)],
         _ => 15,
     }
 }

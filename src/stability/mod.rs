@@ -14,7 +14,7 @@ mod stage;
 mod tipping;
 mod verdict;
 
-pub use analysis::{Analysis, Joint, Unheld, analyze, describe_place};
+pub use analysis::{Analysis, Joint, Unheld, analyze, describe_place, over_capacity};
 pub use body::{Body, PLATES_PER_BRICK, bodies_of};
 pub use forces::SolverFailed;
 pub use tipping::Balance;

@@ -5,7 +5,7 @@
 //! over) its upper brick, and, where the config allows, a column of
 //! support voxels from a part that tips down to the table.
 
-use super::analysis::{Analysis, analyze};
+use super::analysis::{Analysis, analyze, over_capacity};
 use super::body::bodies_of;
 use super::tipping::Balance;
 use crate::brick::{Brick, BrickColor, BrickGrid, LayoutIndex, TypeCounts, VoxelColors};
@@ -102,7 +102,7 @@ pub fn repair_round(
     let next = current
         .joints
         .iter()
-        .take_while(|j| j.utilisation > 1.0 + 1e-6)
+        .take_while(|j| over_capacity(j.utilisation))
         .find(|j| !tried.contains(&j.at));
     if let Some(joint) = next {
         tried.push(joint.at);

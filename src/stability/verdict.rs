@@ -2,7 +2,7 @@
 //! capacity, the joints over it and the weakest ones, and the parts that
 //! cannot be held, for the diagnosis, the report and the LDraw header.
 
-use super::analysis::{Analysis, Joint, Unheld, describe_place};
+use super::analysis::{Analysis, Joint, Unheld, describe_place, over_capacity};
 use crate::config::Support;
 use serde::Serialize;
 
@@ -31,7 +31,7 @@ impl StabilityVerdict {
             over_capacity: analysis
                 .joints
                 .iter()
-                .take_while(|j| j.utilisation > 1.0 + 1e-6)
+                .take_while(|j| over_capacity(j.utilisation))
                 .cloned()
                 .collect(),
             weakest: analysis.weakest(WEAKEST_KEPT).to_vec(),

@@ -98,7 +98,7 @@ fn outlines(
             .iter()
             .zip(report.weakest_bricks(WEAKEST_OUTLINED))
         {
-            let color = if j.utilisation > 1.0 {
+            let color = if crate::stability::over_capacity(j.utilisation) {
                 Color::srgb(1.0, 0.1, 0.1)
             } else {
                 Color::srgb(1.0, 0.9, 0.2)

@@ -2,7 +2,7 @@
 //! glTF/GLB) or a voxel model (MagicaVoxel `.vox`, `.binvox`, JSON), by
 //! extension.
 
-use crate::config::UpAxis;
+use crate::config::{Settings, UpAxis};
 use crate::mesh::{self, MeshError, TriangleMesh};
 use crate::voxel::io::{self, VoxelFormat, VoxelIoError, VoxelModel};
 use std::path::{Path, PathBuf};
@@ -26,6 +26,17 @@ pub struct LoadOptions<'a> {
     pub max_cells: u64,
     /// Only the object (OBJ group, glTF node, `.vox` model) of this name.
     pub object: Option<&'a str>,
+}
+
+impl<'a> LoadOptions<'a> {
+    /// What loading the input needs of `settings`: the cell budget and the
+    /// object.
+    pub fn of(settings: &'a Settings) -> Self {
+        Self {
+            max_cells: settings.config.grid.max_cells,
+            object: settings.object.as_deref(),
+        }
+    }
 }
 
 /// The largest mesh file read.
@@ -120,4 +131,19 @@ fn read_mesh(path: &Path) -> Result<Vec<u8>, MeshError> {
         )));
     }
     std::fs::read(path).map_err(|e| open(e.to_string()))
+}
+
+/// What the input held.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct InputStats {
+    /// Triangles used (zero for voxel input).
+    pub triangles: usize,
+    /// Triangles skipped as degenerate or not finite.
+    pub skipped_triangles: usize,
+    /// Whether the input was a voxel model rather than a mesh.
+    pub from_voxels: bool,
+    /// The axis taken as up (meshes), after `Auto` is resolved.
+    pub up: Option<UpAxis>,
+    /// The model's size in its own units, before it is turned upright.
+    pub size: [f64; 3],
 }

@@ -25,6 +25,7 @@ pub mod pipeline;
 pub mod prepare;
 pub mod refine;
 pub(crate) mod retile;
+pub(crate) mod run_state;
 pub mod stability;
 pub mod stage_times;
 pub mod union_find;

@@ -4,28 +4,14 @@
 //! per stage.
 
 use crate::brick::VoxelColors;
-use crate::config::{Settings, UpAxis};
-use crate::input::{self, InputError, ModelInput};
+use crate::config::Settings;
+use crate::input::{self, InputError, InputStats, ModelInput};
 use crate::mesh;
 use crate::paint::{PaintReport, SurfaceSource, paint_model};
-use crate::pipeline::VoxelData;
 use crate::stage_times::StageTimes;
 use crate::voxel::{self, GridError, GridSpec, Preprocessed, Voxelized};
 use glam::DVec3;
 use std::path::Path;
-
-/// What the input held.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct InputStats {
-    /// Triangles used and skipped (zero for voxel input).
-    pub triangles: usize,
-    pub skipped_triangles: usize,
-    pub from_voxels: bool,
-    /// The axis taken as up (meshes), after `Auto` is resolved.
-    pub up: Option<UpAxis>,
-    /// The model's size in its own units, before it is turned upright.
-    pub size: [f64; 3],
-}
 
 /// Every grid from input to hollow shell and the colours painted on it,
 /// with what each step did.
@@ -159,7 +145,9 @@ pub fn voxelize_input(
 /// All four steps, timed.
 pub fn prepare(path: &Path, settings: &Settings) -> Result<Prepared, PrepareError> {
     let mut times = StageTimes::default();
-    let input = times.time("load", || input::load(path, settings.load_options()))?;
+    let input = times.time("load", || {
+        input::load(path, input::LoadOptions::of(settings))
+    })?;
     let (mut voxelized, stats, source) =
         times.time("voxelize", || voxelize_input(path, input, settings))?;
     let preprocessed = times.time("preprocess", || {
@@ -167,15 +155,12 @@ pub fn prepare(path: &Path, settings: &Settings) -> Result<Prepared, PrepareErro
         voxel::ground(&mut voxelized, &mut pre);
         pre
     });
-    let data = VoxelData {
-        stats,
-        voxelized: Some(voxelized),
-        preprocessed: Some(preprocessed),
-    };
-    let (colors, paint) = times.time("paint", || paint_model(&source, &data, settings));
+    let (colors, paint) = times.time("paint", || {
+        paint_model(&source, &voxelized, &preprocessed, settings)
+    });
     Ok(Prepared {
-        voxelized: data.voxelized.expect("set above"),
-        preprocessed: data.preprocessed.expect("set above"),
+        voxelized,
+        preprocessed,
         colors,
         paint,
         stats,

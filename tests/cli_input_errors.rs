@@ -145,7 +145,7 @@ fn absurd_resolution_and_memory_guard() {
     let obj = dir.join("tri.obj");
     std::fs::write(&obj, "v 0 0 0\nv 1 0 0\nv 0 1 1\nf 1 2 3\n").unwrap();
     let err = voxelize_fails(&obj, &dir.join("out.json"), &["--resolution", "0"]);
-    assert!(err.contains("--resolution is 0"), "{err}");
+    assert!(err.contains("--resolution: 0 gives no voxel"), "{err}");
     let err = voxelize_fails(&obj, &dir.join("out.json"), &["--resolution", "999999"]);
     assert!(err.contains("absurd"), "{err}");
     let err = voxelize_fails(&obj, &dir.join("out.json"), &["--resolution", "2000"]);

@@ -183,7 +183,7 @@ fn zero_and_absurd_resolutions_are_rejected() {
     let zero = DEFAULT.replace("resolution: 32,", "resolution: 0,");
     let e = config_error(&zero);
     assert_eq!((e.line, e.col), (line_of(&zero, "resolution: 0"), 9));
-    assert!(e.message.contains("resolution is 0"), "{e}");
+    assert!(e.message.contains("resolution 0 gives no voxel"), "{e}");
     let huge = DEFAULT.replace("resolution: 32,", "resolution: 100000,");
     let e = config_error(&huge);
     assert!(e.message.contains("absurd"), "{e}");

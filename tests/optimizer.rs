@@ -159,3 +159,34 @@ fn a_library_with_tall_bricks_merges_along_y() {
         pillar.bricks
     );
 }
+
+#[test]
+fn a_rerun_in_the_same_world_gives_what_a_fresh_world_gives() {
+    // The viewer's rerun: one world runs the sphere, then the heart. Every
+    // stage clears its own bricks and results on entering the load stage,
+    // so nothing of the sphere may be left in the heart's run.
+    let fresh = |model: &str| {
+        let mut app = run(asset(model), settings(12, 3, &[]));
+        let report = app.world().resource::<ConnectReport>().clone();
+        (layout(&mut app), report.bridging_voxels)
+    };
+    let mut app = run(asset("sphere.obj"), settings(12, 3, &[]));
+    let sphere = layout(&mut app);
+    legolizer::pipeline::restart(
+        app.world_mut(),
+        PipelineRequest {
+            input: asset("heart.obj"),
+            settings: settings(12, 3, &[]),
+        },
+    );
+    legolizer::pipeline::run_to_end(&mut app, |_| {}).expect("the rerun runs");
+    let heart = layout(&mut app);
+    let bridging = app
+        .world()
+        .resource::<ConnectReport>()
+        .bridging_voxels
+        .clone();
+    assert_ne!(heart, sphere, "the models differ, so the test can tell");
+    assert_eq!((heart, bridging), fresh("heart.obj"));
+    assert_occupancy_agrees(app.world_mut());
+}

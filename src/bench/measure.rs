@@ -1,7 +1,7 @@
 //! One benchmark run: the full pipeline on one model at one resolution,
 //! with everything the tables report, and the invariants checked.
 
-use super::memory;
+use super::{BenchError, memory};
 use crate::brick::{Layout, VoxelColors, world_layout};
 use crate::color::to_lab;
 use crate::config::Settings;
@@ -68,14 +68,17 @@ pub struct Run {
 /// Runs the pipeline and checks that the layout covers the model's voxels
 /// (plus those refinement, bridging and repairs added) exactly with
 /// library sizes.
-pub fn measure(input: &Path, settings: &Settings) -> Result<Run, String> {
+pub fn measure(input: &Path, settings: &Settings) -> Result<Run, BenchError> {
     memory::reset_peak();
     let start = Instant::now();
     let mut app = headless_app(PipelineRequest {
         input: input.to_path_buf(),
         settings: settings.clone(),
     });
-    run_to_end(&mut app, |_| {})?;
+    run_to_end(&mut app, |_| {}).map_err(|source| BenchError::Run {
+        model: input.to_path_buf(),
+        source,
+    })?;
     let total = start.elapsed().as_secs_f64();
     let peak = memory::peak_bytes().map(|b| b as f64 / (1 << 20) as f64);
     let world = app.world_mut();
@@ -101,7 +104,10 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, String> {
     let hollow = data
         .preprocessed
         .as_ref()
-        .ok_or("no voxels")?
+        .ok_or_else(|| BenchError::Cover {
+            model: input.to_path_buf(),
+            problem: "the run finished without voxels".into(),
+        })?
         .hollow
         .clone();
     let mut expected: Vec<glam::IVec3> = hollow.occupied().map(|c| c.as_ivec3()).collect();
@@ -112,7 +118,10 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, String> {
             expected.extend(v.iter().copied());
         }
     }
-    check_cover(&layout, &expected, settings)?;
+    check_cover(&layout, &expected, settings).map_err(|problem| BenchError::Cover {
+        model: input.to_path_buf(),
+        problem,
+    })?;
     let stats = layout_stats(
         &layout,
         &settings.library,

@@ -1,10 +1,12 @@
 //! `legolizer bench`: the seed's evaluation with our numbers beside its,
 //! speed and scaling, as Markdown, JSON and a plot.
 
+mod error;
 mod measure;
 mod memory;
 mod plot;
 
+pub use error::BenchError;
 pub use measure::{Run, measure};
 
 use crate::config::{Settings, VoxelAspect};
@@ -81,10 +83,9 @@ const SEED_INVENTORY: &str = "config/inventories/lego-5623x2.ron";
 
 /// The default settings limited to the seed's inventory, for the tables
 /// that reproduce the seed's.
-fn seed_settings(resolution: u32, seed: u64) -> Result<Settings, String> {
+fn seed_settings(resolution: u32, seed: u64) -> Result<Settings, BenchError> {
     let mut s = settings(resolution, seed);
-    s.use_inventory(&PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(SEED_INVENTORY))
-        .map_err(|e| e.to_string())?;
+    s.use_inventory(&PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(SEED_INVENTORY))?;
     Ok(s)
 }
 
@@ -133,7 +134,7 @@ fn today() -> String {
         .unwrap_or_default()
 }
 
-pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
+pub fn run(options: &BenchOptions) -> Result<BenchReport, BenchError> {
     let mut md = String::new();
     let mut runs_json = Vec::new();
     let mut runs = Vec::new();
@@ -173,8 +174,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, String> {
             if is_block && r != resolutions[0] {
                 continue; // voxel input ignores the resolution
             }
-            let run = measure(model, &with_stability(r, 1))
-                .map_err(|e| format!("{}: {e}", model.display()))?;
+            let run = measure(model, &with_stability(r, 1))?;
             let g = run.grid;
             let _ = writeln!(
                 md,
@@ -255,7 +255,7 @@ fn connectivity_table(
     md: &mut String,
     models: &[PathBuf],
     seeds: u64,
-) -> Result<serde_json::Value, String> {
+) -> Result<serde_json::Value, BenchError> {
     let _ = writeln!(
         md,
         "\n## Connectivity over {seeds} seeds (the seed's Table 4.5), resolution 16, cubic voxels, inventory `{SEED_INVENTORY}`\n"
@@ -286,7 +286,7 @@ fn connectivity_table(
         for seed in 1..=seeds {
             let mut s = seed_settings(16, seed)?;
             s.config.grid.voxel_aspect = VoxelAspect::Cube;
-            let run = measure(model, &s).map_err(|e| format!("{}: {e}", model.display()))?;
+            let run = measure(model, &s)?;
             a += (run.components_after_optimize > 1) as u32;
             b += (run.components_after_refine > 1) as u32;
             c += (run.components > 1) as u32;
@@ -314,7 +314,7 @@ fn one_piece_table(
     models: &[PathBuf],
     seeds: u64,
     quick: bool,
-) -> Result<serde_json::Value, String> {
+) -> Result<serde_json::Value, BenchError> {
     let resolutions: &[u32] = if quick { &[16] } else { &[16, 32, 64] };
     let _ = writeln!(
         md,
@@ -335,8 +335,7 @@ fn one_piece_table(
             let (mut weak_before, mut weak) = (0.0, 0.0);
             let mut name = String::new();
             for seed in 1..=seeds {
-                let run = measure(model, &settings(r, seed))
-                    .map_err(|e| format!("{}: {e}", model.display()))?;
+                let run = measure(model, &settings(r, seed))?;
                 one += (run.components == 1) as u32;
                 proven += (run.components > 1 && run.obstacles > 0) as u32;
                 optimize += run.stage("optimize") / seeds as f64;
@@ -360,7 +359,7 @@ fn one_piece_table(
 
 /// One model (the bunny when the model folders have it, else the heart) in
 /// every mesh format: load time, and the voxels, which must agree.
-fn formats_table(md: &mut String, dirs: &[PathBuf]) -> Result<serde_json::Value, String> {
+fn formats_table(md: &mut String, dirs: &[PathBuf]) -> Result<serde_json::Value, BenchError> {
     use crate::mesh;
     let source = meshes_in(dirs)
         .into_iter()
@@ -371,11 +370,14 @@ fn formats_table(md: &mut String, dirs: &[PathBuf]) -> Result<serde_json::Value,
     let name = source
         .file_stem()
         .map_or("?".into(), |s| s.to_string_lossy().to_string());
-    let m = mesh::load_obj(&source, None).map_err(|e| e.to_string())?;
+    let m = mesh::load_obj(&source, None)?;
     let dir = std::env::temp_dir().join(format!("legolizer-bench-formats-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(&dir).map_err(BenchError::scratch(&dir))?;
     let files: [(&str, Vec<u8>); 7] = [
-        ("obj", std::fs::read(&source).map_err(|e| e.to_string())?),
+        (
+            "obj",
+            std::fs::read(&source).map_err(BenchError::scratch(&source))?,
+        ),
         ("stl (binary)", mesh::binary_stl(&m)),
         ("stl (ascii)", mesh::ascii_stl(&m).into_bytes()),
         ("ply (binary)", mesh::binary_ply(&m)),
@@ -386,7 +388,8 @@ fn formats_table(md: &mut String, dirs: &[PathBuf]) -> Result<serde_json::Value,
         ),
         ("glb", mesh::glb(&m)),
     ];
-    std::fs::write(dir.join("model.bin"), mesh::gltf_buffer(&m)).map_err(|e| e.to_string())?;
+    let buffer = dir.join("model.bin");
+    std::fs::write(&buffer, mesh::gltf_buffer(&m)).map_err(BenchError::scratch(&buffer))?;
     let _ = writeln!(
         md,
         "\n## Formats: {name} ({} triangles) in every mesh format, resolution 32\n\nLoad is the median of 5 reads; the voxels must be the same in every format (`--up y` for all).\n",
@@ -401,17 +404,17 @@ fn formats_table(md: &mut String, dirs: &[PathBuf]) -> Result<serde_json::Value,
     for (label, bytes) in files {
         let ext = label.split(' ').next().unwrap_or(label);
         let path = dir.join(format!("model.{ext}"));
-        std::fs::write(&path, &bytes).map_err(|e| e.to_string())?;
+        std::fs::write(&path, &bytes).map_err(BenchError::scratch(&path))?;
         let mut s = settings(32, 1);
         s.config.grid.up = crate::config::UpAxis::Y;
         let mut loads = Vec::new();
         for _ in 0..5 {
             let start = std::time::Instant::now();
-            crate::input::load(&path, s.load_options()).map_err(|e| e.to_string())?;
+            crate::input::load(&path, crate::input::LoadOptions::of(&s))?;
             loads.push(start.elapsed().as_secs_f64());
         }
         loads.sort_by(f64::total_cmp);
-        let prepared = crate::prepare::prepare(&path, &s).map_err(|e| e.to_string())?;
+        let prepared = crate::prepare::prepare(&path, &s)?;
         let solid = prepared.voxelized.solid;
         let same = match &reference {
             None => {
@@ -440,7 +443,7 @@ fn instructions_table(
     md: &mut String,
     models: &[PathBuf],
     quick: bool,
-) -> Result<serde_json::Value, String> {
+) -> Result<serde_json::Value, BenchError> {
     use crate::instruct::BuildPlan;
     use crate::instruct::booklet::{make_booklet, to_html};
     use crate::pipeline::{PipelineRequest, headless_app, run_to_end};
@@ -464,7 +467,10 @@ fn instructions_table(
             input: model.clone(),
             settings: s.clone(),
         });
-        run_to_end(&mut app, |_| {}).map_err(|e| format!("{}: {e}", model.display()))?;
+        run_to_end(&mut app, |_| {}).map_err(|source| BenchError::Run {
+            model: model.clone(),
+            source,
+        })?;
         let plan = app.world().resource::<BuildPlan>().clone();
         let start = std::time::Instant::now();
         let booklet = make_booklet(
@@ -475,7 +481,10 @@ fn instructions_table(
             s.config.instruct.default_color,
             &name,
         )
-        .map_err(|e| e.to_string())?;
+        .map_err(|source| BenchError::Booklet {
+            model: model.clone(),
+            source,
+        })?;
         let html = to_html(&booklet);
         let seconds = start.elapsed().as_secs_f64();
         let layout = &plan.layout;
@@ -514,7 +523,7 @@ fn instructions_table(
 /// model stands on a table, the largest share of a contact point's clutch
 /// before and after repair, the repairs and the stage's time; and
 /// `analyze` alone on the finished layout.
-fn stability_table(md: &mut String, runs: &[Run]) -> Result<serde_json::Value, String> {
+fn stability_table(md: &mut String, runs: &[Run]) -> Result<serde_json::Value, BenchError> {
     use crate::stability::{analyze, bodies_of};
     let s = Settings::embedded_default();
     let _ = writeln!(
@@ -534,8 +543,12 @@ fn stability_table(md: &mut String, runs: &[Run]) -> Result<serde_json::Value, S
             Some(_) => {
                 let start = std::time::Instant::now();
                 let bodies = bodies_of(&run.layout, &s.library, &s.physics);
-                analyze(&bodies, s.config.stability.support, &s.physics)
-                    .map_err(|e| e.to_string())?;
+                analyze(&bodies, s.config.stability.support, &s.physics).map_err(|source| {
+                    BenchError::Solver {
+                        model: run.model.clone().into(),
+                        source,
+                    }
+                })?;
                 Some(start.elapsed().as_secs_f64())
             }
             None => None,
@@ -564,7 +577,7 @@ fn fidelity_table(
     md: &mut String,
     models: &[PathBuf],
     quick: bool,
-) -> Result<serde_json::Value, String> {
+) -> Result<serde_json::Value, BenchError> {
     use crate::config::VoxelMethod;
     use crate::paint::SurfaceSource;
     use crate::voxel::fidelity::{feet, shape_fidelity};
@@ -596,11 +609,9 @@ fn fidelity_table(
             for method in methods {
                 let mut s = settings(r, 1);
                 s.config.voxelize.method = method;
-                let input =
-                    crate::input::load(model, s.load_options()).map_err(|e| e.to_string())?;
+                let input = crate::input::load(model, crate::input::LoadOptions::of(&s))?;
                 let start = std::time::Instant::now();
-                let (mut voxelized, _, source) =
-                    crate::prepare::voxelize_input(model, input, &s).map_err(|e| e.to_string())?;
+                let (mut voxelized, _, source) = crate::prepare::voxelize_input(model, input, &s)?;
                 let seconds = start.elapsed().as_secs_f64();
                 let mut pre = crate::voxel::preprocess(&voxelized.solid, &s.config.preprocess);
                 crate::voxel::ground(&mut voxelized, &mut pre);
@@ -627,7 +638,7 @@ fn fidelity_table(
 }
 
 /// Issue 11's targets: the coloured samples with colour on and off.
-fn color_table(md: &mut String, seeds: u64, quick: bool) -> Result<serde_json::Value, String> {
+fn color_table(md: &mut String, seeds: u64, quick: bool) -> Result<serde_json::Value, BenchError> {
     let resolution = if quick { 16 } else { 32 };
     let _ = writeln!(
         md,
@@ -647,7 +658,7 @@ fn color_table(md: &mut String, seeds: u64, quick: bool) -> Result<serde_json::V
             let mut s = settings(resolution, seed);
             s.config.color.source = source;
             s.config.color.dither = dither;
-            measure(&model, &s).map_err(|e| format!("{}: {e}", model.display()))
+            measure(&model, &s)
         };
         use crate::config::ColorSource::{Auto, None as NoColor};
         let on = measure_with(1, Auto, false)?;
@@ -687,7 +698,7 @@ fn color_table(md: &mut String, seeds: u64, quick: bool) -> Result<serde_json::V
 }
 
 /// The seed's Table 5.1.
-fn pressure_table(md: &mut String, seeds: u64) -> Result<serde_json::Value, String> {
+fn pressure_table(md: &mut String, seeds: u64) -> Result<serde_json::Value, BenchError> {
     let _ = writeln!(
         md,
         "\n## Pressure test (the seed's Table 5.1), inventory `{SEED_INVENTORY}`\n"
@@ -732,7 +743,7 @@ fn pressure_table(md: &mut String, seeds: u64) -> Result<serde_json::Value, Stri
 }
 
 /// Tables 4.2–4.4 and the seed's runtimes, at the seed's resolutions.
-fn seed_tables(md: &mut String, dirs: &[PathBuf]) -> Result<(), String> {
+fn seed_tables(md: &mut String, dirs: &[PathBuf]) -> Result<(), BenchError> {
     let Some(bunny) = meshes_in(dirs)
         .into_iter()
         .find(|p| p.file_stem().is_some_and(|s| s == "stanford-bunny"))
@@ -793,7 +804,7 @@ fn scaling_section(
     md: &mut String,
     dirs: &[PathBuf],
     resolutions: &[u32],
-) -> Result<(serde_json::Value, Option<String>), String> {
+) -> Result<(serde_json::Value, Option<String>), BenchError> {
     let Some(bunny) = meshes_in(dirs)
         .into_iter()
         .find(|p| p.file_stem().is_some_and(|s| s == "stanford-bunny"))
@@ -844,10 +855,18 @@ fn scaling_section(
             )
         })
     };
-    for (res, limit) in [(16, 0.02), (64, 1.0), (128, 5.0), (256, 30.0)] {
+    for (res, limit) in [(16, 0.02), (64, 0.35), (128, 5.0), (256, 30.0)] {
         if let Some(line) = target(res, limit) {
             let _ = writeln!(md, "{line}");
         }
+    }
+    if let Some(r) = runs.iter().find(|r| r.resolution == 64) {
+        let rate = r.cell_updates as f64 / r.stage("optimize").max(1e-9);
+        let _ = writeln!(
+            md,
+            "- bunny at 64: {rate:.2e} cell updates per second, target at least 4.00e6: {}",
+            if rate >= 4e6 { "met" } else { "missed" }
+        );
     }
     if let Some(r) = runs.iter().find(|r| r.resolution == 256)
         && let Some(m) = r.peak_mib
@@ -899,25 +918,24 @@ pub fn write(
     markdown: &Path,
     json_path: Option<&Path>,
     plot_path: Option<&Path>,
-) -> Result<Vec<PathBuf>, String> {
+) -> Result<Vec<PathBuf>, BenchError> {
     use crate::atomic_write::write_atomic;
     let mut written = vec![markdown.to_path_buf()];
-    write_atomic(markdown, report.markdown.as_bytes()).map_err(|e| e.to_string())?;
+    write_atomic(markdown, report.markdown.as_bytes())?;
     if let Some(p) = json_path {
         write_atomic(
             p,
             serde_json::to_string_pretty(&report.json)
                 .expect("json")
                 .as_bytes(),
-        )
-        .map_err(|e| e.to_string())?;
+        )?;
         written.push(p.to_path_buf());
     }
     if let (Some(p), Some(svg)) = (plot_path, &report.plot_svg) {
-        write_atomic(p, &plot::png(svg)?).map_err(|e| e.to_string())?;
+        write_atomic(p, &plot::png(svg).map_err(BenchError::Plot)?)?;
         written.push(p.to_path_buf());
         let svg_path = p.with_extension("svg");
-        write_atomic(&svg_path, svg.as_bytes()).map_err(|e| e.to_string())?;
+        write_atomic(&svg_path, svg.as_bytes())?;
         written.push(svg_path);
     }
     Ok(written)

@@ -1,7 +1,7 @@
 //! `legolizer analyze`: whether a model stands and holds, by the force
 //! model of the stability stage.
 
-use super::{Outcome, Overrides, say};
+use super::{CliError, Outcome, Overrides, say};
 use crate::atomic_write::{OutputSet, check_output};
 use crate::config::Support;
 use crate::stability::ldraw_model::{heatmap_ldraw, read_model};
@@ -34,28 +34,38 @@ pub struct AnalyzeArgs {
     pub overrides: Overrides,
 }
 
-pub(super) fn analyze(args: &AnalyzeArgs) -> Result<Outcome, String> {
+pub(super) fn analyze(args: &AnalyzeArgs) -> Result<Outcome, CliError> {
     for p in [&args.report, &args.heatmap].into_iter().flatten() {
-        check_output(p, &[&args.model]).map_err(|e| e.to_string())?;
+        check_output(p, &[&args.model])?;
     }
     if args.report.is_some() && args.report == args.heatmap {
-        return Err("--report and --heatmap name the same file\n  fix: give each its own".into());
+        return Err(CliError::flag(
+            "--heatmap",
+            "--report and --heatmap name the same file",
+            "give each its own",
+        ));
     }
     let settings = args.overrides.settings()?;
     let support = args.support.unwrap_or(settings.config.stability.support);
     let start = Instant::now();
-    let model =
-        read_model(&args.model, &settings.library, &settings.physics).map_err(|e| e.to_string())?;
+    let model = read_model(&args.model, &settings.library, &settings.physics)?;
     let most = settings.config.stability.max_bricks as usize;
     if model.bodies.len() > most {
-        return Err(format!(
-            "{}: {} parts are more than stability.max_bricks ({most}); the analysis's time grows faster than the parts\n  fix: raise stability.max_bricks in a config and pass it with --config",
-            args.model.display(),
-            model.bodies.len()
+        return Err(CliError::file(
+            &args.model,
+            format!(
+                "{} parts are more than stability.max_bricks ({most}); the analysis's time grows faster than the parts",
+                model.bodies.len()
+            ),
+            "raise stability.max_bricks in a config and pass it with --config",
         ));
     }
-    let analysis = analyze_bodies(&model.bodies, support, &settings.physics)
-        .map_err(|e| format!("{}: {e}", args.model.display()))?;
+    let analysis = analyze_bodies(&model.bodies, support, &settings.physics).map_err(|source| {
+        CliError::Solver {
+            path: args.model.clone(),
+            source,
+        }
+    })?;
     let seconds = start.elapsed().as_secs_f64();
     print_summary(&analysis, model.bodies.len(), support, seconds);
     let mut outputs = OutputSet::default();
@@ -87,7 +97,7 @@ pub(super) fn analyze(args: &AnalyzeArgs) -> Result<Outcome, String> {
             heatmap_ldraw(&model, &shares, &title, &file_name).into_bytes(),
         );
     }
-    outputs.commit().map_err(|e| e.to_string())?;
+    outputs.commit()?;
     Ok(if analysis.pieces == 1 && analysis.stands {
         Outcome::Success
     } else {

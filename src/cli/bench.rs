@@ -1,6 +1,6 @@
 //! `legolizer bench`: the benchmark suite (see docs/benchmarks.md).
 
-use super::{Outcome, say};
+use super::{CliError, Outcome, say};
 use crate::bench::{BenchOptions, run, write};
 use clap::Args;
 use std::path::PathBuf;
@@ -32,9 +32,13 @@ pub struct BenchArgs {
     pub plot: PathBuf,
 }
 
-pub(super) fn bench(args: &BenchArgs) -> Result<Outcome, String> {
+pub(super) fn bench(args: &BenchArgs) -> Result<Outcome, CliError> {
     if args.resolutions.is_empty() || args.resolutions.contains(&0) {
-        return Err("--resolutions: give sizes such as 16,32,64\n  fix: every resolution must be at least 1".into());
+        return Err(CliError::flag(
+            "--resolutions",
+            "give sizes such as 16,32,64",
+            "every resolution must be at least 1",
+        ));
     }
     let options = BenchOptions {
         model_dirs: args.model_dirs.clone(),

@@ -1,6 +1,6 @@
 //! `legolizer build`: the whole pipeline, then the files to build from.
 
-use super::{Outcome, Overrides, say};
+use super::{CliError, Outcome, Overrides, say};
 use crate::atomic_write::{OutputSet, check_output};
 use crate::automaton::CaClock;
 use crate::brick::{BrickColor, Layout, VoxelColors};
@@ -68,7 +68,7 @@ fn extension_is(path: &Path, ext: &str) -> bool {
 }
 
 /// Checks the output names before any work is done.
-fn check_outputs(args: &BuildArgs) -> Result<ModelFormat, String> {
+fn check_outputs(args: &BuildArgs) -> Result<ModelFormat, CliError> {
     let format = if extension_is(&args.output, "ldr") {
         ModelFormat::Ldraw
     } else if extension_is(&args.output, "mpd") {
@@ -76,9 +76,10 @@ fn check_outputs(args: &BuildArgs) -> Result<ModelFormat, String> {
     } else if extension_is(&args.output, "json") {
         ModelFormat::LayoutJson
     } else {
-        return Err(format!(
-            "{}: unsupported output type\n  fix: name the model .ldr (LDraw), .mpd (LDraw with subassemblies) or .json (layout)",
-            args.output.display()
+        return Err(CliError::file(
+            &args.output,
+            "unsupported output type",
+            "name the model .ldr (LDraw), .mpd (LDraw with subassemblies) or .json (layout)",
         ));
     };
     for (path, ext, flag) in [
@@ -90,9 +91,10 @@ fn check_outputs(args: &BuildArgs) -> Result<ModelFormat, String> {
         if let Some(p) = path
             && !extension_is(p, ext)
         {
-            return Err(format!(
-                "{}: {flag} writes .{ext}\n  fix: name it something.{ext}",
-                p.display()
+            return Err(CliError::file(
+                p,
+                format!("{flag} writes .{ext}"),
+                format!("name it something.{ext}"),
             ));
         }
     }
@@ -112,11 +114,12 @@ fn check_outputs(args: &BuildArgs) -> Result<ModelFormat, String> {
         )
         .collect();
     for (i, p) in outputs.iter().enumerate() {
-        check_output(p, &[&args.input]).map_err(|e| e.to_string())?;
+        check_output(p, &[&args.input])?;
         if outputs[..i].contains(p) {
-            return Err(format!(
-                "{}: named for two outputs\n  fix: give each output its own file",
-                p.display()
+            return Err(CliError::file(
+                p,
+                "named for two outputs",
+                "give each output its own file",
             ));
         }
     }
@@ -124,25 +127,32 @@ fn check_outputs(args: &BuildArgs) -> Result<ModelFormat, String> {
 }
 
 /// Restricts the library to the sizes named on the command line.
-fn restrict_library(settings: &mut Settings, labels: &[String]) -> Result<(), String> {
+fn restrict_library(settings: &mut Settings, labels: &[String]) -> Result<(), CliError> {
     let known: Vec<String> = settings.library.types.iter().map(|t| t.label()).collect();
     let mut wanted = Vec::new();
     for label in labels {
         let normal = normalize_label(label).ok_or_else(|| {
-            format!(
-                "--bricks: `{label}` is not a size like 1x2\n  fix: use sizes such as 1x1,1x2,2x2"
+            CliError::flag(
+                "--bricks",
+                format!("`{label}` is not a size like 1x2"),
+                "use sizes such as 1x1,1x2,2x2",
             )
         })?;
         if !known.contains(&normal) {
-            return Err(format!(
-                "--bricks: the library has no {label} brick\n  fix: use sizes of the library: {}",
-                known.join(", ")
+            return Err(CliError::flag(
+                "--bricks",
+                format!("the library has no {label} brick"),
+                format!("use sizes of the library: {}", known.join(", ")),
             ));
         }
         wanted.push(normal);
     }
     if !wanted.iter().any(|l| l == "1x1") {
-        return Err("--bricks: the sizes must include 1x1, or some voxels could not be filled\n  fix: add 1x1".into());
+        return Err(CliError::flag(
+            "--bricks",
+            "the sizes must include 1x1, or some voxels could not be filled",
+            "add 1x1",
+        ));
     }
     settings.library = settings.library.restricted_to(&wanted);
     Ok(())
@@ -166,7 +176,7 @@ fn normalize_label(label: &str) -> Option<String> {
     }
 }
 
-pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
+pub(super) fn build(args: &BuildArgs) -> Result<Outcome, CliError> {
     let format = check_outputs(args)?;
     let mut settings = args.overrides.settings()?;
     if let Some(labels) = &args.bricks {
@@ -213,7 +223,8 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
             other => format!("{other:?}").to_lowercase(),
         };
         bar.set_message(message);
-    })?;
+    })
+    .map_err(CliError::Run)?;
     bar.finish_and_clear();
 
     let world = app.world_mut();
@@ -283,7 +294,10 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
             default_color,
             &title,
         )
-        .map_err(|e| format!("{}: {e}", p.display()))?;
+        .map_err(|source| CliError::Booklet {
+            path: p.clone(),
+            source,
+        })?;
         files.add(p, to_html(&booklet).into_bytes());
         times.record("booklet", start.elapsed());
     }
@@ -307,7 +321,7 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, String> {
     }
     let written: Vec<PathBuf> = files.paths().map(Path::to_path_buf).collect();
     let write_start = std::time::Instant::now();
-    files.commit().map_err(|e| e.to_string())?;
+    files.commit()?;
     times.record("write", write_start.elapsed());
 
     for w in &paint.warnings {

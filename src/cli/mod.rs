@@ -9,12 +9,14 @@
 mod analyze;
 mod bench;
 mod build;
+mod error;
 #[cfg(feature = "viewer")]
 mod view;
 mod voxelize;
 
-use crate::config::{ColorSource, Settings, UpAxis, VoxelMethod};
+use crate::config::{ColorSource, Settings, UpAxis, VoxelMethod, resolution_problem};
 use clap::{Args, Parser, Subcommand, ValueEnum};
+pub use error::CliError;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -138,13 +140,20 @@ pub struct Overrides {
 
 impl Overrides {
     /// The config file (or the built-in one) with these flags applied.
-    pub fn settings(&self) -> Result<Settings, String> {
+    pub fn settings(&self) -> Result<Settings, CliError> {
         let mut settings = match &self.config {
-            Some(path) => Settings::load(path).map_err(|e| e.to_string())?,
+            Some(path) => Settings::load(path)?,
             None => Settings::embedded_default(),
         };
         let grid = &mut settings.config.grid;
         if let Some(r) = self.resolution {
+            if let Some((problem, fix)) = resolution_problem(r) {
+                return Err(CliError::flag(
+                    "--resolution",
+                    problem,
+                    format!("set it {fix}"),
+                ));
+            }
             grid.resolution = r;
         }
         if let Some(up) = self.up {
@@ -158,7 +167,7 @@ impl Overrides {
         }
         settings.object = self.object.clone();
         if let Some(path) = &self.palette {
-            settings.use_palette(path).map_err(|e| e.to_string())?;
+            settings.use_palette(path)?;
         }
         let color = &mut settings.config.color;
         if let Some(code) = self.color {
@@ -168,11 +177,9 @@ impl Overrides {
             color.source = source;
         }
         color.dither |= self.dither;
-        settings
-            .revalidate("the command line")
-            .map_err(|e| e.to_string().replace("resolution", "--resolution"))?;
+        settings.revalidate("the command line")?;
         if let Some(path) = &self.inventory {
-            settings.use_inventory(path).map_err(|e| e.to_string())?;
+            settings.use_inventory(path)?;
         }
         for w in &settings.warnings {
             warn_line!("warning: {w}");
@@ -212,7 +219,7 @@ pub fn run() -> ExitCode {
     }
 }
 
-fn execute(command: Command) -> Result<Outcome, String> {
+fn execute(command: Command) -> Result<Outcome, CliError> {
     match command {
         Command::Voxelize {
             input,
@@ -226,7 +233,7 @@ fn execute(command: Command) -> Result<Outcome, String> {
         #[cfg(feature = "viewer")]
         Command::View(args) => view::view(&args),
         Command::CheckConfig { file } => {
-            let settings = Settings::load(&file).map_err(|e| e.to_string())?;
+            let settings = Settings::load(&file)?;
             say!("{}// {} is valid", settings.to_ron(), file.display());
             Ok(Outcome::Success)
         }

@@ -1,6 +1,6 @@
 //! `legolizer view`: the live viewer.
 
-use super::{Outcome, Overrides};
+use super::{CliError, Outcome, Overrides};
 use crate::viewer::{ViewerOptions, run};
 use clap::Args;
 use std::path::PathBuf;
@@ -32,12 +32,13 @@ fn default_model() -> PathBuf {
     }
 }
 
-pub(super) fn view(args: &ViewArgs) -> Result<Outcome, String> {
+pub(super) fn view(args: &ViewArgs) -> Result<Outcome, CliError> {
     let input = args.model.clone().unwrap_or_else(default_model);
     if !input.exists() {
-        return Err(format!(
-            "{}: no such file\n  fix: check the path; the sample models are in assets/models/",
-            input.display()
+        return Err(CliError::file(
+            &input,
+            "no such file",
+            "check the path; the sample models are in assets/models/",
         ));
     }
     if let Some(shot) = &args.screenshot
@@ -45,9 +46,10 @@ pub(super) fn view(args: &ViewArgs) -> Result<Outcome, String> {
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("png"))
     {
-        return Err(format!(
-            "{}: --screenshot writes PNG\n  fix: name it something.png",
-            shot.display()
+        return Err(CliError::file(
+            shot,
+            "--screenshot writes PNG",
+            "name it something.png",
         ));
     }
     let settings = args.overrides.settings()?;
@@ -61,6 +63,6 @@ pub(super) fn view(args: &ViewArgs) -> Result<Outcome, String> {
     if code == std::process::ExitCode::SUCCESS {
         Ok(Outcome::Success)
     } else {
-        Err("the viewer failed".into())
+        Err(CliError::Viewer)
     }
 }

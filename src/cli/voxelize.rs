@@ -1,6 +1,6 @@
 //! `legolizer voxelize`: write one of the voxel stages.
 
-use super::{Overrides, VoxelStage, say};
+use super::{CliError, Overrides, VoxelStage, say};
 use crate::atomic_write::write_atomic;
 use crate::prepare::{Prepared, prepare};
 use crate::voxel::io::{self, VoxelFormat, VoxelModel};
@@ -11,18 +11,19 @@ pub(super) fn voxelize(
     output: &Path,
     stage: VoxelStage,
     overrides: &Overrides,
-) -> Result<(), String> {
+) -> Result<(), CliError> {
     // Check everything about the output before the work, so a bad name
     // fails fast and nothing is written on failure.
     let format = VoxelFormat::from_path(output).ok_or_else(|| {
-        format!(
-            "{}: unsupported output type\n  fix: name the output .json, .vox or .binvox",
-            output.display()
+        CliError::file(
+            output,
+            "unsupported output type",
+            "name the output .json, .vox or .binvox",
         )
     })?;
-    crate::atomic_write::check_output(output, &[input]).map_err(|e| e.to_string())?;
+    crate::atomic_write::check_output(output, &[input])?;
     let settings = overrides.settings()?;
-    let mut prepared = prepare(input, &settings).map_err(|e| e.to_string())?;
+    let mut prepared = prepare(input, &settings)?;
     for w in &prepared.paint.warnings {
         super::warn_line!("warning: {w}");
     }
@@ -44,11 +45,10 @@ pub(super) fn voxelize(
         grid: grid.clone(),
         colors,
     };
-    let bytes = io::encode(&model, format, output).map_err(|e| e.to_string())?;
+    let bytes = io::encode(&model, format, output)?;
     prepared
         .times
-        .time("write", || write_atomic(output, &bytes))
-        .map_err(|e| e.to_string())?;
+        .time("write", || write_atomic(output, &bytes))?;
     say!("{}", summary(input, &prepared));
     say!(
         "wrote {} ({:?} stage, {} voxels)",

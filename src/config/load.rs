@@ -148,14 +148,6 @@ impl Settings {
         Ok(settings)
     }
 
-    /// What loading the input needs: the cell budget and the object.
-    pub fn load_options(&self) -> crate::input::LoadOptions<'_> {
-        crate::input::LoadOptions {
-            max_cells: self.config.grid.max_cells,
-            object: self.object.as_deref(),
-        }
-    }
-
     /// Limits the layout to the bricks of the inventory at `path`.
     pub fn use_inventory(&mut self, path: &Path) -> Result<(), ConfigError> {
         let (stock, warnings) = load_inventory(path, &self.library, &self.full_palette)?;

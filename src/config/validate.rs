@@ -16,6 +16,25 @@ const MAX_ITERATIONS: u32 = 10_000;
 /// per step.
 const MAX_CONNECT_WORK: u32 = 100_000;
 
+/// What is wrong with a resolution, and how to fix it, worded to follow
+/// the name of the field or flag that gave it: the config and the command
+/// line check it alike.
+pub(crate) fn resolution_problem(resolution: u32) -> Option<(String, &'static str)> {
+    if resolution == 0 {
+        Some((
+            "0 gives no voxel: the grid needs at least one".into(),
+            "to the number of voxels along the longest axis, e.g. 32",
+        ))
+    } else if resolution > MAX_RESOLUTION {
+        Some((
+            format!("{resolution} is absurd (the limit is {MAX_RESOLUTION})"),
+            "to at most 256 for a sculpture a person can build",
+        ))
+    } else {
+        None
+    }
+}
+
 pub fn check_pipeline(
     config: &PipelineConfig,
     file: &Path,
@@ -24,23 +43,12 @@ pub fn check_pipeline(
 ) -> Result<(), ConfigError> {
     let at = |key: &str| locate(source, key, 0);
     let grid = &config.grid;
-    if grid.resolution == 0 {
+    if let Some((problem, fix)) = resolution_problem(grid.resolution) {
         return Err(ConfigError::new(
             file,
             at("resolution"),
-            "resolution is 0: the grid needs at least one voxel",
-            "set grid.resolution to the number of voxels along the longest axis, e.g. 32",
-        ));
-    }
-    if grid.resolution > MAX_RESOLUTION {
-        return Err(ConfigError::new(
-            file,
-            at("resolution"),
-            format!(
-                "resolution {} is absurd (the limit is {MAX_RESOLUTION})",
-                grid.resolution
-            ),
-            "use at most 256 for a sculpture a person can build",
+            format!("resolution {problem}"),
+            format!("set grid.resolution {fix}"),
         ));
     }
     if grid.max_cells == 0 {

@@ -20,7 +20,7 @@ use crate::brick::{
 };
 use crate::config::BrickLibrary;
 use crate::hidden_column::hidden_column;
-use crate::pipeline::{PipelineRequest, PipelineState, RunTimes, VoxelData, not_held};
+use crate::run_state::{PipelineRequest, PipelineState, RunTimes, VoxelData, not_held, reset};
 use crate::voxel::VoxelGrid;
 use bevy::platform::collections::HashSet;
 use bevy::prelude::*;
@@ -57,6 +57,7 @@ struct ConnectWork {
 
 pub(crate) fn plugin(app: &mut App) {
     app.init_resource::<ConnectReport>()
+        .add_systems(OnEnter(PipelineState::Load), reset::<ConnectReport>)
         .add_systems(OnEnter(PipelineState::Connect), start_connect)
         .add_systems(
             Update,

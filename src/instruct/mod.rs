@@ -18,7 +18,7 @@ use crate::color::LegoPalette;
 use crate::config::Stock;
 use crate::connect::{ConnectReport, Obstacle, Prover, obstacles, weak_points};
 use crate::connectivity::{BrickComponents, brick_components};
-use crate::pipeline::{PipelineRequest, PipelineState, RunTimes};
+use crate::run_state::{PipelineRequest, PipelineState, RunTimes, forget};
 use crate::stability::{StabilityReport, StabilityVerdict};
 use bevy::prelude::*;
 use std::time::Instant;
@@ -94,7 +94,8 @@ pub fn plan_with(
 }
 
 pub(crate) fn plugin(app: &mut App) {
-    app.add_systems(OnEnter(PipelineState::Instruct), make_plan);
+    app.add_systems(OnEnter(PipelineState::Load), forget::<BuildPlan>)
+        .add_systems(OnEnter(PipelineState::Instruct), make_plan);
 }
 
 fn make_plan(world: &mut World) {

@@ -14,7 +14,7 @@ use std::path::Path;
 
 pub struct ReportInput<'a> {
     pub input: &'a Path,
-    pub input_stats: &'a crate::prepare::InputStats,
+    pub input_stats: &'a crate::input::InputStats,
     pub settings: &'a Settings,
     pub plan: &'a BuildPlan,
     pub stats: &'a LayoutStats,

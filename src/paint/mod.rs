@@ -17,7 +17,8 @@ pub use sample::{SurfaceSource, sample_surface, visible_cells};
 use crate::brick::VoxelColors;
 use crate::color::{PaintStats, SurfaceSample, paint_surface};
 use crate::config::{ColorSource, Settings, Stock};
-use crate::pipeline::{PipelineState, RunTimes, VoxelData};
+use crate::run_state::{PipelineState, RunTimes, VoxelData, reset};
+use crate::voxel::{Preprocessed, Voxelized};
 use bevy::prelude::*;
 use std::time::Instant;
 
@@ -84,12 +85,10 @@ pub fn paint_samples(samples: &[SurfaceSample], settings: &Settings) -> (VoxelCo
 /// function, for the pipeline and the `voxelize` command alike.
 pub fn paint_model(
     source: &SurfaceSource,
-    data: &VoxelData,
+    voxelized: &Voxelized,
+    pre: &Preprocessed,
     settings: &Settings,
 ) -> (VoxelColors, PaintReport) {
-    let (Some(voxelized), Some(pre)) = (&data.voxelized, &data.preprocessed) else {
-        return (VoxelColors::default(), PaintReport::default());
-    };
     let visible = visible_cells(&pre.clean);
     let wants_color =
         settings.config.color.source == ColorSource::Auto || settings.config.color.single.is_some();
@@ -128,6 +127,10 @@ pub fn paint_model(
 pub(crate) fn plugin(app: &mut App) {
     app.init_resource::<VoxelColors>()
         .init_resource::<PaintReport>()
+        .add_systems(
+            OnEnter(PipelineState::Load),
+            (reset::<VoxelColors>, reset::<PaintReport>),
+        )
         .add_systems(Update, paint.run_if(in_state(PipelineState::Paint)));
 }
 
@@ -142,9 +145,13 @@ fn paint(world: &mut World) {
         .map(|s| s.0)
         .unwrap_or_default();
     let settings = &world
-        .resource::<crate::pipeline::PipelineRequest>()
+        .resource::<crate::run_state::PipelineRequest>()
         .settings;
-    let (colors, report) = paint_model(&source, world.resource::<VoxelData>(), settings);
+    let data = world.resource::<VoxelData>();
+    let (colors, report) = match (&data.voxelized, &data.preprocessed) {
+        (Some(voxelized), Some(pre)) => paint_model(&source, voxelized, pre, settings),
+        _ => (VoxelColors::default(), PaintReport::default()),
+    };
     world.insert_resource(colors);
     world.insert_resource(report);
     world

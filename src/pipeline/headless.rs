@@ -3,6 +3,7 @@
 
 use super::{LegolizerPlugin, PipelineFailure, PipelineRequest, PipelineState};
 use crate::brick::{BrickColor, BrickDims, GridPos, Layout, Occupancy};
+use crate::run_state::StageError;
 use bevy::prelude::*;
 use bevy::state::app::StatesPlugin;
 
@@ -16,17 +17,17 @@ pub fn headless_app(request: PipelineRequest) -> App {
 
 /// Updates the app until the pipeline is done or has failed, calling
 /// `progress` after every frame (for progress bars).
-pub fn run_to_end(app: &mut App, mut progress: impl FnMut(&World)) -> Result<(), String> {
+pub fn run_to_end(app: &mut App, mut progress: impl FnMut(&World)) -> Result<(), StageError> {
     loop {
         app.update();
         progress(app.world());
         match app.world().resource::<State<PipelineState>>().get() {
             PipelineState::Done => return Ok(()),
             PipelineState::Failed => {
-                let failure = app.world().resource::<PipelineFailure>();
+                let mut failure = app.world_mut().resource_mut::<PipelineFailure>();
                 return Err(failure
                     .0
-                    .clone()
+                    .take()
                     .unwrap_or_else(|| "the pipeline failed".into()));
             }
             _ => {}

@@ -3,14 +3,26 @@
 
 use super::{PipelineRequest, PipelineState, RunTimes, StepBudget, VoxelData};
 use crate::automaton::ecs_grid::spawn_brick;
-use crate::automaton::{CaClock, CaConfig, CaStep};
-use crate::brick::{Brick, Occupancy, VoxelColors};
+use crate::automaton::{CaClock, CaConfig, CaStep, PhaseGate};
+use crate::brick::{Brick, GridPos, Occupancy, VoxelColors};
+use crate::run_state::reset;
 use bevy::prelude::*;
 use std::time::Instant;
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_systems(OnEnter(PipelineState::Optimize), spawn_unit_bricks)
-        .add_systems(Update, drive.run_if(in_state(PipelineState::Optimize)));
+    app.add_systems(
+        OnEnter(PipelineState::Load),
+        (despawn_bricks, reset::<CaClock>, reset::<PhaseGate>),
+    )
+    .add_systems(OnEnter(PipelineState::Optimize), spawn_unit_bricks)
+    .add_systems(Update, drive.run_if(in_state(PipelineState::Optimize)));
+}
+
+/// A rerun starts from no bricks; this stage spawns them.
+fn despawn_bricks(mut commands: Commands, bricks: Query<Entity, With<GridPos>>) {
+    for e in &bricks {
+        commands.entity(e).despawn();
+    }
 }
 
 /// The seed's initial state: every occupied voxel a 1x1 cell in its

@@ -5,6 +5,7 @@ use super::{PipelineFailure, PipelineRequest, PipelineState, RunTimes, VoxelData
 use crate::input::{self, ModelInput};
 use crate::paint::PaintSource;
 use crate::prepare::voxelize_input;
+use crate::run_state::StageError;
 use crate::voxel;
 use bevy::prelude::*;
 use std::time::Instant;
@@ -24,8 +25,8 @@ pub(super) fn plugin(app: &mut App) {
     );
 }
 
-fn fail(commands: &mut Commands, next: &mut NextState<PipelineState>, message: String) {
-    commands.insert_resource(PipelineFailure(Some(message)));
+fn fail(commands: &mut Commands, next: &mut NextState<PipelineState>, error: StageError) {
+    commands.insert_resource(PipelineFailure(Some(error)));
     next.set(PipelineState::Failed);
 }
 
@@ -36,12 +37,12 @@ fn load(
     mut next: ResMut<NextState<PipelineState>>,
 ) {
     let start = Instant::now();
-    match input::load(&request.input, request.settings.load_options()) {
+    match input::load(&request.input, input::LoadOptions::of(&request.settings)) {
         Ok(input) => {
             commands.insert_resource(Loaded(input));
             next.set(PipelineState::Voxelize);
         }
-        Err(e) => fail(&mut commands, &mut next, e.to_string()),
+        Err(e) => fail(&mut commands, &mut next, e.into()),
     }
     times.0.record("load", start.elapsed());
 }
@@ -67,7 +68,7 @@ fn voxelize(
             commands.insert_resource(PaintSource(source));
             next.set(PipelineState::Preprocess);
         }
-        Err(e) => fail(&mut commands, &mut next, e.to_string()),
+        Err(e) => fail(&mut commands, &mut next, e.into()),
     }
     times.0.record("voxelize", start.elapsed());
 }

@@ -17,7 +17,7 @@ pub use remerge::{merge_closure_rounds, remerge, remerge_keys, risk};
 
 use crate::brick::{TypeCounts, VoxelColors, sync_world, world_layout};
 use crate::config::LConflictFill;
-use crate::pipeline::{PipelineRequest, PipelineState, RunTimes, VoxelData, not_held};
+use crate::run_state::{PipelineRequest, PipelineState, RunTimes, VoxelData, not_held, reset};
 use bevy::prelude::*;
 use glam::IVec3;
 use std::time::Instant;
@@ -60,7 +60,8 @@ pub struct RefineReport {
 
 pub(crate) fn plugin(app: &mut App) {
     app.init_resource::<NextRefinePass>()
-        .init_resource::<RefineReport>();
+        .init_resource::<RefineReport>()
+        .add_systems(OnEnter(PipelineState::Load), reset::<RefineReport>);
     for pass in [
         RefinePass::Hanging,
         RefinePass::LConflicts,

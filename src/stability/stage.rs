@@ -4,8 +4,8 @@
 
 use super::{Analysis, Repair, RepairInput, RoundOutcome, analyze, bodies_of, repair_round};
 use crate::brick::{Brick, VoxelColors, sync_world, world_layout};
-use crate::pipeline::{
-    PipelineFailure, PipelineRequest, PipelineState, RunTimes, VoxelData, not_held,
+use crate::run_state::{
+    PipelineFailure, PipelineRequest, PipelineState, RunTimes, VoxelData, not_held, reset,
 };
 use bevy::prelude::*;
 use serde::Serialize;
@@ -75,6 +75,7 @@ struct RepairWork {
 
 pub(crate) fn plugin(app: &mut App) {
     app.init_resource::<StabilityReport>()
+        .add_systems(OnEnter(PipelineState::Load), reset::<StabilityReport>)
         .add_systems(OnEnter(PipelineState::Stability), start_stability)
         .add_systems(
             Update,
@@ -107,7 +108,7 @@ fn start_stability(world: &mut World) {
                 report.bricks = layout.bricks;
             }
             Err(e) => {
-                world.resource_mut::<PipelineFailure>().0 = Some(format!("stability: {e}"));
+                world.resource_mut::<PipelineFailure>().0 = Some(e.into());
                 world
                     .resource_mut::<NextState<PipelineState>>()
                     .set(PipelineState::Failed);

@@ -161,7 +161,7 @@ fn stage_panel(world: &mut World, ui: &mut egui::Ui) {
         ));
     }
     if let Some(error) = &world.resource::<PipelineFailure>().0 {
-        ui.colored_label(egui::Color32::LIGHT_RED, error);
+        ui.colored_label(egui::Color32::LIGHT_RED, error.to_string());
     }
     if let Some(plan) = world.get_resource::<BuildPlan>() {
         let color = if plan.diagnosis.buildable {

@@ -44,7 +44,7 @@ fn show_source(
     };
     // Voxel inputs have no mesh to show.
     let Ok(ModelInput::Mesh(mut mesh, native)) =
-        input::load(&request.input, request.settings.load_options())
+        input::load(&request.input, input::LoadOptions::of(&request.settings))
     else {
         return;
     };

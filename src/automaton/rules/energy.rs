@@ -4,6 +4,7 @@
 //! connectivity of Definition 2): a neighbour covering several of the
 //! brick's cells counts once.
 
+use super::inline_set::InlineSet;
 use crate::brick::{Brick, BrickColor, BrickGrid};
 use crate::config::EnergyWeights;
 use glam::IVec3;
@@ -65,41 +66,40 @@ impl EnergyTerms {
 }
 
 /// The terms of `brick` placed in `grid` (which need not contain it: phase
-/// 1 evaluates merges before making them).
+/// 1 evaluates merges before making them). It runs several times per cell
+/// per time step, so it looks each neighbour up once and allocates nothing
+/// for the usual few neighbours.
 pub fn brick_terms<G: BrickGrid>(grid: &G, brick: &Brick) -> EnergyTerms {
-    let mut neighbours: Vec<(G::Key, Brick)> = Vec::with_capacity(8);
     let below = brick.pos.y - 1;
     let above = brick.end().y;
+    let own_axis = brick.long_axis();
+    let mut neighbours: InlineSet<G::Key, 16> = InlineSet::new();
+    let mut colors: InlineSet<BrickColor, 8> = InlineSet::new();
+    let (mut dir_altern, mut area_conn_bricks) = (0, 0);
     for y in [below, above] {
         for c in brick.footprint_at(y) {
-            if let Some((k, b)) = grid.brick_at(c)
-                && !neighbours.iter().any(|(n, _)| *n == k)
-            {
-                neighbours.push((k, b));
+            let Some(k) = grid.key_at(c) else {
+                continue;
+            };
+            if !neighbours.insert(k) {
+                continue;
+            }
+            let n = grid.brick(k);
+            area_conn_bricks += n.area();
+            if own_axis.is_some_and(|axis| n.long_axis().is_some_and(|a| a != axis)) {
+                dir_altern += 1;
+            }
+            if n.color != BrickColor::Wildcard {
+                colors.insert(n.color);
             }
         }
     }
-    let own_axis = brick.long_axis();
-    let dir_altern = match own_axis {
-        None => 0,
-        Some(axis) => neighbours
-            .iter()
-            .filter(|(_, n)| n.long_axis().is_some_and(|a| a != axis))
-            .count() as u32,
-    };
-    let mut colors: Vec<BrickColor> = neighbours
-        .iter()
-        .map(|(_, n)| n.color)
-        .filter(|c| *c != BrickColor::Wildcard)
-        .collect();
-    colors.sort_unstable();
-    colors.dedup();
     EnergyTerms {
         num_bricks: 1,
         dir_altern,
         same_vedge: same_vedges(grid, brick, below) + same_vedges(grid, brick, above),
         num_conn_bricks: neighbours.len() as u32,
-        area_conn_bricks: neighbours.iter().map(|(_, n)| n.area()).sum(),
+        area_conn_bricks,
         num_distinct_color: colors.len() as u32,
     }
 }

@@ -5,6 +5,7 @@
 pub mod cell_rng;
 pub mod cluster;
 pub mod energy;
+mod inline_set;
 pub mod merge_rule;
 pub mod merge_split;
 pub mod probe;

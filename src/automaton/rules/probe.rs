@@ -14,19 +14,17 @@ use crate::config::{BrickLibrary, EnergyWeights};
 use glam::IVec3;
 use rand::{Rng, RngExt};
 
-/// The voxels cell `c` probes.
+/// The voxels cell `c` probes: four, and a fifth below when `vertical`.
 pub fn probe_voxels(c: &Brick, vertical: bool) -> impl Iterator<Item = IVec3> {
     let (p, d) = (c.pos, c.dims.as_ivec3());
-    let mut probes = vec![
+    let probes = [
         p - IVec3::X,
         p - IVec3::Z,
         p + IVec3::new(d.x, 0, 0),
         p + IVec3::new(0, 0, d.z),
+        p - IVec3::Y,
     ];
-    if vertical {
-        probes.push(p - IVec3::Y);
-    }
-    probes.into_iter()
+    probes.into_iter().take(if vertical { 5 } else { 4 })
 }
 
 /// The probe voxel of the best merge for `cell`, or `None` when it cannot
@@ -40,7 +38,10 @@ pub fn best_merge<G: BrickGrid>(
     rng: &mut impl Rng,
 ) -> Option<IVec3> {
     let vertical = library.max_height() > 1;
-    let mut best: Vec<IVec3> = Vec::with_capacity(4);
+    // At most five probes tie; kept on the stack (this runs for every cell
+    // of every time step).
+    let mut best = [IVec3::ZERO; 5];
+    let mut ties = 0;
     let mut best_energy = f64::INFINITY;
     for probe in probe_voxels(cell, vertical) {
         let Some((k, other)) = grid.brick_at(probe) else {
@@ -55,13 +56,14 @@ pub fn best_merge<G: BrickGrid>(
         let e = brick_energy(grid, &merged, weights);
         if e < best_energy {
             best_energy = e;
-            best.clear();
-            best.push(probe);
+            best[0] = probe;
+            ties = 1;
         } else if e == best_energy {
-            best.push(probe);
+            best[ties] = probe;
+            ties += 1;
         }
     }
-    match best.len() {
+    match ties {
         0 => None,
         1 => Some(best[0]),
         n => Some(best[rng.random_range(0..n)]),

@@ -241,7 +241,7 @@ fn probe_picks_the_lowest_energy_merge() {
     // Left merge: 1x2 over {1x1, 1x2}: 2 bricks, area 3, dirAltern 0.
     // Right merge: 1x2 over the 1x2 only: 1 brick, area 2.
     assert_eq!(
-        best_merge(&g, key, &cell, &lib, &w, &mut rng),
+        best_merge(&g, key, &cell, &lib, &w, || &mut rng),
         Some(IVec3::new(0, 1, 0))
     );
     // With the left neighbour red and the cell blue, only the right is possible.
@@ -251,13 +251,13 @@ fn probe_picks_the_lowest_energy_merge() {
     let key = g.insert(b([1, 1, 0], [1, 1, 1], BLUE));
     let cell = g.brick(key);
     assert_eq!(
-        best_merge(&g, key, &cell, &lib, &w, &mut rng),
+        best_merge(&g, key, &cell, &lib, &w, || &mut rng),
         Some(IVec3::new(2, 1, 0))
     );
     // Red on both sides: nothing is possible.
     g.remove(g.key_at(IVec3::new(2, 1, 0)).unwrap());
     g.insert(b([2, 1, 0], [1, 1, 1], RED));
-    assert_eq!(best_merge(&g, key, &cell, &lib, &w, &mut rng), None);
+    assert_eq!(best_merge(&g, key, &cell, &lib, &w, || &mut rng), None);
 }
 
 #[test]

@@ -98,11 +98,14 @@ impl<'a, 'w, 's> EcsStore<'a, 'w, 's> {
     /// active layer (a split tall brick's pieces above and below are not,
     /// so nothing outside the layer's snapshot window ever changes).
     fn spawn(&mut self, brick: Brick) -> Entity {
-        let mut commands = self.edits.commands.spawn(BrickBundle::new(brick));
-        if brick.pos.y <= self.layer && self.layer < brick.end().y {
-            commands.insert(ActiveLayer);
-        }
-        let entity = commands.id();
+        // One bundle: inserting `ActiveLayer` afterwards would move the new
+        // entity to a second archetype.
+        let bundle = BrickBundle::new(brick);
+        let entity = if brick.pos.y <= self.layer && self.layer < brick.end().y {
+            self.edits.commands.spawn((bundle, ActiveLayer)).id()
+        } else {
+            self.edits.commands.spawn(bundle).id()
+        };
         self.edits.occupancy.fill(brick.cells(), Some(entity));
         self.fresh.insert(entity, (brick, 0));
         entity

@@ -47,21 +47,16 @@ fn probe(
         Mut<BestMerge>,
     )| {
         let cell = brick_of(pos, dims, color);
-        let mut rng = cell_rng(
-            opt.seed,
-            clock.layer,
-            clock.step,
-            cell.pos,
-            Purpose::TieBreak,
-        );
-        best.0 = best_merge(
-            &grid,
-            entity,
-            &cell,
-            &config.library,
-            &opt.weights,
-            &mut rng,
-        );
+        let rng = || {
+            cell_rng(
+                opt.seed,
+                clock.layer,
+                clock.step,
+                cell.pos,
+                Purpose::TieBreak,
+            )
+        };
+        best.0 = best_merge(&grid, entity, &cell, &config.library, &opt.weights, rng);
     };
     if opt.parallel_probe {
         cells.par_iter_mut().for_each(choose);

@@ -28,14 +28,16 @@ pub fn probe_voxels(c: &Brick, vertical: bool) -> impl Iterator<Item = IVec3> {
 }
 
 /// The probe voxel of the best merge for `cell`, or `None` when it cannot
-/// merge with anything. Equal energies are broken at random.
-pub fn best_merge<G: BrickGrid>(
+/// merge with anything. Equal energies are broken at random, from the
+/// stream `rng` makes: only then, since seeding one costs more than most
+/// probes.
+pub fn best_merge<G: BrickGrid, R: Rng>(
     grid: &G,
     key: G::Key,
     cell: &Brick,
     library: &BrickLibrary,
     weights: &EnergyWeights,
-    rng: &mut impl Rng,
+    rng: impl FnOnce() -> R,
 ) -> Option<IVec3> {
     let vertical = library.max_height() > 1;
     // At most five probes tie; kept on the stack (this runs for every cell
@@ -66,6 +68,6 @@ pub fn best_merge<G: BrickGrid>(
     match ties {
         0 => None,
         1 => Some(best[0]),
-        n => Some(best[rng.random_range(0..n)]),
+        n => Some(best[rng().random_range(0..n)]),
     }
 }

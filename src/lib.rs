@@ -7,10 +7,10 @@
 
 pub mod atomic_write;
 pub mod automaton;
-pub mod bench;
+pub(crate) mod bench;
 pub mod brick;
 pub mod cli;
-pub mod color;
+pub(crate) mod color;
 pub mod config;
 pub mod connect;
 pub mod connectivity;
@@ -18,19 +18,19 @@ pub(crate) mod hidden_column;
 pub mod input;
 pub mod instruct;
 pub mod layout_stats;
-pub mod ldraw_format;
+pub(crate) mod ldraw_format;
 pub mod mesh;
 pub mod paint;
 pub mod pipeline;
-pub mod prepare;
+pub(crate) mod prepare;
 pub mod refine;
 pub(crate) mod retile;
 pub(crate) mod run_state;
 pub mod stability;
-pub mod stage_times;
-pub mod union_find;
+pub(crate) mod stage_times;
+pub(crate) mod union_find;
 #[cfg(feature = "viewer")]
-pub mod viewer;
+pub(crate) mod viewer;
 pub mod voxel;
 
 pub use pipeline::LegolizerPlugin;

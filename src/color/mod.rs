@@ -7,7 +7,6 @@ mod lab;
 mod lego_palette;
 mod paint;
 
-pub use dither::dither;
-pub use lab::{Lab, delta_e, to_lab};
-pub use lego_palette::{DEFAULT_PALETTE_NAME, LegoColor, LegoPalette, PaletteEntry, PaletteFile};
-pub use paint::{PaintStats, SurfaceSample, paint_errors, paint_surface};
+pub use lab::{delta_e, to_lab};
+pub use lego_palette::{DEFAULT_PALETTE_NAME, LegoPalette, PaletteFile};
+pub use paint::{PaintStats, SurfaceSample, paint_surface};

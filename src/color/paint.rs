@@ -4,7 +4,7 @@
 //! colour within a bound.
 
 use super::dither::dither;
-use super::lab::{delta_e, to_lab};
+use super::lab::to_lab;
 use super::lego_palette::LegoPalette;
 use bevy::platform::collections::HashMap;
 use glam::IVec3;
@@ -72,23 +72,24 @@ pub fn paint_surface(
     (codes, stats)
 }
 
-/// CIEDE2000 between each source colour and the colour it was painted.
-pub fn paint_errors(samples: &[SurfaceSample], codes: &[u16], palette: &LegoPalette) -> Vec<f32> {
-    samples
-        .iter()
-        .zip(codes)
-        .map(|(s, &c)| {
-            palette
-                .get(c)
-                .map_or(f32::NAN, |c| delta_e(to_lab(s.rgb), c.lab))
-        })
-        .collect()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::color::delta_e;
     use crate::config::Settings;
+
+    /// CIEDE2000 between each source colour and the colour it was painted.
+    fn paint_errors(samples: &[SurfaceSample], codes: &[u16], palette: &LegoPalette) -> Vec<f32> {
+        samples
+            .iter()
+            .zip(codes)
+            .map(|(s, &c)| {
+                palette
+                    .get(c)
+                    .map_or(f32::NAN, |c| delta_e(to_lab(s.rgb), c.lab))
+            })
+            .collect()
+    }
 
     fn sample(x: i32, rgb: [u8; 3]) -> SurfaceSample {
         SurfaceSample {

@@ -21,7 +21,7 @@ mod source_mesh;
 mod view;
 mod voxel_view;
 
-pub use playback::{Advance, PlayCommand, Playback};
+pub use playback::{PlayCommand, Playback};
 
 use crate::config::Settings;
 use crate::pipeline::{LegolizerPlugin, PipelineRequest, restart};

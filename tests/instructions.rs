@@ -10,7 +10,7 @@ use legolizer::connectivity::brick_components;
 use legolizer::instruct::booklet::{LAYER_HEIGHT, OUTLINE, Projection, make_booklet, to_html};
 use legolizer::instruct::ldraw::{LdrawDoc, to_ldraw, to_mpd};
 use legolizer::instruct::parts::{part_counts, to_bricklink_xml, to_csv};
-use legolizer::instruct::{BuildPlan, build_order, plan};
+use legolizer::instruct::{BuildPlan, build_order, plan, tipping_steps};
 
 fn library() -> BrickLibrary {
     Settings::embedded_default().library
@@ -157,12 +157,15 @@ fn a_chiral_model_keeps_its_handedness() {
 
 /// Walks the flat steps as a person builds them: after each step, the
 /// assembly it builds (with the subassemblies it has attached, each
-/// finished before) is one piece. Returns the bricks each step placed
-/// under a brick of its assembly that was already there.
+/// finished before) is one piece, but for feet: a step of bricks on the
+/// table may leave it in pieces when the next step of the same assembly
+/// stands on them. Returns the bricks each step placed under a brick of its
+/// assembly that was already there.
 fn walk_steps(layout: &Layout, p: &BuildPlan) -> Vec<usize> {
     let mut built: Vec<Vec<usize>> = vec![Vec::new(); p.order.assemblies.len()];
     let mut under = Vec::new();
     let mut seen = vec![0; layout.bricks.len()];
+    let table = layout.bricks.iter().map(|b| b.pos.y).min().unwrap_or(0);
     for (s, step) in p.order.steps.iter().enumerate() {
         let a = step.assembly;
         assert!(!step.bricks.is_empty(), "step {s} is empty");
@@ -197,9 +200,13 @@ fn walk_steps(layout: &Layout, p: &BuildPlan) -> Vec<usize> {
             dims: layout.dims,
             bricks: built[a].iter().map(|&i| layout.bricks[i]).collect(),
         };
-        assert_eq!(
-            brick_components(&prefix).count(),
-            1,
+        let feet = step.bricks.iter().all(|&i| layout.bricks[i].pos.y == table)
+            && p.order
+                .steps
+                .get(s + 1)
+                .is_some_and(|next| next.assembly == a);
+        assert!(
+            brick_components(&prefix).count() == 1 || feet,
             "assembly {a} falls apart after step {s}"
         );
     }
@@ -294,6 +301,48 @@ fn a_second_leg_is_a_subassembly_built_up_from_the_table() {
     );
     assert_eq!(p.assemblies[1].attached_to, Some((0, 6)));
     assert!(p.placed_below.is_empty());
+}
+
+#[test]
+fn a_foot_goes_down_on_the_table_before_the_brick_standing_on_it() {
+    // A 1x3 bar on two 1x1 feet at its ends. Built as one piece from the
+    // left foot, the bar would go on second and tip over that foot: the
+    // centre of mass of foot and bar is at x = (0.43 g × 0.5 + 1.19 g × 1.5)
+    // / 1.62 g = 1.23, past the foot's edge at 1. So the right foot goes
+    // down first, in a step of its own, and nothing tips.
+    let layout = Layout {
+        dims: UVec3::new(3, 2, 1),
+        bricks: vec![
+            Brick::wildcard([0, 0, 0], [1, 1, 1]),
+            Brick::wildcard([2, 0, 0], [1, 1, 1]),
+            Brick::wildcard([0, 1, 0], [3, 1, 1]),
+        ],
+    }
+    .sorted();
+    let p = build_order(&layout, 6);
+    let steps: Vec<Vec<IVec3>> = p
+        .steps
+        .iter()
+        .map(|s| s.bricks.iter().map(|&i| layout.bricks[i].pos).collect())
+        .collect();
+    assert_eq!(
+        steps,
+        vec![
+            vec![IVec3::new(0, 0, 0)],
+            vec![IVec3::new(2, 0, 0)],
+            vec![IVec3::new(0, 1, 0)],
+        ]
+    );
+    assert!(p.placed_below.is_empty());
+    let s = Settings::embedded_default();
+    assert!(tipping_steps(&layout, &p, &s.library, &s.physics).is_empty());
+    // The order the connected prefixes alone would give: the bar tips.
+    let mut one_piece_first = p.clone();
+    one_piece_first.steps.swap(1, 2);
+    assert_eq!(
+        tipping_steps(&layout, &one_piece_first, &s.library, &s.physics),
+        vec![1]
+    );
 }
 
 #[test]

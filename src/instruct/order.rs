@@ -7,11 +7,14 @@
 //! two pieces (the hip on two legs) the smaller piece is attached there in
 //! one step: a piece of two or more layers is a subassembly, built on its
 //! own from the table up and attached whole. A piece of one layer is a
-//! single brick with nothing under it (an overhang): it can only be held
-//! from above, so it goes in under the brick that holds it once that
-//! brick's layer is done, and is counted as placed below a brick already
-//! there. So a person builds both legs up from the table, and only where
-//! the shape hangs does a brick go in from below.
+//! single brick. On the table (a foot of one brick) it is put down in a
+//! step of its own just before the step whose brick joins it, so what
+//! stands on the table always has its feet under it. Above the table it
+//! has nothing under it (an overhang): it can only be held from above, so
+//! it goes in under the brick that holds it once that brick's layer is
+//! done, and is counted as placed below a brick already there. So a person
+//! builds both legs up from the table, and only where the shape hangs does
+//! a brick go in from below.
 
 use crate::brick::{Brick, BrickGrid, Layout, LayoutIndex};
 use crate::union_find::UnionFind;
@@ -175,6 +178,7 @@ pub fn build_order(layout: &Layout, per_step: usize) -> BuildOrder {
     let mut built = Built {
         index,
         assembly: vec![usize::MAX; n],
+        table: layers.first().copied().unwrap_or(0),
     };
     for root in roots {
         emit(layout, &pieces, root, None, per_step, &mut built, &mut out);
@@ -187,8 +191,8 @@ impl Piece {
         self.bricks.len()
     }
 
-    /// A single brick of one layer that takes nothing in: it has nothing
-    /// under it, so it is held only from above.
+    /// A single brick of one layer that takes nothing in: on the table a
+    /// foot, above it a brick held only from above.
     fn is_flat(&self) -> bool {
         self.layers.0 == self.layers.1 && self.bricks.iter().all(|(_, x)| x.is_empty())
     }
@@ -199,6 +203,8 @@ impl Piece {
 struct Built {
     index: LayoutIndex,
     assembly: Vec<usize>,
+    /// The lowest layer: what stands on the table.
+    table: i32,
 }
 
 impl Built {
@@ -251,18 +257,32 @@ fn emit(
                 // A piece is connected through bricks placed before, so
                 // some brick is always ready; were none, the rest goes in
                 // as it is rather than not at all.
-                let ready = if ready_run.is_empty() {
+                let ready: Vec<usize> = if ready_run.is_empty() {
                     run.iter().map(|(i, _)| *i).collect()
                 } else {
                     ready_run
                 };
-                for step_bricks in chunk(layout, &ready, per_step) {
+                // Bricks that join another leg on the table go first: each
+                // widens what the assembly stands on before the rest of
+                // the layer leans out over it.
+                let (joiners, rest): (Vec<usize>, Vec<usize>) = ready.iter().partition(|&&i| {
+                    run.iter().find(|(r, _)| *r == i).is_some_and(|(_, taken)| {
+                        taken.iter().any(|&o| reaches_table(pieces, o, built.table))
+                    })
+                });
+                let steps = chunk(layout, &joiners, per_step)
+                    .into_iter()
+                    .chain(chunk(layout, &rest, per_step));
+                for step_bricks in steps {
                     let mut attaches = Vec::new();
+                    let mut feet = Vec::new();
                     for &i in &step_bricks {
                         let at = run.iter().position(|(r, _)| *r == i).expect("in the run");
                         let (_, taken) = run.swap_remove(at);
                         for o in taken {
-                            if pieces[o].is_flat() {
+                            if pieces[o].is_flat() && pieces[o].layers.0 == built.table {
+                                feet.push(pieces[o].bricks[0].0);
+                            } else if pieces[o].is_flat() {
                                 hanging.push(pieces[o].bricks[0].0);
                             } else {
                                 let a = emit(layout, pieces, o, Some(me), per_step, built, out);
@@ -272,6 +292,10 @@ fn emit(
                                 attaches.push(a);
                             }
                         }
+                    }
+                    // The feet this step's bricks stand on go down first.
+                    for feet_step in chunk(layout, &feet, per_step) {
+                        push_step(out, me, built.table, feet_step, Vec::new(), built);
                     }
                     push_step(out, me, layer, step_bricks, attaches, built);
                 }
@@ -320,6 +344,15 @@ fn push_step(
         attaches,
     });
     out.assemblies[a].steps.push(s);
+}
+
+/// Whether piece `p`, or a piece it takes in, stands on the table.
+fn reaches_table(pieces: &[Piece], p: usize, table: i32) -> bool {
+    pieces[p].layers.0 == table
+        || pieces[p]
+            .bricks
+            .iter()
+            .any(|(_, taken)| taken.iter().any(|&o| reaches_table(pieces, o, table)))
 }
 
 /// Bricks of a piece and of every piece it takes in.

@@ -190,3 +190,94 @@ fn a_rerun_in_the_same_world_gives_what_a_fresh_world_gives() {
     assert_eq!((heart, bridging), fresh("heart.obj"));
     assert_occupancy_agrees(app.world_mut());
 }
+
+#[test]
+fn the_phase_summaries_of_a_step_are_what_the_rules_give() {
+    use legolizer::automaton::rules::cell_rng::{Purpose, cell_rng};
+    use legolizer::automaton::rules::cluster::{CellChoice, clusters};
+    use legolizer::automaton::rules::energy::brick_energy;
+    use legolizer::automaton::rules::merge_split::merge_cluster;
+    use legolizer::automaton::rules::probe::best_merge;
+    use legolizer::automaton::{CaPhase, StepStats};
+    use legolizer::brick::{BrickGrid, VoxelColors};
+    use rand::RngExt;
+
+    // The seed's 6×2×6 pressure test, seed 1: the first step of layer 1.
+    let s = settings(16, 1, &[]);
+    let (library, opt) = (s.library.clone(), s.config.optimizer);
+    let mut app = headless_app(PipelineRequest {
+        input: asset("block-6x2x6.vox"),
+        settings: s,
+    });
+    app.insert_resource(StepBudget(Some(0)));
+    while *app.world().resource::<State<PipelineState>>().get() != PipelineState::Optimize {
+        app.update();
+    }
+    let before = layout(&mut app);
+    let colors = app.world().resource::<VoxelColors>().clone();
+    app.insert_resource(StepBudget(Some(1)));
+    app.update();
+    let stats = app.world().resource::<StepStats>().clone();
+
+    // The same step by the rules alone, on plain data.
+    let mut index = before.index();
+    let in_layer = |i: &legolizer::brick::LayoutIndex| -> Vec<u32> {
+        i.keys().filter(|&k| i.brick(k).pos.y == 0).collect()
+    };
+    let energy = |i: &legolizer::brick::LayoutIndex| -> f64 {
+        in_layer(i)
+            .iter()
+            .map(|&k| brick_energy(i, &i.brick(k), &opt.weights))
+            .sum()
+    };
+    let start_cost = energy(&index);
+    let choices: Vec<CellChoice<u32>> = in_layer(&index)
+        .into_iter()
+        .map(|key| {
+            let cell = index.brick(key);
+            let rng = || cell_rng(opt.seed, 0, 0, cell.pos, Purpose::TieBreak);
+            let best = best_merge(&index, key, &cell, &library, &opt.weights, rng);
+            CellChoice {
+                key,
+                pivot: cell.pos,
+                target: best.and_then(|v| index.key_at(v).map(|t| (t, v))),
+            }
+        })
+        .collect();
+    let picked = choices.iter().filter(|c| c.target.is_some()).count();
+    let found = clusters(&choices);
+    let largest = found.iter().map(|c| c.cells.len()).max().unwrap();
+    let (mut merges, mut failures, mut splits) = (0, 0, 0);
+    for cluster in &found {
+        let roll = |pivot| cell_rng(opt.seed, 0, 0, pivot, Purpose::Split).random::<f64>();
+        let o = merge_cluster(
+            &mut index,
+            cluster,
+            &library,
+            opt.merge_fail_limit,
+            &colors,
+            roll,
+        );
+        (merges, failures, splits) = (merges + o.merges, failures + o.failures, splits + o.splits);
+    }
+    let cost = energy(&index);
+
+    // By hand: 36 cells of one colour, each with a neighbour to become a
+    // 1x2 with; nothing has failed before, so nothing splits.
+    assert_eq!((picked, splits), (36, 0));
+    let expected = [
+        format!("layer start: 36 bricks active, layer cost {start_cost:.0}"),
+        "probe: 36 cells picked a merge, 0 found none".to_string(),
+        format!("cluster: {} clusters, largest {largest}", found.len()),
+        format!("merge/split: {merges} merged, {failures} failed, 0 split"),
+        format!(
+            "score: layer cost {cost:.0} (best {:.0})",
+            cost.min(start_cost)
+        ),
+        "advance: next step on layer 1".to_string(),
+    ];
+    let said: Vec<String> = CaPhase::ORDER.iter().map(|&p| stats.did(p)).collect();
+    assert_eq!(said, expected);
+    // The numbers are not trivial: merges happened, and lowered the cost.
+    assert!(merges > 0 && cost < start_cost, "{said:?}");
+}

@@ -2,7 +2,7 @@
 //! the best layer back and move to the next layer that has voxels.
 
 use super::ecs_grid::{BrickQuery, brick_of, spawn_brick};
-use super::{CaClock, CaConfig, CaPhase, CaStep, LayerBest};
+use super::{CaClock, CaConfig, CaPhase, CaStep, LayerBest, StepStats};
 use crate::brick::Occupancy;
 use bevy::prelude::*;
 
@@ -17,10 +17,14 @@ fn advance(
     best: Res<LayerBest>,
     bricks: BrickQuery,
     mut occupancy: ResMut<Occupancy>,
+    mut stats: ResMut<StepStats>,
 ) {
     clock.step += 1;
     clock.total_steps += 1;
-    if clock.step < config.optimizer.max_iterations {
+    stats.moved_up = clock.step >= config.optimizer.max_iterations;
+    if !stats.moved_up {
+        stats.next_layer = clock.layer;
+        stats.finished = false;
         return;
     }
     // Restore LM_bestLayer over its window: every brick reaching into it
@@ -37,6 +41,8 @@ fn advance(
         spawn_brick(&mut commands, &mut occupancy, brick);
     }
     next_layer(&mut clock, &occupancy);
+    stats.next_layer = clock.layer;
+    stats.finished = clock.finished;
 }
 
 /// Moves the clock to the next layer with bricks, or finishes.

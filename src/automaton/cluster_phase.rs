@@ -1,7 +1,7 @@
 //! Phase 2 as a system: gathers the cells' choices and computes clusters.
 
 use super::rules::cluster::{CellChoice, clusters};
-use super::{CaPhase, CaStep, Clusters};
+use super::{CaPhase, CaStep, Clusters, StepStats};
 use crate::brick::{ActiveLayer, BestMerge, GridPos, Occupancy};
 use bevy::prelude::*;
 
@@ -13,6 +13,7 @@ fn cluster(
     cells: Query<(Entity, &GridPos, &BestMerge), With<ActiveLayer>>,
     occupancy: Res<Occupancy>,
     mut out: ResMut<Clusters>,
+    mut stats: ResMut<StepStats>,
 ) {
     let choices: Vec<CellChoice<Entity>> = cells
         .iter()
@@ -23,4 +24,6 @@ fn cluster(
         })
         .collect();
     out.0 = clusters(&choices);
+    stats.clusters = out.0.len();
+    stats.largest_cluster = out.0.iter().map(|c| c.cells.len()).max().unwrap_or(0);
 }

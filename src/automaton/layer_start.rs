@@ -3,7 +3,7 @@
 
 use super::ecs_grid::{BrickQuery, EcsGrid, brick_of};
 use super::rules::energy::brick_energy;
-use super::{CaClock, CaConfig, CaPhase, CaStep, LayerBest};
+use super::{CaClock, CaConfig, CaPhase, CaStep, LayerBest, StepStats};
 use crate::brick::{ActiveLayer, Occupancy};
 use bevy::prelude::*;
 
@@ -25,6 +25,7 @@ fn start_layer(
     occupancy: Res<Occupancy>,
     bricks: BrickQuery,
     mut best: ResMut<LayerBest>,
+    mut stats: ResMut<StepStats>,
 ) {
     let grid = EcsGrid {
         occupancy: &occupancy,
@@ -39,6 +40,8 @@ fn start_layer(
     for &e in &layer {
         commands.entity(e).insert(ActiveLayer);
     }
+    stats.start_bricks = layer.len();
+    stats.start_cost = cost;
     let reach = config.library.max_height() as i32 - 1;
     let top = occupancy.dims().y as i32 - 1;
     let mut snapshot = LayerBest {

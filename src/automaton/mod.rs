@@ -14,15 +14,16 @@ mod merge_phase;
 mod probe_phase;
 pub mod rules;
 mod score_phase;
+mod step_stats;
 
 pub use advance_phase::next_layer;
+pub use step_stats::StepStats;
 
 use crate::brick::{Brick, Occupancy};
 use crate::config::{BrickLibrary, OptimizerConfig};
 use bevy::ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
 use bevy::prelude::*;
 use rules::cluster::Cluster;
-use rules::merge_split::MergeOutcome;
 
 /// One time step of the automaton on the active layer.
 #[derive(ScheduleLabel, Debug, Clone, PartialEq, Eq, Hash)]
@@ -93,14 +94,6 @@ impl LayerBest {
 /// Phase 2's result, consumed by phase 3.
 #[derive(Resource, Debug, Clone, Default)]
 pub struct Clusters(pub Vec<Cluster<Entity>>);
-
-/// What the last time step did, for progress displays and the viewer.
-#[derive(Resource, Debug, Clone, Default)]
-pub struct StepStats {
-    pub outcome: MergeOutcome,
-    pub layer_cost: f64,
-    pub bricks_in_layer: usize,
-}
 
 /// Runs only one phase of the next time step (a viewer stepping phase by
 /// phase); `None`, the default, runs them all.

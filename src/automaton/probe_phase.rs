@@ -6,7 +6,7 @@
 use super::ecs_grid::{BrickQuery, EcsGrid, brick_of};
 use super::rules::cell_rng::{Purpose, cell_rng};
 use super::rules::probe::best_merge;
-use super::{CaClock, CaConfig, CaPhase, CaStep};
+use super::{CaClock, CaConfig, CaPhase, CaStep, StepStats};
 use crate::brick::{ActiveLayer, BestMerge, BrickColor, BrickDims, GridPos, Occupancy};
 use bevy::prelude::*;
 
@@ -33,6 +33,7 @@ fn probe(
     occupancy: Res<Occupancy>,
     config: Res<CaConfig>,
     clock: Res<CaClock>,
+    mut stats: ResMut<StepStats>,
 ) {
     let grid = EcsGrid {
         occupancy: &occupancy,
@@ -63,4 +64,6 @@ fn probe(
     } else {
         cells.iter_mut().for_each(choose);
     }
+    stats.picked = cells.iter().filter(|c| c.4.0.is_some()).count();
+    stats.found_none = cells.iter().count() - stats.picked;
 }

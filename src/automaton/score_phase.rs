@@ -43,4 +43,5 @@ fn score(
             .map(brick)
             .collect();
     }
+    stats.best_cost = best.cost;
 }

@@ -15,6 +15,15 @@ pub struct ViewArgs {
     /// Start with the source mesh drawn over the bricks.
     #[arg(long)]
     pub overlay: bool,
+    /// Start paused, before the optimizer's first step, to step through it
+    /// phase by phase (a class sees step 0). Without it the run plays at
+    /// once, so a model dropped in shows its progress without a click.
+    #[arg(long)]
+    pub paused: bool,
+    /// With --paused: run this many time steps once the optimizer starts,
+    /// then stay paused (for a screenshot of what a step did).
+    #[arg(long, default_value_t = 0, requires = "paused")]
+    pub steps: u32,
     /// Frames to run before the screenshot.
     #[arg(long, default_value_t = 120)]
     pub frames: u32,
@@ -59,6 +68,8 @@ pub(super) fn view(args: &ViewArgs) -> Result<Outcome, CliError> {
         config_path: args.overrides.config.clone(),
         screenshot: args.screenshot.clone().map(|p| (p, args.frames.max(1))),
         overlay: args.overlay,
+        paused: args.paused,
+        steps: args.steps,
     });
     if code == std::process::ExitCode::SUCCESS {
         Ok(Outcome::Success)

@@ -3,7 +3,7 @@
 
 use super::{PipelineRequest, PipelineState, RunTimes, StepBudget, VoxelData};
 use crate::automaton::ecs_grid::spawn_brick;
-use crate::automaton::{CaClock, CaConfig, CaStep, PhaseGate};
+use crate::automaton::{CaClock, CaConfig, CaStep, PhaseGate, StepStats};
 use crate::brick::{Brick, GridPos, Occupancy, VoxelColors};
 use crate::run_state::reset;
 use bevy::prelude::*;
@@ -12,7 +12,12 @@ use std::time::Instant;
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(
         OnEnter(PipelineState::Load),
-        (despawn_bricks, reset::<CaClock>, reset::<PhaseGate>),
+        (
+            despawn_bricks,
+            reset::<CaClock>,
+            reset::<PhaseGate>,
+            reset::<StepStats>,
+        ),
     )
     .add_systems(OnEnter(PipelineState::Optimize), spawn_unit_bricks)
     .add_systems(Update, drive.run_if(in_state(PipelineState::Optimize)));

@@ -24,7 +24,7 @@ mod voxel_view;
 pub use playback::{PlayCommand, Playback};
 
 use crate::config::Settings;
-use crate::pipeline::{LegolizerPlugin, PipelineRequest, restart};
+use crate::pipeline::{LegolizerPlugin, PipelineRequest, PipelineState, restart};
 use bevy::prelude::*;
 use bevy::window::FileDragAndDrop;
 use std::path::PathBuf;
@@ -40,6 +40,10 @@ pub struct ViewerOptions {
     pub screenshot: Option<(PathBuf, u32)>,
     /// Draw the source mesh over the bricks from the start.
     pub overlay: bool,
+    /// Start paused before the optimizer's first step.
+    pub paused: bool,
+    /// Time steps to run, paused, once the optimizer starts.
+    pub steps: u32,
 }
 
 pub fn run(options: ViewerOptions) -> ExitCode {
@@ -79,16 +83,33 @@ pub fn run(options: ViewerOptions) -> ExitCode {
     app.world_mut()
         .resource_mut::<view::ViewSettings>()
         .show_source = options.overlay;
+    app.world_mut().resource_mut::<Playback>().playing = !options.paused;
+    app.insert_resource(StartSteps(options.steps))
+        .add_systems(OnEnter(PipelineState::Optimize), run_start_steps);
     if let Some((path, frames)) = options.screenshot {
         app.insert_resource(screenshot::ScreenshotPlan::new(path, frames));
-        // A screenshot run shows the finished sculpture, as fast as it goes.
-        app.world_mut()
-            .resource_mut::<Playback>()
-            .command(PlayCommand::ToEnd);
+        // A screenshot run shows the finished sculpture, as fast as it
+        // goes; a paused one, step 0.
+        if !options.paused {
+            app.world_mut()
+                .resource_mut::<Playback>()
+                .command(PlayCommand::ToEnd);
+        }
     }
     match app.run() {
         AppExit::Success => ExitCode::SUCCESS,
         AppExit::Error(_) => ExitCode::FAILURE,
+    }
+}
+
+/// Time steps the command line asked for before the viewer pauses.
+#[derive(Resource)]
+struct StartSteps(u32);
+
+/// Queues the asked-for steps on the first run's optimizer, one a frame.
+fn run_start_steps(mut start: ResMut<StartSteps>, mut playback: ResMut<Playback>) {
+    for _ in 0..std::mem::take(&mut start.0) {
+        playback.command(PlayCommand::Step);
     }
 }
 

@@ -9,7 +9,7 @@ use super::playback::{PlayCommand, Playback, SHORTCUTS};
 use super::view::{Selected, Slice, ViewSettings, VoxelStageView};
 use crate::automaton::ecs_grid::{EcsGrid, brick_of};
 use crate::automaton::rules::energy::brick_terms;
-use crate::automaton::{CaClock, CaConfig};
+use crate::automaton::{CaClock, CaConfig, CaPhase, StepStats};
 use crate::brick::{BrickColor, BrickDims, GridPos, MergeFails, Occupancy};
 use crate::connect::ConnectReport;
 use crate::instruct::BuildPlan;
@@ -191,7 +191,7 @@ fn controls_panel(world: &mut World, ui: &mut egui::Ui) {
             }
         }
     });
-    ui.label(format!("next phase: {:?}", p.next_phase));
+    let (next, mid_step) = (p.next_phase, p.mid_step());
     let mut flat_out = p.steps_per_second.is_none();
     let mut rate = p.steps_per_second.unwrap_or(60.0);
     ui.horizontal(|ui| {
@@ -210,6 +210,35 @@ fn controls_panel(world: &mut World, ui: &mut egui::Ui) {
         .map(|(_, k, c)| format!("{k}: {c:?}"))
         .collect();
     ui.small(format!("keys — {}", keys.join(", ")));
+    phases_panel(world, ui, next, mid_step);
+}
+
+/// What each phase of the last time step did, from the systems' own
+/// counts, and what the next phase will do.
+fn phases_panel(world: &World, ui: &mut egui::Ui, next: CaPhase, mid_step: bool) {
+    if *world.resource::<State<PipelineState>>().get() != PipelineState::Optimize {
+        return;
+    }
+    let stats = world.resource::<StepStats>();
+    let stepped = world.resource::<CaClock>().total_steps > 0 || mid_step;
+    ui.strong(if mid_step {
+        "this step so far"
+    } else {
+        "last step"
+    });
+    if stepped {
+        // Mid-step, the phases before the next one; else the whole step.
+        let run = CaPhase::ORDER
+            .iter()
+            .take_while(|&&p| !mid_step || p != next);
+        for &phase in run {
+            ui.label(stats.did(phase));
+        }
+    } else {
+        ui.label("no step yet: press step or phase");
+    }
+    ui.label(egui::RichText::new(format!("next phase: {next:?}")).strong());
+    ui.label(next.explanation());
 }
 
 fn view_panel(world: &mut World, ui: &mut egui::Ui) {

@@ -4,7 +4,8 @@
 //! clutch, the current build step.
 
 use super::render::{aspect, brick_center};
-use super::view::{Selected, ViewSettings};
+use super::view::{Selected, ShownSlice, ViewSettings};
+use crate::automaton::CaClock;
 use crate::brick::{ActiveLayer, BestMerge, BrickDims, GridPos, Occupancy};
 use crate::connect::ConnectReport;
 use crate::instruct::BuildPlan;
@@ -16,7 +17,39 @@ use bevy::prelude::*;
 const WEAKEST_OUTLINED: usize = 5;
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_systems(Update, (ground, arrows, outlines));
+    app.init_resource::<LastChanges>()
+        .add_systems(Update, (ground, arrows, (track_changes, outlines).chain()));
+}
+
+/// The bricks the last step made, kept until the next step (or pass, or
+/// round) makes others, so they stay outlined while the run is paused.
+#[derive(Resource, Debug, Default)]
+struct LastChanges {
+    bricks: Vec<Entity>,
+    /// The automaton's step count when they were made.
+    step: u64,
+}
+
+fn track_changes(
+    added: Query<Entity, Added<GridPos>>,
+    clock: Option<Res<CaClock>>,
+    mut last: ResMut<LastChanges>,
+) {
+    let step = clock.map_or(0, |c| c.total_steps);
+    let new: Vec<Entity> = added.iter().collect();
+    if !new.is_empty() {
+        last.bricks = new;
+        last.step = step;
+    } else if step != last.step {
+        // A step that made nothing.
+        last.bricks.clear();
+        last.step = step;
+    }
+}
+
+/// Whether a brick is in the layers shown.
+fn in_slice(slice: &ShownSlice, pos: IVec3, dims: UVec3) -> bool {
+    slice.0.shows(pos.y, pos.y + dims.y as i32 - 1)
 }
 
 fn outline(gizmos: &mut Gizmos, pos: IVec3, dims: UVec3, a: f32, color: Color) {
@@ -41,6 +74,7 @@ fn ground(mut gizmos: Gizmos, occupancy: Option<Res<Occupancy>>) {
 
 fn arrows(
     view: Res<ViewSettings>,
+    slice: Res<ShownSlice>,
     request: Res<PipelineRequest>,
     cells: Query<(&GridPos, &BrickDims, &BestMerge), With<ActiveLayer>>,
     mut gizmos: Gizmos,
@@ -50,7 +84,9 @@ fn arrows(
     }
     let a = aspect(&request);
     for (pos, dims, best) in &cells {
-        if let Some(target) = best.0 {
+        if let Some(target) = best.0
+            && in_slice(&slice, pos.0, dims.0)
+        {
             let from =
                 brick_center(pos.0, dims.0, a) + Vec3::Y * (dims.0.y as f32 * a * 0.5 + 0.05);
             let t = target.as_vec3() + Vec3::splat(0.5);
@@ -62,9 +98,10 @@ fn arrows(
 
 fn outlines(
     view: Res<ViewSettings>,
+    slice: Res<ShownSlice>,
     request: Res<PipelineRequest>,
     selected: Res<Selected>,
-    added: Query<(&GridPos, &BrickDims), Added<GridPos>>,
+    last: Res<LastChanges>,
     bricks: Query<(&GridPos, &BrickDims)>,
     connect: Option<Res<ConnectReport>>,
     stability: Option<Res<StabilityReport>>,
@@ -73,8 +110,10 @@ fn outlines(
 ) {
     let a = aspect(&request);
     if view.show_changes && view.voxel_stage.is_none() {
-        for (pos, dims) in &added {
-            outline(&mut gizmos, pos.0, dims.0, a, Color::srgb(1.0, 1.0, 1.0));
+        for (pos, dims) in last.bricks.iter().filter_map(|&e| bricks.get(e).ok()) {
+            if in_slice(&slice, pos.0, dims.0) {
+                outline(&mut gizmos, pos.0, dims.0, a, Color::srgb(1.0, 1.0, 1.0));
+            }
         }
     }
     if let Some((pos, dims)) = selected.0.and_then(|e| bricks.get(e).ok()) {

@@ -271,6 +271,10 @@ fn view_panel(world: &mut World, ui: &mut egui::Ui) {
         2 => Slice::Only(k),
         _ => Slice::All,
     };
+    ui.checkbox(
+        &mut view.follow_layer,
+        "while optimizing, hide the layers above the active one",
+    );
     ui.checkbox(&mut view.show_arrows, "best-merge arrows (phase 1)");
     ui.checkbox(&mut view.show_changes, "outline what the last step made");
     ui.checkbox(&mut view.show_weak_points, "outline weak points");

@@ -4,7 +4,7 @@
 
 use super::render::aspect;
 use super::view::Selected;
-use crate::brick::Occupancy;
+use crate::brick::{GridPos, Occupancy};
 use crate::pipeline::PipelineRequest;
 use bevy::prelude::*;
 use bevy::window::PrimaryWindow;
@@ -14,8 +14,14 @@ pub(super) fn plugin(app: &mut App) {
 }
 
 /// The first cell of `occupancy` hit by the ray `origin + t·dir` in grid
-/// units (y already divided by the aspect).
-pub fn first_hit(occupancy: &Occupancy, origin: Vec3, dir: Vec3) -> Option<Entity> {
+/// units (y already divided by the aspect) whose brick is `shown` (bricks
+/// sliced away are not picked).
+pub fn first_hit(
+    occupancy: &Occupancy,
+    origin: Vec3,
+    dir: Vec3,
+    shown: impl Fn(Entity) -> bool,
+) -> Option<Entity> {
     let dims = occupancy.dims().as_vec3();
     // Enter the grid's box first.
     let inv = dir.recip();
@@ -40,7 +46,9 @@ pub fn first_hit(occupancy: &Occupancy, origin: Vec3, dir: Vec3) -> Option<Entit
     let mut t_max = Vec3::new(next(0), next(1), next(2));
     let t_delta = inv.abs();
     for _ in 0..(dims.x + dims.y + dims.z) as usize * 2 + 3 {
-        if let Some(e) = occupancy.get(cell) {
+        if let Some(e) = occupancy.get(cell)
+            && shown(e)
+        {
             return Some(e);
         }
         let axis = if t_max.x < t_max.y && t_max.x < t_max.z {
@@ -64,6 +72,7 @@ fn pick(
     windows: Query<&Window, With<PrimaryWindow>>,
     cameras: Query<(&Camera, &GlobalTransform)>,
     occupancy: Option<Res<Occupancy>>,
+    bricks: Query<&Visibility, With<GridPos>>,
     request: Res<PipelineRequest>,
     mut egui: bevy_egui::EguiContexts,
     mut selected: ResMut<Selected>,
@@ -91,7 +100,13 @@ fn pick(
     };
     let a = aspect(&request);
     let to_grid = Vec3::new(1.0, 1.0 / a, 1.0);
-    selected.0 = first_hit(&occupancy, ray.origin * to_grid, *ray.direction * to_grid);
+    let shown = |e: Entity| bricks.get(e).is_ok_and(|v| *v != Visibility::Hidden);
+    selected.0 = first_hit(
+        &occupancy,
+        ray.origin * to_grid,
+        *ray.direction * to_grid,
+        shown,
+    );
 }
 
 #[cfg(test)]
@@ -105,14 +120,15 @@ mod tests {
         let mut occ = Occupancy::new(UVec3::new(8, 2, 3));
         occ.fill([IVec3::new(5, 1, 1)].into_iter(), Some(far));
         occ.fill([IVec3::new(3, 1, 1)].into_iter(), Some(near));
+        let all = |_| true;
         // From the left, along +x through the middle of row (y 1, z 1).
         assert_eq!(
-            first_hit(&occ, Vec3::new(-4.0, 1.5, 1.5), Vec3::X),
+            first_hit(&occ, Vec3::new(-4.0, 1.5, 1.5), Vec3::X, all),
             Some(near)
         );
         // From the right, along −x.
         assert_eq!(
-            first_hit(&occ, Vec3::new(12.0, 1.5, 1.5), -Vec3::X),
+            first_hit(&occ, Vec3::new(12.0, 1.5, 1.5), -Vec3::X, all),
             Some(far)
         );
         // A diagonal ray from above that misses both.
@@ -120,14 +136,20 @@ mod tests {
             first_hit(
                 &occ,
                 Vec3::new(0.5, 5.0, 0.5),
-                Vec3::new(0.3, -1.0, 0.0).normalize()
+                Vec3::new(0.3, -1.0, 0.0).normalize(),
+                all
             ),
             None
         );
         // Straight down onto the near one.
         assert_eq!(
-            first_hit(&occ, Vec3::new(3.5, 9.0, 1.5), -Vec3::Y),
+            first_hit(&occ, Vec3::new(3.5, 9.0, 1.5), -Vec3::Y, all),
             Some(near)
+        );
+        // With the near one sliced away, the ray goes on to the far one.
+        assert_eq!(
+            first_hit(&occ, Vec3::new(-4.0, 1.5, 1.5), Vec3::X, |e| e != near),
+            Some(far)
         );
     }
 }

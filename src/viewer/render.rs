@@ -4,7 +4,7 @@
 //! changes with the colour mode.
 
 use super::color_mode::{ColorMode, brick_rgb, component_rgb, index_rgb, jet};
-use super::view::{Slice, ViewSettings};
+use super::view::{ShownSlice, ViewSettings};
 use crate::automaton::{CaConfig, Clusters};
 use crate::brick::{
     BrickColor, BrickDims, BrickGrid, GridPos, MergeFails, Occupancy, VoxelColors, world_layout,
@@ -254,6 +254,7 @@ fn layout_colors(world: &mut World, mode: ColorMode) -> HashMap<IVec3, [u8; 3]> 
 
 fn apply_slice(
     view: Res<ViewSettings>,
+    shown: Res<ShownSlice>,
     mut bricks: Query<(&GridPos, &BrickDims, &mut Visibility)>,
     plan: Option<Res<crate::instruct::BuildPlan>>,
 ) {
@@ -272,11 +273,7 @@ fn apply_slice(
         };
     for (pos, dims, mut vis) in &mut bricks {
         let top = pos.0.y + dims.0.y as i32 - 1;
-        let mut show = match view.slice {
-            Slice::All => true,
-            Slice::UpTo(k) => pos.0.y <= k,
-            Slice::Only(k) => pos.0.y <= k && top >= k,
-        };
+        let mut show = shown.0.shows(pos.0.y, top);
         if let Some(set) = &shown_by_plan {
             show &= set.contains(&pos.0);
         }

@@ -2,6 +2,8 @@
 //! selected brick, the build step, a voxel stage instead of bricks.
 
 use super::color_mode::ColorMode;
+use crate::automaton::CaClock;
+use crate::pipeline::PipelineState;
 use bevy::prelude::*;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -12,6 +14,50 @@ pub enum Slice {
     UpTo(i32),
     /// Layer k alone.
     Only(i32),
+}
+
+impl Slice {
+    /// Whether a brick from layer `bottom` to layer `top` is shown.
+    pub fn shows(self, bottom: i32, top: i32) -> bool {
+        match self {
+            Slice::All => true,
+            Slice::UpTo(k) => bottom <= k,
+            Slice::Only(k) => bottom <= k && top >= k,
+        }
+    }
+}
+
+/// The slice in force this frame: the user's, or while the automaton runs
+/// with `follow_layer` on and no slice chosen, the layers up to the active
+/// one, so the layer being optimized is never hidden under the next.
+/// Drawing, outlines and picking all go by it.
+#[derive(Resource, Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct ShownSlice(pub Slice);
+
+impl ViewSettings {
+    /// The slice to show while layer `active` is optimized (`None`: the
+    /// automaton is not running).
+    pub fn shown_slice(&self, active: Option<i32>) -> Slice {
+        match (self.slice, active) {
+            (Slice::All, Some(layer)) if self.follow_layer => Slice::UpTo(layer),
+            (slice, _) => slice,
+        }
+    }
+}
+
+fn update_shown_slice(
+    view: Res<ViewSettings>,
+    state: Res<State<PipelineState>>,
+    clock: Option<Res<CaClock>>,
+    mut shown: ResMut<ShownSlice>,
+) {
+    let active = clock
+        .filter(|c| *state.get() == PipelineState::Optimize && !c.finished && c.layer >= 0)
+        .map(|c| c.layer);
+    let slice = view.shown_slice(active);
+    if shown.0 != slice {
+        shown.0 = slice;
+    }
 }
 
 /// The voxel grids of the voxelization stage (the seed's Figures 3.7,
@@ -62,6 +108,8 @@ pub struct ViewSettings {
     pub voxel_stage: Option<VoxelStageView>,
     /// The source mesh as a translucent overlay.
     pub show_source: bool,
+    /// While the automaton runs, hide the layers above the active one.
+    pub follow_layer: bool,
 }
 
 /// The brick the user clicked.
@@ -72,7 +120,34 @@ pub(super) fn plugin(app: &mut App) {
     app.insert_resource(ViewSettings {
         show_arrows: false,
         show_changes: true,
+        follow_layer: true,
         ..default()
     })
-    .init_resource::<Selected>();
+    .init_resource::<Selected>()
+    .init_resource::<ShownSlice>()
+    .add_systems(PreUpdate, update_shown_slice);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_active_layer_is_never_hidden_under_the_next() {
+        let mut view = ViewSettings {
+            follow_layer: true,
+            ..default()
+        };
+        assert_eq!(view.shown_slice(Some(3)), Slice::UpTo(3));
+        assert_eq!(view.shown_slice(None), Slice::All, "not optimizing");
+        view.slice = Slice::Only(5);
+        assert_eq!(view.shown_slice(Some(3)), Slice::Only(5), "the user's");
+        view.slice = Slice::All;
+        view.follow_layer = false;
+        assert_eq!(view.shown_slice(Some(3)), Slice::All);
+        // A brick from layer 1 to 3 is in "only 2", one from 3 to 4 is not;
+        // "up to 2" shows what starts at 2 or below.
+        assert!(Slice::Only(2).shows(1, 3) && !Slice::Only(2).shows(3, 4));
+        assert!(Slice::UpTo(2).shows(2, 5) && !Slice::UpTo(2).shows(3, 3));
+    }
 }

@@ -57,6 +57,33 @@ impl ColorMode {
             ColorMode::Stress => "stress (share of clutch)",
         }
     }
+
+    /// What the colours mean, for the legend under the chooser.
+    pub fn legend(self) -> &'static str {
+        match self {
+            ColorMode::Brick => {
+                "each brick in its LEGO colour; hidden bricks, which may be any colour, in the default colour"
+            }
+            ColorMode::Source => "the model's own colour where each brick stands, before matching",
+            ColorMode::ColorError => {
+                "how far the LEGO colour is from the model's: blue exact, red 20 CIEDE2000 or more"
+            }
+            ColorMode::Component => {
+                "the largest connected piece grey; every other piece its own colour, smaller toward red"
+            }
+            ColorMode::Failures => {
+                "failed merges of each brick: blue none, red at the limit where it may split"
+            }
+            ColorMode::Risk => "risk of breaking apart: blue low, red high",
+            ColorMode::Layer => "the layer, blue at the bottom to red at the top",
+            ColorMode::Clusters => {
+                "phase 2's clusters, each its own colour; dark grey: not in the active layer"
+            }
+            ColorMode::Stress => {
+                "share of its clutch a brick's most loaded joint needs: black none, red all, white past it"
+            }
+        }
+    }
 }
 
 /// The jet colour map on [0, 1]: blue, cyan, yellow, red.
@@ -86,10 +113,11 @@ pub fn component_rgb(rank: u32, count: usize) -> [u8; 3] {
     jet(rank as f32 / (count.max(2) - 1) as f32)
 }
 
-/// A stable, distinct colour per index (clusters).
+/// A stable, distinct colour per index (clusters), kept off the map's dark
+/// ends, so no cluster reads as "nothing".
 pub fn index_rgb(i: usize) -> [u8; 3] {
     let golden = 0.618_034_f32;
-    jet((i as f32 * golden).fract())
+    jet(0.15 + 0.75 * ((i as f32 + 1.0) * golden).fract())
 }
 
 #[cfg(test)]
@@ -104,5 +132,7 @@ mod tests {
         assert!(mid[1] == 255, "{mid:?}");
         assert_eq!(component_rgb(0, 5), [170, 170, 170]);
         assert_ne!(component_rgb(1, 5), component_rgb(4, 5));
+        // No cluster is navy: every one has a bright channel.
+        assert!((0..50).all(|i| index_rgb(i).iter().any(|&c| c >= 200)));
     }
 }

@@ -8,7 +8,7 @@ use super::hot_reload::WatchedConfig;
 use super::playback::{PlayCommand, Playback, SHORTCUTS};
 use super::view::{Selected, Slice, ViewSettings, VoxelStageView};
 use crate::automaton::ecs_grid::{EcsGrid, brick_of};
-use crate::automaton::rules::energy::brick_terms;
+use crate::automaton::rules::energy::{EnergyTerms, brick_terms};
 use crate::automaton::{CaClock, CaConfig, CaPhase, StepStats};
 use crate::brick::{BrickColor, BrickDims, GridPos, MergeFails, Occupancy};
 use crate::connect::ConnectReport;
@@ -19,7 +19,38 @@ use bevy::prelude::*;
 use bevy_egui::{EguiContext, EguiPrimaryContextPass, PrimaryEguiContext, egui};
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_systems(EguiPrimaryContextPass, ui);
+    app.init_resource::<MeasuredRate>()
+        .add_systems(EguiPrimaryContextPass, ui);
+}
+
+/// The time steps really run per second and the frame time, over the last
+/// second: what the speed slider asks for is not always what a slow machine
+/// gives, and a class should see which.
+#[derive(Resource, Debug, Default)]
+struct MeasuredRate {
+    /// (seconds since start, steps run so far), one a frame.
+    samples: std::collections::VecDeque<(f64, u64)>,
+}
+
+impl MeasuredRate {
+    /// Adds this frame's sample; returns steps per second and seconds per
+    /// frame over the samples of the last second.
+    fn record(&mut self, now: f64, steps: u64) -> (f64, f64) {
+        if self.samples.back().is_some_and(|&(_, s)| steps < s) {
+            self.samples.clear(); // a restart
+        }
+        self.samples.push_back((now, steps));
+        while self.samples.len() > 2 && now - self.samples[0].0 > 1.0 {
+            self.samples.pop_front();
+        }
+        let (t0, s0) = self.samples[0];
+        let span = now - t0;
+        if span <= 0.0 {
+            return (0.0, 0.0);
+        }
+        let frames = (self.samples.len() - 1) as f64;
+        ((steps - s0) as f64 / span, span / frames)
+    }
 }
 
 fn ui(world: &mut World) {
@@ -178,15 +209,15 @@ fn controls_panel(world: &mut World, ui: &mut egui::Ui) {
     ui.horizontal_wrapped(|ui| {
         let play = if p.playing { "⏸ pause" } else { "▶ play" };
         let buttons = [
-            (play, PlayCommand::TogglePlay),
-            ("step", PlayCommand::Step),
-            ("phase", PlayCommand::Phase),
-            ("layer", PlayCommand::Layer),
-            ("to end", PlayCommand::ToEnd),
-            ("restart", PlayCommand::Restart),
+            (play, PlayCommand::TogglePlay, "run the automaton at the speed below, or stop it"),
+            ("step", PlayCommand::Step, "one time step: all six phases once; past the automaton, one refinement pass or connect round"),
+            ("phase", PlayCommand::Phase, "only the next phase of the time step, to see what each does"),
+            ("layer", PlayCommand::Layer, "every remaining step of the active layer"),
+            ("to end", PlayCommand::ToEnd, "every remaining stage, as fast as it goes"),
+            ("restart", PlayCommand::Restart, "start the run over from loading the model"),
         ];
-        for (label, command) in buttons {
-            if ui.button(label).clicked() {
+        for (label, command, tip) in buttons {
+            if ui.button(label).on_hover_text(tip).clicked() {
                 p.command(command);
             }
         }
@@ -201,10 +232,19 @@ fn controls_panel(world: &mut World, ui: &mut egui::Ui) {
             egui::Slider::new(&mut rate, 1.0..=2000.0)
                 .logarithmic(true)
                 .suffix(" steps/s"),
-        );
-        ui.checkbox(&mut flat_out, "max");
+        )
+        .on_hover_text("time steps per second while playing; a slow frame runs several");
+        ui.checkbox(&mut flat_out, "max")
+            .on_hover_text("as many steps as fit in each frame");
     });
     p.steps_per_second = if flat_out { None } else { Some(rate) };
+    let now = world.resource::<Time>().elapsed_secs_f64();
+    let steps = world.get_resource::<CaClock>().map_or(0, |c| c.total_steps);
+    let (real, frame) = world.resource_mut::<MeasuredRate>().record(now, steps);
+    ui.small(format!(
+        "running at {real:.0} steps/s, {:.0} ms a frame",
+        frame * 1e3
+    ));
     let keys: Vec<String> = SHORTCUTS
         .iter()
         .map(|(_, k, c)| format!("{k}: {c:?}"))
@@ -250,9 +290,11 @@ fn view_panel(world: &mut World, ui: &mut egui::Ui) {
         .selected_text(view.color_mode.label())
         .show_ui(ui, |ui| {
             for m in ColorMode::ALL {
-                ui.selectable_value(&mut view.color_mode, m, m.label());
+                ui.selectable_value(&mut view.color_mode, m, m.label())
+                    .on_hover_text(m.legend());
             }
         });
+    ui.small(view.color_mode.legend());
     let (mut kind, mut k) = match view.slice {
         Slice::All => (0, layers - 1),
         Slice::UpTo(k) => (1, k),
@@ -275,11 +317,20 @@ fn view_panel(world: &mut World, ui: &mut egui::Ui) {
         &mut view.follow_layer,
         "while optimizing, hide the layers above the active one",
     );
-    ui.checkbox(&mut view.show_arrows, "best-merge arrows (phase 1)");
-    ui.checkbox(&mut view.show_changes, "outline what the last step made");
-    ui.checkbox(&mut view.show_weak_points, "outline weak points");
-    ui.checkbox(&mut view.show_weak_joints, "outline the most loaded joints");
-    ui.checkbox(&mut view.show_source, "source mesh overlay");
+    ui.checkbox(&mut view.show_arrows, "best-merge arrows (phase 1)")
+        .on_hover_text("an arrow from each active brick to the neighbour it picked to merge with");
+    ui.checkbox(&mut view.show_changes, "outline what the last step made")
+        .on_hover_text(
+            "white outlines on the bricks the last step merged or split, until the next step",
+        );
+    ui.checkbox(&mut view.show_weak_points, "outline weak points")
+        .on_hover_text("bricks whose removal would split the sculpture in two (after connect)");
+    ui.checkbox(&mut view.show_weak_joints, "outline the most loaded joints")
+        .on_hover_text(
+            "the bricks above the joints that use most of their clutch: yellow, or red past it",
+        );
+    ui.checkbox(&mut view.show_source, "source mesh overlay")
+        .on_hover_text("the model the sculpture was made from, drawn over the bricks");
     let current = view.voxel_stage.map_or("bricks", |s| s.label());
     egui::ComboBox::from_label("show")
         .selected_text(current)
@@ -329,18 +380,28 @@ fn inspector_panel(world: &mut World, ui: &mut egui::Ui) {
     };
     let t = brick_terms(&grid, &brick);
     let w = settings.config.optimizer.weights;
+    ui.label("its energy (the seed's Definition 6): count × weight, summed; the probe picks the merge whose brick has the lowest");
     egui::Grid::new("energy").striped(true).show(ui, |ui| {
-        for (name, n, weight) in t.weighted(&w) {
-            ui.label(name);
+        for header in ["term", "count", "weight", "cost"] {
+            ui.strong(header);
+        }
+        ui.end_row();
+        for ((name, n, weight), meaning) in t.weighted(&w).into_iter().zip(EnergyTerms::MEANINGS) {
+            ui.label(name).on_hover_text(meaning);
             ui.label(n.to_string());
+            ui.label(format!("{weight:+}"));
             ui.label(format!("{:+}", n as f64 * weight));
             ui.end_row();
         }
-        ui.label("total");
+        ui.strong("total");
         ui.label("");
-        ui.label(format!("{:+}", t.total(&w)));
+        ui.label("");
+        ui.strong(format!("{:+}", t.total(&w)));
         ui.end_row();
     });
+    for ((name, _, _), meaning) in t.weighted(&w).into_iter().zip(EnergyTerms::MEANINGS) {
+        ui.small(format!("{name}: {meaning}"));
+    }
     ui.label(format!("vertical neighbours: {}", t.num_conn_bricks));
 }
 
@@ -486,4 +547,23 @@ fn build_panel(world: &mut World, ui: &mut egui::Ui) {
             world.resource_mut::<ConfigEditor>().saved_note = Some(note);
         }
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_measured_rate_is_steps_over_the_last_second() {
+        let mut rate = MeasuredRate::default();
+        // 10 frames a second, 3 steps a frame.
+        let mut last = (0.0, 0.0);
+        for frame in 0..30 {
+            last = rate.record(frame as f64 * 0.1, frame * 3);
+        }
+        assert!((last.0 - 30.0).abs() < 1e-9, "{last:?}");
+        assert!((last.1 - 0.1).abs() < 1e-9, "{last:?}");
+        // A restart starts the count over.
+        assert_eq!(rate.record(3.0, 0), (0.0, 0.0));
+    }
 }

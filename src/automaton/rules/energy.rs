@@ -31,6 +31,17 @@ pub struct EnergyTerms {
 }
 
 impl EnergyTerms {
+    /// One plain sentence per term, in `weighted`'s order: what the viewer's
+    /// inspector says beside the numbers.
+    pub const MEANINGS: [&'static str; 6] = [
+        "1 for the brick: a positive weight makes fewer, larger bricks better",
+        "bricks above or below whose long side crosses this one's: a negative weight rewards crossing, as in masonry",
+        "units of outline shared with a brick above or below, a seam through both layers (weight 0 by default, as in the seed)",
+        "distinct bricks above and below: a negative weight rewards tying the layers together",
+        "studs of area of those bricks: a negative weight rewards large neighbours",
+        "distinct colours among those bricks",
+    ];
+
     /// Each term as (the seed's name, count, weight), in Definition 6's order:
     /// what every table and the inspector show.
     pub fn weighted(&self, w: &EnergyWeights) -> [(&'static str, u32, f64); 6] {

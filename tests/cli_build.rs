@@ -266,6 +266,15 @@ fn bad_bench_and_view_arguments_fail_cleanly() {
         assert!(err.contains("--screenshot writes PNG"), "{err}");
         let o = legolizer(&["view", "no/such/model.obj"]);
         assert!(String::from_utf8_lossy(&o.stderr).contains("no such file"));
+        // The viewer cuts the library down as build does, and refuses
+        // what build refuses, before any window opens.
+        let o = legolizer(&["view", &asset("heart.obj"), "--bricks", "1x1,1x7"]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        assert!(
+            err.contains("--bricks: the library has no 1x7 brick"),
+            "{err}"
+        );
     }
 }
 

@@ -8,6 +8,7 @@
 
 mod analyze;
 mod bench;
+mod brick_sizes;
 mod build;
 mod error;
 #[cfg(feature = "viewer")]

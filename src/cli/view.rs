@@ -1,5 +1,6 @@
 //! `legolizer view`: the live viewer.
 
+use super::brick_sizes::restrict_library;
 use super::{CliError, Outcome, Overrides};
 use crate::viewer::{ViewerOptions, run};
 use clap::Args;
@@ -27,6 +28,10 @@ pub struct ViewArgs {
     /// Frames to run before the screenshot.
     #[arg(long, default_value_t = 120)]
     pub frames: u32,
+    /// Use only these brick sizes of the library, e.g. `1x1,1x2`, as
+    /// `build --bricks` does.
+    #[arg(long, value_delimiter = ',')]
+    pub bricks: Option<Vec<String>>,
     #[command(flatten)]
     pub overrides: Overrides,
 }
@@ -61,7 +66,10 @@ pub(super) fn view(args: &ViewArgs) -> Result<Outcome, CliError> {
             "name it something.png",
         ));
     }
-    let settings = args.overrides.settings()?;
+    let mut settings = args.overrides.settings()?;
+    if let Some(labels) = &args.bricks {
+        restrict_library(&mut settings, labels)?;
+    }
     let code = run(ViewerOptions {
         input,
         settings,

@@ -17,7 +17,7 @@ mod score_phase;
 mod step_stats;
 
 pub use advance_phase::next_layer;
-pub use step_stats::StepStats;
+pub use step_stats::{LayerTrace, StepStats};
 
 use crate::brick::{Brick, Occupancy};
 use crate::config::{BrickLibrary, OptimizerConfig};
@@ -129,7 +129,8 @@ pub(crate) fn plugin(app: &mut App) {
         .init_resource::<PhaseGate>()
         .init_resource::<LayerBest>()
         .init_resource::<Clusters>()
-        .init_resource::<StepStats>();
+        .init_resource::<StepStats>()
+        .init_resource::<LayerTrace>();
     for pair in CaPhase::ORDER.windows(2) {
         app.configure_sets(CaStep, pair[1].after(pair[0]));
     }

@@ -2,7 +2,7 @@
 
 use super::ecs_grid::{BrickQuery, EcsGrid, brick_of};
 use super::rules::energy::brick_energy;
-use super::{CaClock, CaConfig, CaPhase, CaStep, LayerBest, StepStats};
+use super::{CaClock, CaConfig, CaPhase, CaStep, LayerBest, LayerTrace, StepStats};
 use crate::brick::{ActiveLayer, Occupancy};
 use bevy::prelude::*;
 
@@ -18,6 +18,7 @@ fn score(
     mut clock: ResMut<CaClock>,
     mut best: ResMut<LayerBest>,
     mut stats: ResMut<StepStats>,
+    mut trace: ResMut<LayerTrace>,
 ) {
     let grid = EcsGrid {
         occupancy: &occupancy,
@@ -44,4 +45,9 @@ fn score(
             .collect();
     }
     stats.best_cost = best.cost;
+    if trace.layer != clock.layer || clock.step == 0 {
+        trace.layer = clock.layer;
+        trace.costs.clear();
+    }
+    trace.costs.push([cost, best.cost]);
 }

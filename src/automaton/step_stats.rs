@@ -32,6 +32,17 @@ pub struct StepStats {
     pub finished: bool,
 }
 
+/// The active layer's cost after each of its time steps, with the best so
+/// far: one point a step, however many steps a frame runs, so a chart of it
+/// shows the optimization of one layer and not the sizes of several.
+#[derive(Resource, Debug, Clone, Default)]
+pub struct LayerTrace {
+    /// The layer traced.
+    pub layer: i32,
+    /// (cost, best cost so far), one a step of that layer.
+    pub costs: Vec<[f64; 2]>,
+}
+
 impl StepStats {
     /// What `phase` did in the last time step, with its numbers. Layers are
     /// counted from 1, as the viewer shows them.

@@ -1,7 +1,8 @@
-//! What the live charts plot: the active layer's cost over time steps, the
-//! number of connected components over the run.
+//! What the components chart plots: the number of connected pieces over
+//! the whole run, one point at each layer's end and at every refinement
+//! pass, connect round and stability repair, each stage its own line.
 
-use crate::automaton::{CaClock, StepStats};
+use crate::automaton::CaClock;
 use crate::brick::world_layout;
 use crate::connectivity::brick_components;
 use crate::pipeline::PipelineState;
@@ -9,13 +10,12 @@ use bevy::prelude::*;
 
 #[derive(Resource, Debug, Clone, Default)]
 pub struct History {
-    /// (total time step, layer cost).
-    pub cost: Vec<[f64; 2]>,
-    /// (total time step, components), sampled at each layer's end and each
-    /// refinement or connect frame.
-    pub components: Vec<[f64; 2]>,
-    last_step: u64,
+    /// (stage, pieces) in the order they were taken: the chart's x axis is
+    /// this order, so every refine pass and connect round gets its own
+    /// place instead of sharing the automaton's last step.
+    pub components: Vec<(PipelineState, usize)>,
     last_layer: i32,
+    last_steps: u64,
 }
 
 pub(super) fn plugin(app: &mut App) {
@@ -27,31 +27,21 @@ fn record(world: &mut World) {
         return;
     };
     let state = *world.resource::<State<PipelineState>>().get();
-    let cost = world.resource::<StepStats>().layer_cost;
     let mut history = world.resource_mut::<History>();
-    if clock.total_steps < history.last_step {
+    if clock.total_steps < history.last_steps {
         *history = History::default(); // a restart
     }
-    let stepped = clock.total_steps > history.last_step;
     let new_layer = clock.layer != history.last_layer;
-    if stepped {
-        history.cost.push([clock.total_steps as f64, cost]);
-    }
-    history.last_step = clock.total_steps;
     history.last_layer = clock.layer;
+    history.last_steps = clock.total_steps;
     let sample = (new_layer && state == PipelineState::Optimize)
-        || (matches!(state, PipelineState::Refine | PipelineState::Connect)
-            && bricks_changed(world));
+        || (matches!(
+            state,
+            PipelineState::Refine | PipelineState::Connect | PipelineState::Stability
+        ) && bricks_changed(world));
     if sample && world.contains_resource::<crate::brick::Occupancy>() {
         let n = brick_components(&world_layout(world).layout()).count();
-        // Refine and connect frames do not advance the step count; a
-        // nudge keeps their points in order along the axis.
-        let t =
-            clock.total_steps as f64 + world.resource::<History>().components.len() as f64 * 1e-3;
-        world
-            .resource_mut::<History>()
-            .components
-            .push([t, n as f64]);
+        world.resource_mut::<History>().components.push((state, n));
     }
 }
 

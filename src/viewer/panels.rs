@@ -9,7 +9,7 @@ use super::playback::{PlayCommand, Playback, SHORTCUTS};
 use super::view::{Selected, Slice, ViewSettings, VoxelStageView};
 use crate::automaton::ecs_grid::{EcsGrid, brick_of};
 use crate::automaton::rules::energy::{EnergyTerms, brick_terms};
-use crate::automaton::{CaClock, CaConfig, CaPhase, StepStats};
+use crate::automaton::{CaClock, CaConfig, CaPhase, LayerTrace, StepStats};
 use crate::brick::{BrickColor, BrickDims, GridPos, MergeFails, Occupancy};
 use crate::connect::ConnectReport;
 use crate::instruct::BuildPlan;
@@ -406,16 +406,58 @@ fn inspector_panel(world: &mut World, ui: &mut egui::Ui) {
 }
 
 fn charts_panel(world: &mut World, ui: &mut egui::Ui) {
-    use egui_plot::{Bar, BarChart, Line, Plot};
+    use egui_plot::{Bar, BarChart, Legend, Line, Plot};
     let history = world.resource::<History>().clone();
-    ui.strong("layer cost over time steps");
-    Plot::new("cost").height(120.0).show(ui, |p| {
-        p.line(Line::new("cost", history.cost.clone()));
-    });
-    ui.strong("connected components");
-    Plot::new("components").height(100.0).show(ui, |p| {
-        p.line(Line::new("components", history.components.clone()));
-    });
+    let trace = world.resource::<LayerTrace>().clone();
+    ui.strong(format!(
+        "layer {} cost by time step",
+        trace.layer.max(0) + 1
+    ))
+    .on_hover_text("the active layer's energy after each step; the best is what the layer keeps");
+    let cost: Vec<[f64; 2]> = trace
+        .costs
+        .iter()
+        .enumerate()
+        .map(|(i, c)| [i as f64 + 1.0, c[0]])
+        .collect();
+    let best: Vec<[f64; 2]> = trace
+        .costs
+        .iter()
+        .enumerate()
+        .map(|(i, c)| [i as f64 + 1.0, c[1]])
+        .collect();
+    Plot::new("cost")
+        .height(120.0)
+        .legend(Legend::default())
+        .show(ui, |p| {
+            p.line(Line::new("cost", cost));
+            p.line(Line::new("best so far", best));
+        });
+    ui.strong("connected pieces over the run").on_hover_text(
+        "one point at each layer's end and at each refine pass, connect round and repair",
+    );
+    Plot::new("components")
+        .height(100.0)
+        .legend(Legend::default())
+        .show(ui, |p| {
+            for (stage, name) in [
+                (PipelineState::Optimize, "optimize (layer ends)"),
+                (PipelineState::Refine, "refine passes"),
+                (PipelineState::Connect, "connect rounds"),
+                (PipelineState::Stability, "stability repairs"),
+            ] {
+                let points: Vec<[f64; 2]> = history
+                    .components
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, (s, _))| *s == stage)
+                    .map(|(i, &(_, n))| [i as f64, n as f64])
+                    .collect();
+                if !points.is_empty() {
+                    p.line(Line::new(name, points));
+                }
+            }
+        });
     ui.strong("bricks per type (used / owned)");
     let library = world.resource::<PipelineRequest>().settings.library.clone();
     let mut used = vec![0u32; library.types.len()];
@@ -443,12 +485,37 @@ fn charts_panel(world: &mut World, ui: &mut egui::Ui) {
             )
         })
         .collect();
-    Plot::new("types").height(120.0).show(ui, |p| {
-        p.bar_chart(BarChart::new("used", bars).width(0.3));
-        p.bar_chart(BarChart::new("owned", owned));
-    });
+    Plot::new("types")
+        .height(120.0)
+        .legend(Legend::default())
+        .show(ui, |p| {
+            p.bar_chart(BarChart::new("used", bars).width(0.3));
+            p.bar_chart(BarChart::new("owned", owned));
+        });
     let labels: Vec<String> = library.types.iter().map(|t| t.label()).collect();
     ui.small(format!("types left to right: {}", labels.join(", ")));
+    egui::Grid::new("stock").striped(true).show(ui, |ui| {
+        for header in ["type", "used", "owned", "short"] {
+            ui.strong(header);
+        }
+        ui.end_row();
+        for (i, t) in library.types.iter().enumerate() {
+            if used[i] == 0 {
+                continue;
+            }
+            let owned = library.owned_total(i as u8);
+            ui.label(t.label());
+            ui.label(used[i].to_string());
+            ui.label(owned.map_or("unlimited".into(), |o| o.to_string()));
+            let short = owned.map_or(0, |o| (used[i] as u64).saturating_sub(o as u64));
+            ui.label(if short > 0 {
+                short.to_string()
+            } else {
+                "—".into()
+            });
+            ui.end_row();
+        }
+    });
 }
 
 fn config_panel(world: &mut World, ui: &mut egui::Ui) {

@@ -241,7 +241,7 @@ fn probe_picks_the_lowest_energy_merge() {
     // Left merge: 1x2 over {1x1, 1x2}: 2 bricks, area 3, dirAltern 0.
     // Right merge: 1x2 over the 1x2 only: 1 brick, area 2.
     assert_eq!(
-        best_merge(&g, key, &cell, &lib, &w, || &mut rng),
+        best_merge(&g, &cell, &lib, &w, || &mut rng),
         Some(IVec3::new(0, 1, 0))
     );
     // With the left neighbour red and the cell blue, only the right is possible.
@@ -251,13 +251,13 @@ fn probe_picks_the_lowest_energy_merge() {
     let key = g.insert(b([1, 1, 0], [1, 1, 1], BLUE));
     let cell = g.brick(key);
     assert_eq!(
-        best_merge(&g, key, &cell, &lib, &w, || &mut rng),
+        best_merge(&g, &cell, &lib, &w, || &mut rng),
         Some(IVec3::new(2, 1, 0))
     );
     // Red on both sides: nothing is possible.
     g.remove(g.key_at(IVec3::new(2, 1, 0)).unwrap());
     g.insert(b([2, 1, 0], [1, 1, 1], RED));
-    assert_eq!(best_merge(&g, key, &cell, &lib, &w, || &mut rng), None);
+    assert_eq!(best_merge(&g, &cell, &lib, &w, || &mut rng), None);
 }
 
 #[test]
@@ -310,4 +310,63 @@ fn bricks_split_only_past_the_fail_limit_and_with_their_probability() {
     let bricks = g.layout().bricks;
     assert_eq!(bricks.len(), 4);
     assert!(bricks.iter().all(|b| b.dims == UVec3::ONE));
+}
+
+#[test]
+fn the_probe_candidates_say_what_each_neighbour_offers() {
+    use legolizer::automaton::rules::probe::{Candidate, NoMerge, candidates};
+    let lib = library();
+    let w = Settings::embedded_default().config.optimizer.weights;
+    // The layout of `probe_picks_the_lowest_energy_merge`, with a 1x6 added
+    // beyond the right neighbour's row at z = 1 to refuse a size.
+    let mut g = grid(vec![
+        b([0, 1, 0], [1, 1, 1], W),
+        b([1, 1, 0], [1, 1, 1], W),
+        b([2, 1, 0], [1, 1, 1], W),
+        b([0, 0, 0], [1, 1, 1], W),
+        b([1, 0, 0], [2, 1, 1], W),
+        b([1, 1, 1], [1, 1, 6], W),
+    ]);
+    let key = g.key_at(IVec3::new(1, 1, 0)).unwrap();
+    let cell = g.brick(key);
+    let found: Vec<Candidate> = candidates(&g, &cell, &lib, &w).collect();
+    // Weights 7 a brick, −4 a brick below, −1 a stud below, nothing above:
+    // left, a 1x2 over the 1x1 and the 1x2, 7 − 8 − 3 = −4; right, a 1x2
+    // over the 1x2 alone, 7 − 4 − 2 = +1; −z is outside the grid; +z is
+    // the 1x6, and a 1x7 is no library size.
+    let expected = vec![
+        Candidate {
+            probe: IVec3::new(0, 1, 0),
+            merge: Ok((b([0, 1, 0], [2, 1, 1], W), -4.0)),
+        },
+        Candidate {
+            probe: IVec3::new(1, 1, -1),
+            merge: Err(NoMerge::Empty),
+        },
+        Candidate {
+            probe: IVec3::new(2, 1, 0),
+            merge: Ok((b([1, 1, 0], [2, 1, 1], W), 1.0)),
+        },
+        Candidate {
+            probe: IVec3::new(1, 1, 1),
+            merge: Err(NoMerge::Refused(MergeFailure::NotInLibrary)),
+        },
+    ];
+    assert_eq!(found, expected);
+    // The probe phase takes the lowest of them.
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(1);
+    assert_eq!(
+        best_merge(&g, &cell, &lib, &w, || &mut rng),
+        Some(IVec3::new(0, 1, 0))
+    );
+    // A red neighbour beside a blue cell is refused for its colour.
+    g.remove(g.key_at(IVec3::new(0, 1, 0)).unwrap());
+    g.insert(b([0, 1, 0], [1, 1, 1], RED));
+    g.remove(key);
+    g.insert(b([1, 1, 0], [1, 1, 1], BLUE));
+    let cell = g.brick(g.key_at(IVec3::new(1, 1, 0)).unwrap());
+    assert_eq!(
+        candidates(&g, &cell, &lib, &w).next().map(|c| c.merge),
+        Some(Err(NoMerge::Refused(MergeFailure::ColorClash)))
+    );
 }

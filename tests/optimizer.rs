@@ -236,7 +236,7 @@ fn the_phase_summaries_of_a_step_are_what_the_rules_give() {
         .map(|key| {
             let cell = index.brick(key);
             let rng = || cell_rng(opt.seed, 0, 0, cell.pos, Purpose::TieBreak);
-            let best = best_merge(&index, key, &cell, &library, &opt.weights, rng);
+            let best = best_merge(&index, &cell, &library, &opt.weights, rng);
             CellChoice {
                 key,
                 pivot: cell.pos,

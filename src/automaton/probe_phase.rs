@@ -18,7 +18,6 @@ type Cells<'w, 's> = Query<
     'w,
     's,
     (
-        Entity,
         &'static GridPos,
         &'static BrickDims,
         &'static BrickColor,
@@ -40,30 +39,25 @@ fn probe(
         bricks: &bricks,
     };
     let opt = &config.optimizer;
-    let choose = |(entity, pos, dims, color, mut best): (
-        Entity,
-        &GridPos,
-        &BrickDims,
-        &BrickColor,
-        Mut<BestMerge>,
-    )| {
-        let cell = brick_of(pos, dims, color);
-        let rng = || {
-            cell_rng(
-                opt.seed,
-                clock.layer,
-                clock.step,
-                cell.pos,
-                Purpose::TieBreak,
-            )
+    let choose =
+        |(pos, dims, color, mut best): (&GridPos, &BrickDims, &BrickColor, Mut<BestMerge>)| {
+            let cell = brick_of(pos, dims, color);
+            let rng = || {
+                cell_rng(
+                    opt.seed,
+                    clock.layer,
+                    clock.step,
+                    cell.pos,
+                    Purpose::TieBreak,
+                )
+            };
+            best.0 = best_merge(&grid, &cell, &config.library, &opt.weights, rng);
         };
-        best.0 = best_merge(&grid, entity, &cell, &config.library, &opt.weights, rng);
-    };
     if opt.parallel_probe {
         cells.par_iter_mut().for_each(choose);
     } else {
         cells.iter_mut().for_each(choose);
     }
-    stats.picked = cells.iter().filter(|c| c.4.0.is_some()).count();
+    stats.picked = cells.iter().filter(|c| c.3.0.is_some()).count();
     stats.found_none = cells.iter().count() - stats.picked;
 }

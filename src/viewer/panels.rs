@@ -9,8 +9,10 @@ use super::playback::{PlayCommand, Playback, SHORTCUTS};
 use super::view::{Selected, Slice, ViewSettings, VoxelStageView};
 use crate::automaton::ecs_grid::{EcsGrid, brick_of};
 use crate::automaton::rules::energy::{EnergyTerms, brick_terms};
+use crate::automaton::rules::merge_rule::MergeFailure;
+use crate::automaton::rules::probe::{NoMerge, candidates};
 use crate::automaton::{CaClock, CaConfig, CaPhase, LayerTrace, StepStats};
-use crate::brick::{BrickColor, BrickDims, GridPos, MergeFails, Occupancy};
+use crate::brick::{BestMerge, BrickColor, BrickDims, GridPos, MergeFails, Occupancy};
 use crate::connect::ConnectReport;
 use crate::instruct::BuildPlan;
 use crate::pipeline::{PipelineFailure, PipelineRequest, PipelineState, restart};
@@ -402,6 +404,45 @@ fn inspector_panel(world: &mut World, ui: &mut egui::Ui) {
     for ((name, _, _), meaning) in t.weighted(&w).into_iter().zip(EnergyTerms::MEANINGS) {
         ui.small(format!("{name}: {meaning}"));
     }
+    // Phase 1's choice for this brick: every probe and what it offered.
+    let chosen = world.get::<BestMerge>(entity).and_then(|b| b.0);
+    ui.strong("phase 1: the merges it could make");
+    egui::Grid::new("candidates").striped(true).show(ui, |ui| {
+        for header in ["probe", "merged", "energy", ""] {
+            ui.strong(header);
+        }
+        ui.end_row();
+        let library = &settings.library;
+        for c in candidates(&grid, &brick, library, &w) {
+            let d = c.probe - brick.pos;
+            ui.label(format!("({}, {}, {})", d.x, d.y, d.z));
+            match c.merge {
+                Ok((merged, energy)) => {
+                    let label = library
+                        .find(merged.dims)
+                        .map_or("?".into(), |t| library.get(t).label());
+                    ui.label(label);
+                    ui.label(format!("{energy:+}"));
+                }
+                Err(why) => {
+                    ui.label(match why {
+                        NoMerge::Empty => "no brick there",
+                        NoMerge::Refused(MergeFailure::PositionMismatch) => "no whole face shared",
+                        NoMerge::Refused(MergeFailure::NotInLibrary) => "size not in the library",
+                        NoMerge::Refused(MergeFailure::ColorClash) => "colours differ",
+                    });
+                    ui.label("");
+                }
+            }
+            ui.label(if chosen == Some(c.probe) {
+                "◀ chosen"
+            } else {
+                ""
+            });
+            ui.end_row();
+        }
+    });
+    ui.small("probes are offsets from the brick's pivot; the lowest energy wins, ties at random (the last probe phase's pick is marked)");
     ui.label(format!("vertical neighbours: {}", t.num_conn_bricks));
 }
 

@@ -8,7 +8,7 @@
 //! fifth probe looks straight down, for the vertical merge of Definition 4.
 
 use super::energy::brick_energy;
-use super::merge_rule::try_merge;
+use super::merge_rule::{MergeFailure, try_merge};
 use crate::brick::{Brick, BrickGrid};
 use crate::config::{BrickLibrary, EnergyWeights};
 use glam::IVec3;
@@ -27,41 +27,73 @@ pub fn probe_voxels(c: &Brick, vertical: bool) -> impl Iterator<Item = IVec3> {
     probes.into_iter().take(if vertical { 5 } else { 4 })
 }
 
+/// What one probe found: the merge it offers with its energy, or why it
+/// offers none. The probe phase takes the best; the viewer's inspector
+/// lists them all, so a class sees why a merge was chosen.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Candidate {
+    /// The voxel probed.
+    pub probe: IVec3,
+    /// The merged brick and its energy, or why there is none.
+    pub merge: Result<(Brick, f64), NoMerge>,
+}
+
+/// Why a probe offers no merge.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NoMerge {
+    /// No brick there (outside the model, or empty).
+    Empty,
+    /// A brick the merge rule refuses.
+    Refused(MergeFailure),
+}
+
+/// Every probe of `cell` and what it offers, in probe order, computed as
+/// the iterator is walked (the probe phase allocates nothing for it).
+pub fn candidates<'a, G: BrickGrid>(
+    grid: &'a G,
+    cell: &'a Brick,
+    library: &'a BrickLibrary,
+    weights: &'a EnergyWeights,
+) -> impl Iterator<Item = Candidate> + 'a {
+    let vertical = library.max_height() > 1;
+    probe_voxels(cell, vertical).map(move |probe| {
+        // Every probe lies outside the cell, so the brick there is another.
+        let merge = match grid.brick_at(probe) {
+            None => Err(NoMerge::Empty),
+            Some((_, other)) => try_merge(cell, &other, library)
+                .map(|merged| (merged, brick_energy(grid, &merged, weights)))
+                .map_err(NoMerge::Refused),
+        };
+        Candidate { probe, merge }
+    })
+}
+
 /// The probe voxel of the best merge for `cell`, or `None` when it cannot
 /// merge with anything. Equal energies are broken at random, from the
 /// stream `rng` makes: only then, since seeding one costs more than most
 /// probes.
 pub fn best_merge<G: BrickGrid, R: Rng>(
     grid: &G,
-    key: G::Key,
     cell: &Brick,
     library: &BrickLibrary,
     weights: &EnergyWeights,
     rng: impl FnOnce() -> R,
 ) -> Option<IVec3> {
-    let vertical = library.max_height() > 1;
     // At most five probes tie; kept on the stack (this runs for every cell
     // of every time step).
     let mut best = [IVec3::ZERO; 5];
     let mut ties = 0;
     let mut best_energy = f64::INFINITY;
-    for probe in probe_voxels(cell, vertical) {
-        let Some((k, other)) = grid.brick_at(probe) else {
+    for c in candidates(grid, cell, library, weights) {
+        let Ok((_, e)) = c.merge else {
             continue;
         };
-        if k == key {
-            continue;
-        }
-        let Ok(merged) = try_merge(cell, &other, library) else {
-            continue;
-        };
-        let e = brick_energy(grid, &merged, weights);
         if e < best_energy {
             best_energy = e;
-            best[0] = probe;
+            best[0] = c.probe;
             ties = 1;
         } else if e == best_energy {
-            best[ties] = probe;
+            best[ties] = c.probe;
             ties += 1;
         }
     }

@@ -236,6 +236,12 @@ pub fn parse_palette(path: &Path, source: &str) -> Result<LegoPalette, ConfigErr
     check_palette(file, path, source)
 }
 
+/// The pipeline config in `text`, without the files it names or the
+/// semantic checks: what an edit of a config file's text must still read as.
+pub(crate) fn parse_pipeline(text: &str) -> Option<PipelineConfig> {
+    implicit_some().from_str(text).ok()
+}
+
 /// RON that reads `x` where an `Option` is expected as `Some(x)`.
 pub(crate) fn implicit_some() -> ron::Options {
     ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)

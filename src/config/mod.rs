@@ -10,6 +10,7 @@ mod load;
 mod physics;
 mod schema;
 mod validate;
+pub(crate) use load::parse_pipeline;
 pub(crate) use validate::resolution_problem;
 
 pub use error::ConfigError;

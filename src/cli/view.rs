@@ -36,14 +36,9 @@ pub struct ViewArgs {
     pub overrides: Overrides,
 }
 
-/// The red heart in `assets/`, found from the working directory or the crate.
+/// The red heart in the shipped samples.
 fn default_model() -> PathBuf {
-    let local = PathBuf::from("assets/models/heart-red.obj");
-    if local.exists() {
-        local
-    } else {
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/models/heart-red.obj")
-    }
+    crate::viewer::samples_dir().join("heart-red.obj")
 }
 
 pub(super) fn view(args: &ViewArgs) -> Result<Outcome, CliError> {

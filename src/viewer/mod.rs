@@ -11,6 +11,7 @@ mod config_edit;
 mod export;
 mod history;
 mod hot_reload;
+mod info;
 mod overlays;
 mod panels;
 mod picking;
@@ -21,6 +22,7 @@ mod source_mesh;
 mod view;
 mod voxel_view;
 
+pub use info::samples_dir;
 pub use playback::{PlayCommand, Playback};
 
 use crate::config::Settings;

@@ -75,6 +75,7 @@ fn ui(world: &mut World) {
         .show(&mut root, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
                 stage_panel(world, ui);
+                super::info::info_panel(world, ui);
                 ui.separator();
                 controls_panel(world, ui);
                 ui.separator();

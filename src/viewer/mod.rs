@@ -17,6 +17,7 @@ mod panels;
 mod picking;
 mod playback;
 mod render;
+mod run_summary;
 mod screenshot;
 mod source_mesh;
 mod view;
@@ -76,6 +77,7 @@ pub fn run(options: ViewerOptions) -> ExitCode {
         overlays::plugin,
         history::plugin,
         panels::plugin,
+        run_summary::plugin,
         hot_reload::plugin,
         voxel_view::plugin,
         source_mesh::plugin,

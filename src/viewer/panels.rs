@@ -6,6 +6,7 @@ use super::config_edit::{ConfigEditor, save};
 use super::history::History;
 use super::hot_reload::WatchedConfig;
 use super::playback::{PlayCommand, Playback, SHORTCUTS};
+use super::run_summary::RunSummaries;
 use super::view::{Selected, Slice, ViewSettings, VoxelStageView};
 use crate::automaton::ecs_grid::{EcsGrid, brick_of};
 use crate::automaton::rules::energy::{EnergyTerms, brick_terms};
@@ -204,6 +205,9 @@ fn stage_panel(world: &mut World, ui: &mut egui::Ui) {
             egui::Color32::LIGHT_RED
         };
         ui.colored_label(color, plan.diagnosis.summary());
+        for line in world.resource::<RunSummaries>().lines() {
+            ui.small(line);
+        }
     }
 }
 

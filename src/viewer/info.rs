@@ -2,6 +2,7 @@
 //! automaton works, three things to try (one click each), and the shipped
 //! sample models and pressure tests to open.
 
+use super::config_edit::ConfigEditor;
 use super::playback::Playback;
 use crate::automaton::CaPhase;
 use crate::pipeline::{PipelineRequest, restart};
@@ -122,6 +123,8 @@ pub(super) fn info_panel(world: &mut World, ui: &mut egui::Ui) {
                 let mut playback = world.resource_mut::<Playback>();
                 playback.playing = playing;
                 playback.next_phase = CaPhase::ORDER[0];
+                // The config panel edits what now runs.
+                world.resource_mut::<ConfigEditor>().draft = request.settings.clone();
                 restart(world, request);
             }
         });

@@ -71,6 +71,7 @@ fn ui(world: &mut World) {
             .layer_id(egui::LayerId::background())
             .max_rect(ctx.viewport_rect()),
     );
+    egui::Panel::bottom("status").show(&mut root, |ui| status_line(world, ui));
     egui::Panel::left("run")
         .default_size(290.0)
         .show(&mut root, |ui| {
@@ -96,6 +97,31 @@ fn ui(world: &mut World) {
                 build_panel(world, ui);
             });
         });
+}
+
+/// Always in view: a config that failed to load or save, where the last
+/// save or export went, and whether the panel holds edits not yet run.
+fn status_line(world: &World, ui: &mut egui::Ui) {
+    let editor = world.resource::<ConfigEditor>();
+    let running = &world.resource::<PipelineRequest>().settings.config;
+    ui.horizontal_wrapped(|ui| {
+        ui.label(egui::RichText::new(stage_line(world)).strong());
+        if let Some(e) = &editor.error {
+            ui.separator();
+            ui.colored_label(egui::Color32::LIGHT_RED, e);
+        }
+        if editor.draft.config != *running {
+            ui.separator();
+            ui.colored_label(
+                egui::Color32::YELLOW,
+                "config edited: press rerun to run it, or save",
+            );
+        }
+        if let Some(note) = &editor.saved_note {
+            ui.separator();
+            ui.label(note);
+        }
+    });
 }
 
 /// A one-line account of where the pipeline is.

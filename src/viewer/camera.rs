@@ -1,6 +1,8 @@
 //! An orbit camera: drag to rotate, right- or middle-drag to pan, scroll to
-//! zoom. It frames each new model.
+//! zoom. It frames each new model, and while the automaton runs with
+//! "follow the active layer" on, rises to each new layer.
 
+use super::view::{ShownSlice, Slice, ViewSettings};
 use crate::brick::Occupancy;
 use crate::pipeline::PipelineRequest;
 use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll};
@@ -14,6 +16,8 @@ pub struct OrbitCamera {
     pub pitch: f32,
     /// Grid dims the camera last framed.
     framed: UVec3,
+    /// The active layer it last rose to.
+    framed_layer: i32,
 }
 
 pub(super) fn plugin(app: &mut App) {
@@ -32,6 +36,7 @@ fn spawn_camera(mut commands: Commands) {
             yaw: 0.8,
             pitch: 0.5,
             framed: UVec3::ZERO,
+            framed_layer: -1,
         },
     ));
     commands.spawn((
@@ -50,6 +55,8 @@ fn spawn_camera(mut commands: Commands) {
 fn frame_model(
     occupancy: Option<Res<Occupancy>>,
     request: Res<PipelineRequest>,
+    view: Res<ViewSettings>,
+    slice: Res<ShownSlice>,
     mut cams: Query<&mut OrbitCamera>,
 ) {
     let Some(occupancy) = occupancy else { return };
@@ -58,9 +65,20 @@ fn frame_model(
     for mut cam in &mut cams {
         if cam.framed != dims {
             cam.framed = dims;
+            cam.framed_layer = -1;
             let size = Vec3::new(dims.x as f32, dims.y as f32 * aspect, dims.z as f32);
             cam.focus = size * 0.5;
             cam.radius = size.length() * 1.3 + 4.0;
+        }
+        // Following the active layer, the view centres on its height; the
+        // user's own pans and turns stay until the next layer.
+        if let Slice::UpTo(layer) = slice.0
+            && view.follow_layer
+            && view.slice == Slice::All
+            && layer != cam.framed_layer
+        {
+            cam.framed_layer = layer;
+            cam.focus.y = (layer as f32 + 0.5) * aspect;
         }
     }
 }

@@ -348,8 +348,9 @@ fn view_panel(world: &mut World, ui: &mut egui::Ui) {
     };
     ui.checkbox(
         &mut view.follow_layer,
-        "while optimizing, hide the layers above the active one",
-    );
+        "follow the active layer while optimizing",
+    )
+    .on_hover_text("hide the layers above the one being optimized and centre the view on it");
     ui.checkbox(&mut view.show_arrows, "best-merge arrows (phase 1)")
         .on_hover_text("an arrow from each active brick to the neighbour it picked to merge with");
     ui.checkbox(&mut view.show_changes, "outline what the last step made")

@@ -66,15 +66,24 @@ pub fn to_ron_file(settings: &Settings) -> String {
 /// Writes the draft to `path` (atomically) after checking it: into the
 /// file's own text where it has every field the panel changed, else (a new
 /// file, or one without them) as a whole new file.
-pub fn save(settings: &Settings, path: &Path) -> Result<(), String> {
-    settings
-        .revalidate("the config panel")
-        .map_err(|e: ConfigError| e.to_string())?;
+pub fn save(settings: &Settings, path: &Path) -> Result<(), SaveError> {
+    settings.revalidate("the config panel")?;
     let text = std::fs::read_to_string(path)
         .ok()
         .and_then(|old| edit_in_place(&old, &settings.config))
         .unwrap_or_else(|| to_ron_file(settings));
-    crate::atomic_write::write_atomic(path, text.as_bytes()).map_err(|e| e.to_string())
+    Ok(crate::atomic_write::write_atomic(path, text.as_bytes())?)
+}
+
+/// Why the panel's config was not saved.
+#[derive(Debug, thiserror::Error)]
+pub enum SaveError {
+    /// The draft breaks a check: nothing is written.
+    #[error(transparent)]
+    Invalid(#[from] ConfigError),
+    /// The file could not be written.
+    #[error(transparent)]
+    Write(#[from] crate::atomic_write::WriteError),
 }
 
 /// The fields the panel edits: their path of keys in the file and their

@@ -639,7 +639,7 @@ fn config_panel(world: &mut World, ui: &mut egui::Ui) {
                         let draft = editor.draft.clone();
                         match save(&draft, path) {
                             Ok(()) => editor.saved_note = Some(format!("saved {}", path.display())),
-                            Err(e) => editor.error = Some(e),
+                            Err(e) => editor.error = Some(e.to_string()),
                         }
                     }
                 });

@@ -629,6 +629,32 @@ fn config_panel(world: &mut World, ui: &mut egui::Ui) {
                 ui.checkbox(&mut c.preprocess.hollow, "hollow");
                 ui.checkbox(&mut c.refine.enabled, "refine");
                 ui.checkbox(&mut c.connect.enabled, "connect");
+                // The library this run draws on, with what the inventory
+                // says you own of each type.
+                let library = &editor.draft.library;
+                egui::CollapsingHeader::new(format!(
+                    "brick library ({} types)",
+                    library.types.len()
+                ))
+                .show(ui, |ui| {
+                    egui::Grid::new("library").striped(true).show(ui, |ui| {
+                        for header in ["type", "part", "owned", "split probability"] {
+                            ui.strong(header);
+                        }
+                        ui.end_row();
+                        for (i, t) in library.types.iter().enumerate() {
+                            ui.label(t.label());
+                            ui.label(&t.part);
+                            ui.label(
+                                library
+                                    .owned_total(i as u8)
+                                    .map_or("unlimited".into(), |n| n.to_string()),
+                            );
+                            ui.label(format!("{}", t.split_probability));
+                            ui.end_row();
+                        }
+                    });
+                });
                 ui.horizontal(|ui| {
                     if ui.button("rerun").clicked() {
                         rerun = editor.validated();

@@ -3,7 +3,7 @@
 
 use super::{PipelineRequest, PipelineState, RunTimes, StepBudget, VoxelData};
 use crate::automaton::ecs_grid::spawn_brick;
-use crate::automaton::{CaClock, CaConfig, CaStep, PhaseGate, StepStats};
+use crate::automaton::{CaClock, CaConfig, CaStep, LayerTrace, PhaseGate, StepStats};
 use crate::brick::{Brick, GridPos, Occupancy, VoxelColors};
 use crate::run_state::reset;
 use bevy::prelude::*;
@@ -17,6 +17,7 @@ pub(super) fn plugin(app: &mut App) {
             reset::<CaClock>,
             reset::<PhaseGate>,
             reset::<StepStats>,
+            reset::<LayerTrace>,
         ),
     )
     .add_systems(OnEnter(PipelineState::Optimize), spawn_unit_bricks)

@@ -601,34 +601,44 @@ fn config_panel(world: &mut World, ui: &mut egui::Ui) {
                 let mut editor = world.resource_mut::<ConfigEditor>();
                 let c = &mut editor.draft.config;
                 egui::Grid::new("config-grid").show(ui, |ui| {
-                    let row = |ui: &mut egui::Ui, name: &str, v: &mut f64| {
-                        ui.label(name);
+                    // Each weight's row says what its term counts.
+                    let row = |ui: &mut egui::Ui, name: &str, v: &mut f64, term: usize| {
+                        ui.label(name).on_hover_text(EnergyTerms::MEANINGS[term]);
                         ui.add(egui::DragValue::new(v).speed(0.1));
                         ui.end_row();
                     };
                     let w = &mut c.optimizer.weights;
-                    row(ui, "W numBricks", &mut w.num_bricks);
-                    row(ui, "W dirAltern", &mut w.dir_altern);
-                    row(ui, "W sameVedge", &mut w.same_vedge);
-                    row(ui, "W numConnBricks", &mut w.num_conn_bricks);
-                    row(ui, "W areaConnBricks", &mut w.area_conn_bricks);
-                    row(ui, "W numDistinctColor", &mut w.num_distinct_color);
-                    ui.label("max iterations");
+                    row(ui, "W numBricks", &mut w.num_bricks, 0);
+                    row(ui, "W dirAltern", &mut w.dir_altern, 1);
+                    row(ui, "W sameVedge", &mut w.same_vedge, 2);
+                    row(ui, "W numConnBricks", &mut w.num_conn_bricks, 3);
+                    row(ui, "W areaConnBricks", &mut w.area_conn_bricks, 4);
+                    row(ui, "W numDistinctColor", &mut w.num_distinct_color, 5);
+                    ui.label("max iterations")
+                        .on_hover_text("time steps per layer");
                     ui.add(egui::DragValue::new(&mut c.optimizer.max_iterations).range(0..=10_000));
                     ui.end_row();
-                    ui.label("merge fail limit");
+                    ui.label("merge fail limit").on_hover_text(
+                        "failed merges after which a brick may split back into 1x1s",
+                    );
                     ui.add(egui::DragValue::new(&mut c.optimizer.merge_fail_limit).range(0..=1000));
                     ui.end_row();
-                    ui.label("seed");
+                    ui.label("seed").on_hover_text(
+                        "the random ties and splits: the same seed gives the same sculpture",
+                    );
                     ui.add(egui::DragValue::new(&mut c.optimizer.seed));
                     ui.end_row();
-                    ui.label("resolution");
+                    ui.label("resolution")
+                        .on_hover_text("voxels along the model's longest axis");
                     ui.add(egui::DragValue::new(&mut c.grid.resolution).range(0..=512));
                     ui.end_row();
                 });
-                ui.checkbox(&mut c.preprocess.hollow, "hollow");
-                ui.checkbox(&mut c.refine.enabled, "refine");
-                ui.checkbox(&mut c.connect.enabled, "connect");
+                ui.checkbox(&mut c.preprocess.hollow, "hollow")
+                    .on_hover_text("keep only a shell of the solid model: fewer bricks inside");
+                ui.checkbox(&mut c.refine.enabled, "refine")
+                    .on_hover_text("the seed's passes after the automaton: split hanging bricks, fill L-shapes, re-merge, fit quantities");
+                ui.checkbox(&mut c.connect.enabled, "connect")
+                    .on_hover_text("join every piece into one, or prove where it cannot be");
                 // The library this run draws on, with what the inventory
                 // says you own of each type.
                 let library = &editor.draft.library;

@@ -20,6 +20,7 @@ mod render;
 mod run_summary;
 mod screenshot;
 mod source_mesh;
+mod step_back;
 mod view;
 mod voxel_view;
 

@@ -248,6 +248,7 @@ fn controls_panel(world: &mut World, ui: &mut egui::Ui) {
             ("layer", PlayCommand::Layer, "every remaining step of the active layer"),
             ("to end", PlayCommand::ToEnd, "every remaining stage, as fast as it goes"),
             ("restart", PlayCommand::Restart, "start the run over from loading the model"),
+            ("back", PlayCommand::Back, "take back the last step run by hand (step or phase), as many as you ran"),
         ];
         for (label, command, tip) in buttons {
             if ui.button(label).on_hover_text(tip).clicked() {

@@ -2,6 +2,7 @@
 //! plain function of the controls and the frame time, tested without a
 //! window; a system carries it out on the world.
 
+use super::step_back::{StepHistory, restore, snapshot};
 use crate::automaton::{CaClock, CaPhase, CaStep, PhaseGate};
 use crate::pipeline::{PipelineHold, PipelineState, StepBudget};
 use bevy::prelude::*;
@@ -16,6 +17,8 @@ pub enum PlayCommand {
     Layer,
     ToEnd,
     Restart,
+    /// Take the last step run by hand back.
+    Back,
 }
 
 /// What to run this frame.
@@ -34,6 +37,8 @@ pub enum Advance {
     Layer,
     /// Start over.
     Restart,
+    /// Put back the automaton as it was before the last step run by hand.
+    Back,
 }
 
 /// The viewer's playback controls.
@@ -122,6 +127,12 @@ impl Playback {
                     self.accumulator = 0.0;
                     Advance::Restart
                 }
+                PlayCommand::Back => {
+                    // A half-run step goes back to its start.
+                    self.playing = false;
+                    self.next_phase = CaPhase::ORDER[0];
+                    Advance::Back
+                }
             };
         }
         if !self.playing || self.mid_step() {
@@ -147,17 +158,19 @@ impl Playback {
 }
 
 /// Keys for every control, as listed in the UI.
-pub const SHORTCUTS: [(KeyCode, &str, PlayCommand); 6] = [
+pub const SHORTCUTS: [(KeyCode, &str, PlayCommand); 7] = [
     (KeyCode::Space, "Space", PlayCommand::TogglePlay),
     (KeyCode::KeyS, "S", PlayCommand::Step),
     (KeyCode::KeyP, "P", PlayCommand::Phase),
     (KeyCode::KeyL, "L", PlayCommand::Layer),
     (KeyCode::KeyE, "E", PlayCommand::ToEnd),
     (KeyCode::KeyR, "R", PlayCommand::Restart),
+    (KeyCode::KeyB, "B", PlayCommand::Back),
 ];
 
 pub(super) fn plugin(app: &mut App) {
     app.init_resource::<Playback>()
+        .init_resource::<StepHistory>()
         .add_systems(PreUpdate, (keyboard, carry_out).chain());
 }
 
@@ -197,6 +210,23 @@ fn carry_out(world: &mut World) {
     {
         world.insert_resource(PipelineHold(false));
     }
+    // Steps run by hand can be taken back; any other run forgets them.
+    let running = optimizing && !world.resource::<CaClock>().finished;
+    match advance {
+        Advance::Steps(1) | Advance::Phase(CaPhase::LayerStart) if running && !playing => {
+            let kept = snapshot(world);
+            world.resource_mut::<StepHistory>().keep(kept);
+        }
+        // The rest of a step kept at its start, or nothing run.
+        Advance::Phase(_) | Advance::FinishStep(_) | Advance::Nothing | Advance::Back
+            if optimizing => {}
+        _ => world.resource_mut::<StepHistory>().0.clear(),
+    }
+    carry_out_rest(world, advance, optimizing);
+}
+
+/// Runs what `advance` asks for, after the history is kept or cleared.
+fn carry_out_rest(world: &mut World, advance: Advance, optimizing: bool) {
     let mut budget = StepBudget(Some(0));
     match advance {
         Advance::Nothing => {}
@@ -222,6 +252,12 @@ fn carry_out(world: &mut World) {
         Advance::Restart => {
             let request = world.resource::<crate::pipeline::PipelineRequest>().clone();
             crate::pipeline::restart(world, request);
+        }
+        Advance::Back => {
+            let last = world.resource_mut::<StepHistory>().0.pop();
+            if let (true, Some(s)) = (optimizing, last) {
+                restore(world, s);
+            }
         }
     }
     world.insert_resource(budget);

@@ -335,9 +335,13 @@ fn view_panel(world: &mut World, ui: &mut egui::Ui) {
         Slice::Only(k) => (2, k),
     };
     ui.horizontal(|ui| {
-        ui.radio_value(&mut kind, 0, "all layers");
-        ui.radio_value(&mut kind, 1, "up to");
-        ui.radio_value(&mut kind, 2, "only");
+        ui.radio_value(&mut kind, 0, "all layers").on_hover_text(
+            "every layer (while optimizing, up to the active one when following it)",
+        );
+        ui.radio_value(&mut kind, 1, "up to")
+            .on_hover_text("the layers from the table up to the chosen one");
+        ui.radio_value(&mut kind, 2, "only")
+            .on_hover_text("the chosen layer alone");
     });
     if kind != 0 {
         ui.add(egui::Slider::new(&mut k, 0..=(layers - 1).max(0)).text("layer"));
@@ -370,7 +374,8 @@ fn view_panel(world: &mut World, ui: &mut egui::Ui) {
     egui::ComboBox::from_label("show")
         .selected_text(current)
         .show_ui(ui, |ui| {
-            ui.selectable_value(&mut view.voxel_stage, None, "bricks");
+            ui.selectable_value(&mut view.voxel_stage, None, "bricks")
+                .on_hover_text("the sculpture's bricks");
             for s in VoxelStageView::ALL {
                 ui.selectable_value(&mut view.voxel_stage, Some(s), s.label());
             }
@@ -702,7 +707,10 @@ fn build_panel(world: &mut World, ui: &mut egui::Ui) {
     };
     let mut view = world.resource_mut::<ViewSettings>();
     let mut on = view.build_step.is_some();
-    ui.checkbox(&mut on, "show the build up to a step");
+    ui.checkbox(&mut on, "show the build up to a step")
+        .on_hover_text(
+            "the bricks of the building steps up to the one chosen, its new bricks outlined",
+        );
     if on {
         let last = plan.order.steps.len().saturating_sub(1);
         let mut s = view.build_step.unwrap_or(last).min(last);
@@ -719,7 +727,13 @@ fn build_panel(world: &mut World, ui: &mut egui::Ui) {
         view.build_step = None;
     }
     ui.horizontal(|ui| {
-        if ui.button("export LDraw, parts, booklet, report").clicked() {
+        if ui
+            .button("export LDraw, parts, booklet, report")
+            .on_hover_text(
+                "write the sculpture's files, named after the model, in the working directory",
+            )
+            .clicked()
+        {
             let note = super::export::export(world, &plan);
             world.resource_mut::<ConfigEditor>().saved_note = Some(note);
         }

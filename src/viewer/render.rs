@@ -7,10 +7,11 @@ use super::color_mode::{ColorMode, brick_rgb, component_rgb, index_rgb, jet};
 use super::view::{ShownSlice, ViewSettings};
 use crate::automaton::{CaConfig, Clusters};
 use crate::brick::{
-    BrickColor, BrickDims, BrickGrid, GridPos, MergeFails, Occupancy, VoxelColors, world_layout,
+    ActiveLayer, BrickColor, BrickDims, BrickGrid, GridPos, MergeFails, Occupancy, VoxelColors,
+    world_layout,
 };
 use crate::color::{delta_e, to_lab};
-use crate::pipeline::PipelineRequest;
+use crate::pipeline::{PipelineRequest, PipelineState};
 use crate::refine::risk;
 use bevy::platform::collections::HashMap;
 use bevy::prelude::*;
@@ -152,11 +153,15 @@ fn recolor(world: &mut World) {
                 .collect()
         })
         .unwrap_or_default();
+    // Following the active layer, its bricks are tinted to stand out from
+    // the finished layers below.
+    let tint_active = world.resource::<ViewSettings>().follow_layer
+        && *world.resource::<State<PipelineState>>().get() == PipelineState::Optimize;
     let mut wanted: Vec<(Entity, [u8; 3])> = Vec::new();
     {
         let by_pivot = std::mem::take(&mut world.resource_mut::<ColorCache>().by_pivot);
-        let mut q = world.query::<(Entity, &GridPos, &BrickColor, &MergeFails)>();
-        for (e, pos, color, fails) in q.iter(world) {
+        let mut q = world.query::<(Entity, &GridPos, &BrickColor, &MergeFails, Has<ActiveLayer>)>();
+        for (e, pos, color, fails, active) in q.iter(world) {
             let rgb = match mode {
                 ColorMode::Brick => brick_rgb(*color, default_color, &palette),
                 ColorMode::Failures => jet(fails.0 as f32 / (limit + 1) as f32),
@@ -168,7 +173,14 @@ fn recolor(world: &mut World) {
                 | ColorMode::ColorError
                 | ColorMode::Stress => *by_pivot.get(&pos.0).unwrap_or(&[200, 200, 200]),
             };
-            wanted.push((e, rgb));
+            wanted.push((
+                e,
+                if tint_active && active {
+                    tinted(rgb)
+                } else {
+                    rgb
+                },
+            ));
         }
         world.resource_mut::<ColorCache>().by_pivot = by_pivot;
     }
@@ -184,6 +196,13 @@ fn recolor(world: &mut World) {
             }
         });
     });
+}
+
+/// A colour mixed a third of the way toward amber: the active layer's
+/// bricks, still recognisable in any colour mode.
+fn tinted(rgb: [u8; 3]) -> [u8; 3] {
+    const AMBER: [u8; 3] = [255, 190, 40];
+    std::array::from_fn(|i| ((rgb[i] as u32 * 2 + AMBER[i] as u32) / 3) as u8)
 }
 
 fn layout_colors(world: &mut World, mode: ColorMode) -> HashMap<IVec3, [u8; 3]> {
@@ -288,5 +307,19 @@ fn apply_slice(
         if *vis != want {
             *vis = want;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_tint_keeps_a_colour_recognisable() {
+        // Two thirds of the colour, one third amber.
+        assert_eq!(tinted([0, 0, 0]), [85, 63, 13]);
+        assert_eq!(tinted([255, 255, 255]), [255, 233, 183]);
+        let (red, blue) = (tinted([200, 0, 0]), tinted([0, 0, 200]));
+        assert!(red[0] > blue[0] && blue[2] > red[2]);
     }
 }

@@ -272,7 +272,7 @@ fn controls_panel(world: &mut World, ui: &mut egui::Ui) {
             .on_hover_text("as many steps as fit in each frame");
     });
     p.steps_per_second = if flat_out { None } else { Some(rate) };
-    let now = world.resource::<Time>().elapsed_secs_f64();
+    let now = world.resource::<Time<Real>>().elapsed_secs_f64();
     let steps = world.get_resource::<CaClock>().map_or(0, |c| c.total_steps);
     let (real, frame) = world.resource_mut::<MeasuredRate>().record(now, steps);
     ui.small(format!(

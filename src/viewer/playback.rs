@@ -195,7 +195,10 @@ fn keyboard(
 /// Turns the plan into step budgets, phase runs and holds. It runs before
 /// `Update`, so the optimize stage's own driver then takes the budget.
 fn carry_out(world: &mut World) {
-    let dt = world.resource::<Time>().delta_secs();
+    // Real time, not Bevy's virtual clock: that one clamps a frame to 250 ms,
+    // so on a slow machine (software rendering, 0.75 s a frame) 30 steps/s
+    // became 10. With the real frame time a slow frame runs more steps.
+    let dt = world.resource::<Time<Real>>().delta_secs();
     let advance = world.resource_mut::<Playback>().plan(dt);
     let playing = world.resource::<Playback>().playing;
     world.insert_resource(PipelineHold(!playing));
@@ -292,6 +295,12 @@ mod tests {
         assert_eq!(p.plan(0.05), Advance::Nothing);
         assert_eq!(p.plan(0.05), Advance::Steps(1));
         assert_eq!(p.plan(0.35), Advance::Steps(3));
+        // A slow frame (software rendering, 0.75 s) runs the steps its
+        // time is worth: 30 steps/s means 22 now and half a step carried.
+        p.steps_per_second = Some(30.0);
+        p.accumulator = 0.0;
+        assert_eq!(p.plan(0.75), Advance::Steps(22));
+        assert_eq!(p.plan(0.75), Advance::Steps(23));
         p.steps_per_second = None;
         assert_eq!(p.plan(0.016), Advance::For(FLAT_OUT));
     }

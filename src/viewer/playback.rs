@@ -195,9 +195,9 @@ fn keyboard(
 /// Turns the plan into step budgets, phase runs and holds. It runs before
 /// `Update`, so the optimize stage's own driver then takes the budget.
 fn carry_out(world: &mut World) {
-    // Real time, not Bevy's virtual clock: that one clamps a frame to 250 ms,
-    // so on a slow machine (software rendering, 0.75 s a frame) 30 steps/s
-    // became 10. With the real frame time a slow frame runs more steps.
+    // Real time, not Bevy's virtual clock: that one advances at most 250 ms
+    // a frame, so frames slower than that would run fewer steps than the
+    // slider asks. With the real frame time a slow frame runs more steps.
     let dt = world.resource::<Time<Real>>().delta_secs();
     let advance = world.resource_mut::<Playback>().plan(dt);
     let playing = world.resource::<Playback>().playing;

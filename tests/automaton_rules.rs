@@ -222,19 +222,25 @@ fn merge_failures_of_figure_3_18() {
     );
 }
 
-#[test]
-fn probe_picks_the_lowest_energy_merge() {
-    let lib = library();
-    let w = Settings::embedded_default().config.optimizer.weights;
-    // A 1x1 at (1, 1, 0) between two 1x1s; below lie a 1x1 under the left
-    // pair's first cell and a 1x2 under the right pair.
-    let mut g = grid(vec![
+/// A 1x1 at (1, 1, 0) between two 1x1s; below lie a 1x1 under the left
+/// pair's first cell and a 1x2 under the right pair; and `more`.
+fn probe_layout(more: &[Brick]) -> LayoutIndex {
+    let mut bricks = vec![
         b([0, 1, 0], [1, 1, 1], W),
         b([1, 1, 0], [1, 1, 1], W),
         b([2, 1, 0], [1, 1, 1], W),
         b([0, 0, 0], [1, 1, 1], W),
         b([1, 0, 0], [2, 1, 1], W),
-    ]);
+    ];
+    bricks.extend_from_slice(more);
+    grid(bricks)
+}
+
+#[test]
+fn probe_picks_the_lowest_energy_merge() {
+    let lib = library();
+    let w = Settings::embedded_default().config.optimizer.weights;
+    let mut g = probe_layout(&[]);
     let key = g.key_at(IVec3::new(1, 1, 0)).unwrap();
     let cell = g.brick(key);
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(1);
@@ -317,16 +323,9 @@ fn the_probe_candidates_say_what_each_neighbour_offers() {
     use legolizer::automaton::rules::probe::{Candidate, NoMerge, candidates};
     let lib = library();
     let w = Settings::embedded_default().config.optimizer.weights;
-    // The layout of `probe_picks_the_lowest_energy_merge`, with a 1x6 added
-    // beyond the right neighbour's row at z = 1 to refuse a size.
-    let mut g = grid(vec![
-        b([0, 1, 0], [1, 1, 1], W),
-        b([1, 1, 0], [1, 1, 1], W),
-        b([2, 1, 0], [1, 1, 1], W),
-        b([0, 0, 0], [1, 1, 1], W),
-        b([1, 0, 0], [2, 1, 1], W),
-        b([1, 1, 1], [1, 1, 6], W),
-    ]);
+    // The probe layout with a 1x6 beyond the cell at z = 1, to refuse a
+    // size.
+    let mut g = probe_layout(&[b([1, 1, 1], [1, 1, 6], W)]);
     let key = g.key_at(IVec3::new(1, 1, 0)).unwrap();
     let cell = g.brick(key);
     let found: Vec<Candidate> = candidates(&g, &cell, &lib, &w).collect();

@@ -42,12 +42,10 @@ fn start_layer(
     }
     stats.start_bricks = layer.len();
     stats.start_cost = cost;
-    let reach = config.library.max_height() as i32 - 1;
-    let top = occupancy.dims().y as i32 - 1;
     let mut snapshot = LayerBest {
         cost,
         bricks: Vec::new(),
-        window: ((clock.layer - reach).max(0), (clock.layer + reach).min(top)),
+        window: LayerBest::window_of(clock.layer, config.library.max_height(), occupancy.dims().y),
     };
     snapshot.bricks = snapshot
         .window_bricks(&occupancy)

@@ -79,16 +79,32 @@ pub struct LayerBest {
 }
 
 impl LayerBest {
+    /// The layers a step of `layer` can change: it and, with bricks up to
+    /// `max_height` tall, the `max_height − 1` layers below and above it,
+    /// within the grid's `layers`.
+    pub fn window_of(layer: i32, max_height: u32, layers: u32) -> (i32, i32) {
+        let reach = max_height as i32 - 1;
+        (
+            (layer - reach).max(0),
+            (layer + reach).min(layers as i32 - 1),
+        )
+    }
+
     /// The bricks reaching into the window, each once.
     pub fn window_bricks(&self, occupancy: &Occupancy) -> Vec<Entity> {
-        let mut found = Vec::new();
-        for y in self.window.0..=self.window.1 {
-            found.extend(occupancy.bricks_in_layer(y));
-        }
-        found.sort_unstable();
-        found.dedup();
-        found
+        bricks_in_window(self.window, occupancy)
     }
+}
+
+/// The bricks reaching into the layers `lo..=hi`, each once.
+pub fn bricks_in_window((lo, hi): (i32, i32), occupancy: &Occupancy) -> Vec<Entity> {
+    let mut found = Vec::new();
+    for y in lo..=hi {
+        found.extend(occupancy.bricks_in_layer(y));
+    }
+    found.sort_unstable();
+    found.dedup();
+    found
 }
 
 /// Phase 2's result, consumed by phase 3.

@@ -58,6 +58,13 @@ fn probe(
     } else {
         cells.iter_mut().for_each(choose);
     }
-    stats.picked = cells.iter().filter(|c| c.3.0.is_some()).count();
-    stats.found_none = cells.iter().count() - stats.picked;
+    let (mut picked, mut found_none) = (0, 0);
+    for (_, _, _, best) in &cells {
+        if best.0.is_some() {
+            picked += 1;
+        } else {
+            found_none += 1;
+        }
+    }
+    (stats.picked, stats.found_none) = (picked, found_none);
 }

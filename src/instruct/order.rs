@@ -280,10 +280,13 @@ fn emit(
                         let at = run.iter().position(|(r, _)| *r == i).expect("in the run");
                         let (_, taken) = run.swap_remove(at);
                         for o in taken {
-                            if pieces[o].is_flat() && pieces[o].layers.0 == built.table {
-                                feet.push(pieces[o].bricks[0].0);
-                            } else if pieces[o].is_flat() {
-                                hanging.push(pieces[o].bricks[0].0);
+                            if pieces[o].is_flat() {
+                                let brick = pieces[o].bricks[0].0;
+                                if pieces[o].layers.0 == built.table {
+                                    feet.push(brick);
+                                } else {
+                                    hanging.push(brick);
+                                }
                             } else {
                                 let a = emit(layout, pieces, o, Some(me), per_step, built, out);
                                 for j in all_bricks(pieces, o) {

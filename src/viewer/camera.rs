@@ -2,7 +2,7 @@
 //! zoom. It frames each new model, and while the automaton runs with
 //! "follow the active layer" on, rises to each new layer.
 
-use super::view::{ShownSlice, Slice, ViewSettings};
+use super::view::ShownSlice;
 use crate::brick::Occupancy;
 use crate::pipeline::PipelineRequest;
 use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll};
@@ -55,7 +55,6 @@ fn spawn_camera(mut commands: Commands) {
 fn frame_model(
     occupancy: Option<Res<Occupancy>>,
     request: Res<PipelineRequest>,
-    view: Res<ViewSettings>,
     slice: Res<ShownSlice>,
     mut cams: Query<&mut OrbitCamera>,
 ) {
@@ -72,9 +71,7 @@ fn frame_model(
         }
         // Following the active layer, the view centres on its height; the
         // user's own pans and turns stay until the next layer.
-        if let Slice::UpTo(layer) = slice.0
-            && view.follow_layer
-            && view.slice == Slice::All
+        if let Some(layer) = slice.followed
             && layer != cam.framed_layer
         {
             cam.framed_layer = layer;

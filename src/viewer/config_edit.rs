@@ -183,6 +183,18 @@ fn key_end(text: &str, key: &str, from: usize) -> Option<usize> {
 mod tests {
     use super::*;
 
+    /// A scratch folder beside which a config finds the shipped library.
+    fn config_dir(name: &str) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(name);
+        std::fs::create_dir_all(dir.join("bricks")).unwrap();
+        std::fs::write(
+            dir.join("bricks/basic.ron"),
+            include_str!("../../config/bricks/basic.ron"),
+        )
+        .unwrap();
+        dir
+    }
+
     #[test]
     fn a_broken_edit_shows_its_error_and_keeps_the_last_good_config() {
         let mut editor = ConfigEditor::new(Settings::embedded_default());
@@ -203,13 +215,7 @@ mod tests {
 
     #[test]
     fn saved_configs_load_back_and_bad_files_keep_the_draft() {
-        let dir = std::env::temp_dir().join("legolizer-viewer-config");
-        std::fs::create_dir_all(dir.join("bricks")).unwrap();
-        std::fs::write(
-            dir.join("bricks/basic.ron"),
-            include_str!("../../config/bricks/basic.ron"),
-        )
-        .unwrap();
+        let dir = config_dir("legolizer-viewer-config");
         let path = dir.join("edited.ron");
         let mut s = Settings::embedded_default();
         s.config.optimizer.weights.dir_altern = -3.5;
@@ -232,13 +238,7 @@ mod tests {
 
     #[test]
     fn saving_writes_the_changed_values_into_the_files_own_text() {
-        let dir = std::env::temp_dir().join("legolizer-viewer-config-in-place");
-        std::fs::create_dir_all(dir.join("bricks")).unwrap();
-        std::fs::write(
-            dir.join("bricks/basic.ron"),
-            include_str!("../../config/bricks/basic.ron"),
-        )
-        .unwrap();
+        let dir = config_dir("legolizer-viewer-config-in-place");
         let original = include_str!("../../config/default.ron");
         let path = dir.join("commented.ron");
         std::fs::write(&path, original).unwrap();

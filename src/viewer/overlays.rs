@@ -49,7 +49,7 @@ fn track_changes(
 
 /// Whether a brick is in the layers shown.
 fn in_slice(slice: &ShownSlice, pos: IVec3, dims: UVec3) -> bool {
-    slice.0.shows(pos.y, pos.y + dims.y as i32 - 1)
+    slice.slice.shows(pos.y, pos.y + dims.y as i32 - 1)
 }
 
 fn outline(gizmos: &mut Gizmos, pos: IVec3, dims: UVec3, a: f32, color: Color) {

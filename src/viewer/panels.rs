@@ -14,6 +14,7 @@ use crate::automaton::rules::merge_rule::MergeFailure;
 use crate::automaton::rules::probe::{NoMerge, candidates};
 use crate::automaton::{CaClock, CaConfig, CaPhase, LayerTrace, StepStats};
 use crate::brick::{BestMerge, BrickColor, BrickDims, GridPos, MergeFails, Occupancy};
+use crate::config::BrickLibrary;
 use crate::connect::ConnectReport;
 use crate::instruct::BuildPlan;
 use crate::pipeline::{PipelineFailure, PipelineRequest, PipelineState, restart};
@@ -398,10 +399,7 @@ fn inspector_panel(world: &mut World, ui: &mut egui::Ui) {
     };
     let fails = world.get::<MergeFails>(entity).map_or(0, |f| f.0);
     let settings = world.resource::<PipelineRequest>().settings.clone();
-    let label = settings
-        .library
-        .find(brick.dims)
-        .map_or("?".into(), |t| settings.library.get(t).label());
+    let label = type_label(&settings.library, brick.dims);
     ui.label(format!(
         "type {label}, pivot ({}, {}, {}), colour {:?}",
         brick.pos.x, brick.pos.y, brick.pos.z, brick.color
@@ -456,10 +454,7 @@ fn inspector_panel(world: &mut World, ui: &mut egui::Ui) {
             ui.label(format!("({}, {}, {})", d.x, d.y, d.z));
             match c.merge {
                 Ok((merged, energy)) => {
-                    let label = library
-                        .find(merged.dims)
-                        .map_or("?".into(), |t| library.get(t).label());
-                    ui.label(label);
+                    ui.label(type_label(library, merged.dims));
                     ui.label(format!("{energy:+}"));
                 }
                 Err(why) => {
@@ -484,6 +479,18 @@ fn inspector_panel(world: &mut World, ui: &mut egui::Ui) {
     ui.label(format!("vertical neighbours: {}", t.num_conn_bricks));
 }
 
+/// A size's label in the library ("1x2"), or "?" for one it lacks.
+fn type_label(library: &BrickLibrary, dims: UVec3) -> String {
+    library
+        .find(dims)
+        .map_or("?".into(), |t| library.get(t).label())
+}
+
+/// What the inventory says is owned: a count, or unlimited without one.
+fn owned_text(owned: Option<u32>) -> String {
+    owned.map_or("unlimited".into(), |n| n.to_string())
+}
+
 fn charts_panel(world: &mut World, ui: &mut egui::Ui) {
     use egui_plot::{Bar, BarChart, Legend, Line, Plot};
     let history = world.resource::<History>().clone();
@@ -493,18 +500,15 @@ fn charts_panel(world: &mut World, ui: &mut egui::Ui) {
         trace.layer.max(0) + 1
     ))
     .on_hover_text("the active layer's energy after each step; the best is what the layer keeps");
-    let cost: Vec<[f64; 2]> = trace
+    let (cost, best): (Vec<[f64; 2]>, Vec<[f64; 2]>) = trace
         .costs
         .iter()
         .enumerate()
-        .map(|(i, c)| [i as f64 + 1.0, c[0]])
-        .collect();
-    let best: Vec<[f64; 2]> = trace
-        .costs
-        .iter()
-        .enumerate()
-        .map(|(i, c)| [i as f64 + 1.0, c[1]])
-        .collect();
+        .map(|(i, &[cost, best])| {
+            let step = i as f64 + 1.0;
+            ([step, cost], [step, best])
+        })
+        .unzip();
     Plot::new("cost")
         .height(120.0)
         .legend(Legend::default())
@@ -585,7 +589,7 @@ fn charts_panel(world: &mut World, ui: &mut egui::Ui) {
             let owned = library.owned_total(i as u8);
             ui.label(t.label());
             ui.label(used[i].to_string());
-            ui.label(owned.map_or("unlimited".into(), |o| o.to_string()));
+            ui.label(owned_text(owned));
             let short = owned.map_or(0, |o| (used[i] as u64).saturating_sub(o as u64));
             ui.label(if short > 0 {
                 short.to_string()
@@ -661,11 +665,7 @@ fn config_panel(world: &mut World, ui: &mut egui::Ui) {
                         for (i, t) in library.types.iter().enumerate() {
                             ui.label(t.label());
                             ui.label(&t.part);
-                            ui.label(
-                                library
-                                    .owned_total(i as u8)
-                                    .map_or("unlimited".into(), |n| n.to_string()),
-                            );
+                            ui.label(owned_text(library.owned_total(i as u8)));
                             ui.label(format!("{}", t.split_probability));
                             ui.end_row();
                         }

@@ -11,7 +11,7 @@ use crate::brick::{
     world_layout,
 };
 use crate::color::{delta_e, to_lab};
-use crate::pipeline::{PipelineRequest, PipelineState};
+use crate::pipeline::PipelineRequest;
 use crate::refine::risk;
 use bevy::platform::collections::HashMap;
 use bevy::prelude::*;
@@ -155,8 +155,7 @@ fn recolor(world: &mut World) {
         .unwrap_or_default();
     // Following the active layer, its bricks are tinted to stand out from
     // the finished layers below.
-    let tint_active = world.resource::<ViewSettings>().follow_layer
-        && *world.resource::<State<PipelineState>>().get() == PipelineState::Optimize;
+    let tint_active = world.resource::<ShownSlice>().followed.is_some();
     let mut wanted: Vec<(Entity, [u8; 3])> = Vec::new();
     {
         let by_pivot = std::mem::take(&mut world.resource_mut::<ColorCache>().by_pivot);
@@ -292,7 +291,7 @@ fn apply_slice(
         };
     for (pos, dims, mut vis) in &mut bricks {
         let top = pos.0.y + dims.0.y as i32 - 1;
-        let mut show = shown.0.shows(pos.0.y, top);
+        let mut show = shown.slice.shows(pos.0.y, top);
         if let Some(set) = &shown_by_plan {
             show &= set.contains(&pos.0);
         }

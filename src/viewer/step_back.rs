@@ -4,7 +4,8 @@
 //! picks, the clock, the best layer, the step's counts and the cost trace.
 //! Steps run while playing are not kept, and forget what was.
 
-use crate::automaton::{CaClock, CaConfig, LayerBest, LayerTrace, StepStats};
+use crate::automaton::ecs_grid::brick_of;
+use crate::automaton::{CaClock, CaConfig, LayerBest, LayerTrace, StepStats, bricks_in_window};
 use crate::brick::{
     ActiveLayer, BestMerge, Brick, BrickBundle, BrickColor, BrickDims, GridPos, MergeFails,
     Occupancy,
@@ -38,40 +39,33 @@ pub struct Snapshot {
 #[derive(Resource, Debug, Default)]
 pub struct StepHistory(pub Vec<Snapshot>);
 
-/// The layers a step of the active layer can change: it and, with tall
-/// bricks, those a vertical merge reaches.
-fn window(world: &World) -> (i32, i32) {
-    let layer = world.resource::<CaClock>().layer;
-    let reach = world
-        .get_resource::<CaConfig>()
-        .map_or(0, |c| c.library.max_height() as i32 - 1);
-    let top = world.resource::<Occupancy>().dims().y as i32 - 1;
-    ((layer - reach).max(0), (layer + reach).min(top))
-}
-
-fn bricks_in(world: &World, (lo, hi): (i32, i32)) -> Vec<Entity> {
-    let occupancy = world.resource::<Occupancy>();
-    let mut found: Vec<Entity> = (lo..=hi)
-        .flat_map(|y| occupancy.bricks_in_layer(y))
-        .collect();
-    found.sort_unstable();
-    found.dedup();
-    found
+/// The brick an entity is, if it is one.
+fn brick(world: &World, e: Entity) -> Option<Brick> {
+    let entity = world.entity(e);
+    Some(brick_of(
+        entity.get::<GridPos>()?,
+        entity.get::<BrickDims>()?,
+        entity.get::<BrickColor>()?,
+    ))
 }
 
 /// The automaton as it is, before a step.
 pub fn snapshot(world: &World) -> Snapshot {
-    let window = window(world);
-    let bricks = bricks_in(world, window)
+    let occupancy = world.resource::<Occupancy>();
+    let max_height = world
+        .get_resource::<CaConfig>()
+        .map_or(1, |c| c.library.max_height());
+    let window = LayerBest::window_of(
+        world.resource::<CaClock>().layer,
+        max_height,
+        occupancy.dims().y,
+    );
+    let bricks = bricks_in_window(window, occupancy)
         .into_iter()
         .filter_map(|e| {
             let entity = world.entity(e);
             Some(KeptBrick {
-                brick: Brick {
-                    pos: entity.get::<GridPos>()?.0,
-                    dims: entity.get::<BrickDims>()?.0,
-                    color: *entity.get::<BrickColor>()?,
-                },
+                brick: brick(world, e)?,
                 fails: entity.get::<MergeFails>().map_or(0, |f| f.0),
                 best: entity.get::<BestMerge>().and_then(|b| b.0),
                 active: entity.contains::<ActiveLayer>(),
@@ -92,19 +86,10 @@ pub fn snapshot(world: &World) -> Snapshot {
 pub fn restore(world: &mut World, s: Snapshot) {
     // What the steps since made of the window goes; the kept bricks cover
     // the same voxels.
-    for e in bricks_in(world, s.window) {
-        let cells: Vec<IVec3> = {
-            let entity = world.entity(e);
-            match (entity.get::<GridPos>(), entity.get::<BrickDims>()) {
-                (Some(p), Some(d)) => Brick::wildcard(p.0.to_array(), d.0.to_array())
-                    .cells()
-                    .collect(),
-                _ => Vec::new(),
-            }
-        };
-        world
-            .resource_mut::<Occupancy>()
-            .fill(cells.into_iter(), None);
+    for e in bricks_in_window(s.window, world.resource::<Occupancy>()) {
+        if let Some(b) = brick(world, e) {
+            world.resource_mut::<Occupancy>().fill(b.cells(), None);
+        }
         world.despawn(e);
     }
     for k in s.bricks {

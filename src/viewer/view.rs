@@ -30,17 +30,29 @@ impl Slice {
 /// The slice in force this frame: the user's, or while the automaton runs
 /// with `follow_layer` on and no slice chosen, the layers up to the active
 /// one, so the layer being optimized is never hidden under the next.
-/// Drawing, outlines and picking all go by it.
+/// Drawing, outlines and picking all go by it; the camera rises to the
+/// followed layer and the renderer tints it, so hiding, framing and tinting
+/// go together by this one decision.
 #[derive(Resource, Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct ShownSlice(pub Slice);
+pub struct ShownSlice {
+    pub slice: Slice,
+    /// The active layer, while it is followed.
+    pub followed: Option<i32>,
+}
 
 impl ViewSettings {
-    /// The slice to show while layer `active` is optimized (`None`: the
+    /// What to show while layer `active` is optimized (`None`: the
     /// automaton is not running).
-    pub fn shown_slice(&self, active: Option<i32>) -> Slice {
+    pub fn shown_slice(&self, active: Option<i32>) -> ShownSlice {
         match (self.slice, active) {
-            (Slice::All, Some(layer)) if self.follow_layer => Slice::UpTo(layer),
-            (slice, _) => slice,
+            (Slice::All, Some(layer)) if self.follow_layer => ShownSlice {
+                slice: Slice::UpTo(layer),
+                followed: Some(layer),
+            },
+            (slice, _) => ShownSlice {
+                slice,
+                followed: None,
+            },
         }
     }
 }
@@ -54,9 +66,9 @@ fn update_shown_slice(
     let active = clock
         .filter(|c| *state.get() == PipelineState::Optimize && !c.finished && c.layer >= 0)
         .map(|c| c.layer);
-    let slice = view.shown_slice(active);
-    if shown.0 != slice {
-        shown.0 = slice;
+    let now = view.shown_slice(active);
+    if *shown != now {
+        *shown = now;
     }
 }
 
@@ -138,13 +150,28 @@ mod tests {
             follow_layer: true,
             ..default()
         };
-        assert_eq!(view.shown_slice(Some(3)), Slice::UpTo(3));
-        assert_eq!(view.shown_slice(None), Slice::All, "not optimizing");
+        assert_eq!(
+            view.shown_slice(Some(3)),
+            ShownSlice {
+                slice: Slice::UpTo(3),
+                followed: Some(3)
+            }
+        );
+        assert_eq!(view.shown_slice(None).slice, Slice::All, "not optimizing");
+        assert_eq!(view.shown_slice(None).followed, None);
         view.slice = Slice::Only(5);
-        assert_eq!(view.shown_slice(Some(3)), Slice::Only(5), "the user's");
+        assert_eq!(
+            view.shown_slice(Some(3)),
+            ShownSlice {
+                slice: Slice::Only(5),
+                followed: None
+            },
+            "the user's"
+        );
         view.slice = Slice::All;
         view.follow_layer = false;
-        assert_eq!(view.shown_slice(Some(3)), Slice::All);
+        assert_eq!(view.shown_slice(Some(3)).slice, Slice::All);
+        assert_eq!(view.shown_slice(Some(3)).followed, None);
         // A brick from layer 1 to 3 is in "only 2", one from 3 to 4 is not;
         // "up to 2" shows what starts at 2 or below.
         assert!(Slice::Only(2).shows(1, 3) && !Slice::Only(2).shows(3, 4));

@@ -8,11 +8,15 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+/// An output file that could not be written, with what to do about it.
 #[derive(Debug, thiserror::Error)]
 #[error("{path}: cannot write: {reason}\n  fix: {fix}")]
 pub struct WriteError {
+    /// The file that was to be written.
     pub path: PathBuf,
+    /// What the system said.
     pub reason: String,
+    /// What the user can do about it.
     pub fix: &'static str,
 }
 
@@ -40,10 +44,12 @@ pub struct OutputSet {
 }
 
 impl OutputSet {
+    /// Adds a file to the set; nothing is written until the set is committed.
     pub fn add(&mut self, path: &Path, bytes: Vec<u8>) {
         self.files.push((path.to_path_buf(), bytes));
     }
 
+    /// The files of the set, in the order they were added.
     pub fn paths(&self) -> impl Iterator<Item = &Path> {
         self.files.iter().map(|(p, _)| p.as_path())
     }

@@ -15,6 +15,7 @@ pub struct BrickComponents {
 }
 
 impl BrickComponents {
+    /// How many pieces.
     pub fn count(&self) -> usize {
         self.sizes.len()
     }
@@ -29,6 +30,7 @@ impl BrickComponents {
     }
 }
 
+/// The pieces of `layout`: bricks joined through layers above and below.
 pub fn brick_components(layout: &Layout) -> BrickComponents {
     let index = layout.index();
     let mut uf = UnionFind::new(layout.bricks.len());

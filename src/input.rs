@@ -12,6 +12,7 @@ use std::path::{Path, PathBuf};
 pub enum ModelInput {
     /// A mesh and the axis that points up by its format's convention.
     Mesh(TriangleMesh, UpAxis),
+    /// A voxel model with its grid.
     Voxels(VoxelModel),
 }
 
@@ -42,14 +43,25 @@ impl<'a> LoadOptions<'a> {
 /// The largest mesh file read.
 const MAX_MESH_BYTES: u64 = 2 << 30;
 
+/// A model that cannot be read.
 #[derive(Debug, thiserror::Error)]
 pub enum InputError {
+    /// The file does not exist.
     #[error("{path}: no such file\n  fix: check the path; the sample models are in assets/models/")]
-    Missing { path: PathBuf },
+    Missing {
+        /// The file.
+        path: PathBuf,
+    },
+    /// The file's extension names no format the tool reads.
     #[error("{path}: unsupported file type\n  fix: give one of {SUPPORTED}")]
-    UnknownFormat { path: PathBuf },
+    UnknownFormat {
+        /// The file.
+        path: PathBuf,
+    },
+    /// The mesh file cannot be read.
     #[error(transparent)]
     Mesh(#[from] MeshError),
+    /// The voxel file cannot be read.
     #[error(transparent)]
     Voxels(#[from] VoxelIoError),
 }

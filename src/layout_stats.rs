@@ -7,25 +7,37 @@ use crate::config::{BrickLibrary, EnergyWeights};
 use crate::connectivity::{BrickComponents, brick_components};
 use serde::Serialize;
 
+/// Bricks of one type in a layout.
 #[derive(Debug, Clone, Serialize)]
 pub struct TypeCount {
+    /// The type's label.
     pub label: String,
+    /// Its LDraw part number.
     pub part: String,
+    /// Bricks of it in the layout.
     pub used: u32,
     /// What the user owns, all colours together; `None`: unlimited.
     pub owned: Option<u32>,
 }
 
+/// What a layout is made of.
 #[derive(Debug, Clone, Serialize)]
 pub struct LayoutStats {
+    /// Bricks.
     pub bricks: usize,
+    /// Voxels they cover.
     pub voxels: u32,
+    /// Bricks by type, in the library's order.
     pub per_type: Vec<TypeCount>,
+    /// The energy's terms summed over the bricks.
     pub energy: EnergyTerms,
+    /// Their weighted sum.
     pub total_energy: f64,
+    /// Its pieces.
     pub components: BrickComponents,
 }
 
+/// What `layout` is made of, with its energy under `weights`.
 pub fn layout_stats(
     layout: &Layout,
     library: &BrickLibrary,

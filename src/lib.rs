@@ -5,6 +5,8 @@
 //! Each stage is a plain function over plain data; the ECS plugins schedule
 //! them (see `docs/architecture.md`).
 
+#![warn(missing_docs)]
+
 pub mod atomic_write;
 pub mod automaton;
 pub(crate) mod bench;

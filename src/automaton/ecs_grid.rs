@@ -13,6 +13,7 @@ use bevy::prelude::*;
 pub type BrickQuery<'w, 's> =
     Query<'w, 's, (&'static GridPos, &'static BrickDims, &'static BrickColor)>;
 
+/// The plain brick of a brick entity's components, for the rules.
 pub fn brick_of(pos: &GridPos, dims: &BrickDims, color: &BrickColor) -> Brick {
     Brick {
         pos: pos.0,
@@ -23,7 +24,9 @@ pub fn brick_of(pos: &GridPos, dims: &BrickDims, color: &BrickColor) -> Brick {
 
 /// Read access for the rules.
 pub struct EcsGrid<'a, 'w, 's> {
+    /// Which brick entity covers each voxel.
     pub occupancy: &'a Occupancy,
+    /// The bricks' positions, sizes and colours.
     pub bricks: &'a BrickQuery<'w, 's>,
 }
 
@@ -46,8 +49,11 @@ impl BrickGrid for EcsGrid<'_, '_, '_> {
 /// What phase 3 needs to change the world.
 #[derive(SystemParam)]
 pub struct BrickEdits<'w, 's> {
+    /// Spawns and despawns brick entities.
     pub commands: Commands<'w, 's>,
+    /// Which brick entity covers each voxel, kept in step with the spawns.
     pub occupancy: ResMut<'w, Occupancy>,
+    /// The bricks, with the counters merge/split reads and writes.
     pub bricks: Query<
         'w,
         's,
@@ -73,6 +79,7 @@ pub struct EcsStore<'a, 'w, 's> {
 }
 
 impl<'a, 'w, 's> EcsStore<'a, 'w, 's> {
+    /// A store that spawns the bricks it makes into the active `layer`.
     pub fn new(edits: &'a mut BrickEdits<'w, 's>, layer: i32) -> Self {
         Self {
             edits,

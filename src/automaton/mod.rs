@@ -49,14 +49,18 @@ pub enum CaPhase {
 /// The library and parameters the automaton runs with.
 #[derive(Resource, Debug, Clone)]
 pub struct CaConfig {
+    /// The brick sizes a merge may make, with their quantities.
     pub library: BrickLibrary,
+    /// Steps per layer, the fail limit, the seed and the energy weights.
     pub optimizer: OptimizerConfig,
 }
 
 /// Where the automaton is: the active layer, the time step within it.
 #[derive(Resource, Debug, Clone, Default)]
 pub struct CaClock {
+    /// The layer being optimized (voxel y).
     pub layer: i32,
+    /// Time steps done in the active layer.
     pub step: u32,
     /// Number of layers in the grid.
     pub layers: i32,
@@ -64,6 +68,7 @@ pub struct CaClock {
     pub total_steps: u64,
     /// Cells probed so far over all steps (for cell-updates per second).
     pub cell_updates: u64,
+    /// Every layer is done: the stage may hand over.
     pub finished: bool,
 }
 
@@ -72,7 +77,9 @@ pub struct CaClock {
 /// bricks up to `h` tall, the `h − 1` layers below and above it.
 #[derive(Resource, Debug, Clone, Default)]
 pub struct LayerBest {
+    /// The layer's cost when it was kept (lower is better).
     pub cost: f64,
+    /// The bricks of the snapshot window, to put back when the layer ends.
     pub bricks: Vec<Brick>,
     /// Lowest and highest layer of the snapshot window.
     pub window: (i32, i32),

@@ -11,22 +11,28 @@ use bevy::prelude::*;
 pub struct StepStats {
     /// Layer start: the layer's bricks and their cost as the layer began.
     pub start_bricks: usize,
+    /// The layer's cost as it began.
     pub start_cost: f64,
     /// Probe: cells that picked a merge, and cells that found none.
     pub picked: usize,
+    /// Cells that found no merge.
     pub found_none: usize,
     /// Cluster: how many clusters, and the cells of the largest.
     pub clusters: usize,
+    /// Cells of the largest cluster.
     pub largest_cluster: usize,
     /// Merge/split: merges made, merges that failed, bricks split.
     pub outcome: MergeOutcome,
     /// Score: the layer's cost after the step, and the best so far.
     pub layer_cost: f64,
+    /// The lowest cost the layer has had so far.
     pub best_cost: f64,
+    /// Bricks in the layer after the step.
     pub bricks_in_layer: usize,
     /// Advance: the layer the next step works on; a new one means the best
     /// layer was put back and the automaton moved up.
     pub next_layer: i32,
+    /// Whether the automaton moved up a layer.
     pub moved_up: bool,
     /// Advance: that was the last layer.
     pub finished: bool,

@@ -5,7 +5,9 @@ use serde::Serialize;
 /// anything (interior voxels), as in the seed's Figure 3.18.
 #[derive(Component, Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
 pub enum BrickColor {
+    /// A hidden brick: it may be any colour.
     Wildcard,
+    /// A visible brick of this LDraw colour code.
     Ldraw(u16),
 }
 

@@ -27,14 +27,20 @@ pub struct ActiveLayer;
 /// Everything a freshly placed brick carries.
 #[derive(Bundle, Debug, Clone)]
 pub struct BrickBundle {
+    /// The brick's lowest corner.
     pub pos: GridPos,
+    /// Its size in voxels.
     pub dims: BrickDims,
+    /// Its colour.
     pub color: BrickColor,
+    /// A new brick has failed no merge yet.
     pub fails: MergeFails,
+    /// A new brick has probed for no merge yet.
     pub best: BestMerge,
 }
 
 impl BrickBundle {
+    /// The components of `brick`, with fresh counters.
     pub fn new(brick: Brick) -> Self {
         Self {
             pos: GridPos(brick.pos),

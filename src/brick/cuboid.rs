@@ -7,15 +7,20 @@ use serde::Serialize;
 /// colour.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 pub struct Brick {
+    /// The lowest corner, in voxels (y up).
     pub pos: IVec3,
+    /// The size in voxels: width along x, height, length along z.
     pub dims: UVec3,
+    /// The colour, or a wildcard for a hidden brick.
     pub color: BrickColor,
 }
 
 /// A horizontal axis, for a brick's long direction.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Axis {
+    /// Along x.
     X,
+    /// Along z.
     Z,
 }
 
@@ -30,6 +35,7 @@ impl Brick {
         }
     }
 
+    /// A 1x1 brick at `pos`: what every voxel starts as.
     pub fn unit(pos: IVec3, color: BrickColor) -> Self {
         Self {
             pos,
@@ -57,10 +63,12 @@ impl Brick {
         (0..d.z).flat_map(move |z| (0..d.x).map(move |x| IVec3::new(p.x + x, y, p.z + z)))
     }
 
+    /// Studs on top: width times length.
     pub fn area(&self) -> u32 {
         self.dims.x * self.dims.z
     }
 
+    /// Voxels covered.
     pub fn volume(&self) -> u32 {
         self.dims.x * self.dims.y * self.dims.z
     }

@@ -10,9 +10,12 @@ pub trait BrickGrid {
     /// Identifies a brick: an `Entity` in the world, an index in a layout.
     type Key: Copy + Eq + Ord + Hash + std::fmt::Debug;
 
+    /// The brick covering voxel `c`, if any.
     fn key_at(&self, c: IVec3) -> Option<Self::Key>;
+    /// The brick named by `key`.
     fn brick(&self, key: Self::Key) -> Brick;
 
+    /// The brick covering voxel `c` with its key, if any.
     fn brick_at(&self, c: IVec3) -> Option<(Self::Key, Brick)> {
         self.key_at(c).map(|k| (k, self.brick(k)))
     }
@@ -60,7 +63,9 @@ pub trait BrickGrid {
 
 /// Write access for the merge/split phase.
 pub trait BrickStore: BrickGrid {
+    /// How often the brick's merges have failed (the seed's mergeFailCount).
     fn fails(&self, key: Self::Key) -> u32;
+    /// Sets that count.
     fn set_fails(&mut self, key: Self::Key, fails: u32);
     /// Replaces `a` and `b` by `merged`, which covers exactly their voxels.
     fn merge(&mut self, a: Self::Key, b: Self::Key, merged: Brick) -> Self::Key;

@@ -9,7 +9,9 @@ use serde::Serialize;
 /// Bricks in a grid of `dims` voxels.
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct Layout {
+    /// The grid's size in voxels.
     pub dims: UVec3,
+    /// The bricks, which cover disjoint voxels.
     pub bricks: Vec<Brick>,
 }
 
@@ -22,6 +24,7 @@ impl Layout {
         self
     }
 
+    /// An index of the bricks by voxel, for edits and look-ups.
     pub fn index(&self) -> LayoutIndex {
         LayoutIndex::new(self.clone())
     }
@@ -42,6 +45,7 @@ pub struct LayoutIndex {
 }
 
 impl LayoutIndex {
+    /// Indexes `layout`.
     pub fn new(layout: Layout) -> Self {
         let d = layout.dims;
         let mut index = Self {
@@ -74,6 +78,7 @@ impl LayoutIndex {
         key
     }
 
+    /// Takes the brick `key` out and returns it.
     pub fn remove(&mut self, key: u32) -> Brick {
         let (brick, _) = self.slots[key as usize].take().expect("live brick");
         for c in brick.cells() {
@@ -89,6 +94,7 @@ impl LayoutIndex {
         self.slots.len()
     }
 
+    /// The keys of the bricks still in the index.
     pub fn keys(&self) -> impl Iterator<Item = u32> + '_ {
         self.slots
             .iter()
@@ -97,6 +103,8 @@ impl LayoutIndex {
             .map(|(i, _)| i as u32)
     }
 
+    /// The bricks still in the index as a layout, sorted so the same bricks
+    /// give the same layout.
     pub fn layout(&self) -> Layout {
         Layout {
             dims: self.dims,
@@ -105,6 +113,7 @@ impl LayoutIndex {
         .sorted()
     }
 
+    /// The grid's size in voxels.
     pub fn dims(&self) -> UVec3 {
         self.dims
     }
@@ -114,10 +123,12 @@ impl LayoutIndex {
         self.cell(c).is_some()
     }
 
+    /// Bricks in the index.
     pub fn len(&self) -> usize {
         self.slots.iter().flatten().count()
     }
 
+    /// Whether the index holds no brick.
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }

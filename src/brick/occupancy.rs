@@ -2,6 +2,8 @@
 
 use bevy::prelude::*;
 
+/// The pointer matrix of the seed (Figure 3.17): which brick entity
+/// covers each voxel of the grid.
 #[derive(Resource, Debug, Clone, Default)]
 pub struct Occupancy {
     dims: UVec3,
@@ -9,6 +11,7 @@ pub struct Occupancy {
 }
 
 impl Occupancy {
+    /// An empty matrix of `dims` voxels.
     pub fn new(dims: UVec3) -> Self {
         Self {
             dims,
@@ -16,6 +19,7 @@ impl Occupancy {
         }
     }
 
+    /// The grid's size in voxels.
     pub fn dims(&self) -> UVec3 {
         self.dims
     }
@@ -29,6 +33,7 @@ impl Occupancy {
         Some(((c.y * d.z + c.z) * d.x + c.x) as usize)
     }
 
+    /// The brick entity at `c`; `None` outside the grid or where no brick is.
     #[inline]
     pub fn get(&self, c: IVec3) -> Option<Entity> {
         self.index(c).and_then(|i| self.cells[i])

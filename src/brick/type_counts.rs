@@ -53,13 +53,19 @@ pub struct TypeCounts {
 /// one colour (`None` for hidden bricks, which may be any colour).
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 pub struct Shortfall {
+    /// The brick type's label, as the library names it.
     pub label: String,
+    /// Its LDraw part number.
     pub part: String,
+    /// The LDraw colour; `None` for hidden bricks.
     pub color: Option<u16>,
     /// The colour's name, once `name_colors` has looked it up.
     pub color_name: Option<String>,
+    /// Bricks of this type and colour the layout uses.
     pub used: u32,
+    /// Bricks of it the inventory holds.
     pub owned: u32,
+    /// Bricks to buy: used less owned.
     pub missing: u32,
 }
 
@@ -83,6 +89,7 @@ pub fn name_colors(shortfalls: &mut [Shortfall], palette: &crate::color::LegoPal
 }
 
 impl TypeCounts {
+    /// The counts of `index`'s bricks by type and colour.
     pub fn of(index: &LayoutIndex, library: &BrickLibrary) -> Self {
         let mut counts = Self::empty(library);
         for k in index.keys() {

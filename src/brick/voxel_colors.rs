@@ -48,10 +48,12 @@ impl VoxelColors {
         self.codes.iter().map(|(&c, &code)| (c, code))
     }
 
+    /// Painted voxels.
     pub fn len(&self) -> usize {
         self.codes.len()
     }
 
+    /// Whether no voxel is painted.
     pub fn is_empty(&self) -> bool {
         self.codes.is_empty()
     }

@@ -47,12 +47,14 @@ pub(crate) use warn_line;
     version,
     about = "Turn a 3D mesh or voxel model into a buildable LEGO sculpture"
 )]
+/// The command line: a command, or none to open the viewer.
 pub struct Cli {
     /// Without a command, the viewer opens on the shipped heart.
     #[command(subcommand)]
     pub command: Option<Command>,
 }
 
+/// What `legolizer` is asked to do.
 #[derive(Subcommand, Debug)]
 pub enum Command {
     /// Voxelize a mesh (or repair a voxel model) and write one of its grids.
@@ -65,6 +67,7 @@ pub enum Command {
         /// Which grid to write.
         #[arg(long, value_enum, default_value_t = VoxelStage::Hollow)]
         stage: VoxelStage,
+        /// Settings given on the command line instead of in the config.
         #[command(flatten)]
         overrides: Overrides,
     },
@@ -86,6 +89,7 @@ pub enum Command {
     },
 }
 
+/// Which grid `voxelize` writes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum VoxelStage {
     /// What the voxelizer produced before any repair.

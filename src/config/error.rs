@@ -6,14 +6,20 @@ use std::path::{Path, PathBuf};
 /// e.g. when it cannot be read).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ConfigError {
+    /// The config, library, palette or inventory file at fault.
     pub file: PathBuf,
+    /// Its line, from 1 (0 when the fault is the whole file).
     pub line: usize,
+    /// Its column, from 1.
     pub col: usize,
+    /// What is wrong there.
     pub message: String,
+    /// What to change.
     pub fix: String,
 }
 
 impl ConfigError {
+    /// An error at `line`, `col` of `file` with what to change.
     pub fn new(
         file: &Path,
         (line, col): (usize, usize),

@@ -10,10 +10,13 @@ use std::sync::Arc;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LibraryFile {
+    /// The library's name, as the reports show it.
     pub name: String,
+    /// The brick types a layout may use.
     pub bricks: Vec<LibraryEntry>,
 }
 
+/// One brick type of a library file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LibraryEntry {
@@ -24,9 +27,12 @@ pub struct LibraryEntry {
     /// inventories. Read as an inventory, with a warning to move it to one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub quantity: Option<u32>,
+    /// The chance the automaton splits a brick of this type once it has
+    /// failed too many merges (the seed's split probability).
     pub split_probability: f64,
     /// LDraw part number, e.g. "3005".
     pub part: String,
+    /// The part's name, e.g. "Brick 1 x 2".
     pub name: String,
 }
 
@@ -36,11 +42,18 @@ pub type BrickTypeId = u8;
 /// One brick type, its footprint normalised so that `width <= length`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct BrickType {
+    /// The shorter side, in studs.
     pub width: u32,
+    /// Brick heights (voxel layers).
     pub height: u32,
+    /// The longer side, in studs.
     pub length: u32,
+    /// The chance a brick of this type splits once it has failed too many
+    /// merges.
     pub split_probability: f64,
+    /// LDraw part number.
     pub part: String,
+    /// The part's name.
     pub name: String,
 }
 
@@ -54,6 +67,7 @@ impl BrickType {
         }
     }
 
+    /// Studs on top: width times length.
     pub fn area(&self) -> u32 {
         self.width * self.length
     }
@@ -63,9 +77,11 @@ impl BrickType {
 /// owns.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct Owned {
+    /// The brick type.
     pub ty: BrickTypeId,
     /// An LDraw colour, or `None` for bricks of any colour.
     pub color: Option<u16>,
+    /// Bricks of it the user owns.
     pub quantity: u32,
 }
 
@@ -73,14 +89,18 @@ pub struct Owned {
 /// short and the outputs say what to buy), or the bricks of an inventory.
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub enum Stock {
+    /// Every brick in every colour: nothing is ever short.
     #[default]
     Unlimited,
     /// The inventory's name and its bricks, at most one entry per (type,
     /// colour); a type without an entry is not owned at all. `colors` are
     /// the palette's codes, so a shortfall can name any colour.
     Owned {
+        /// The inventory's name.
         name: String,
+        /// Its bricks.
         items: Vec<Owned>,
+        /// The palette's colour codes.
         colors: Vec<u16>,
     },
 }
@@ -90,7 +110,9 @@ pub enum Stock {
 /// times per run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct BrickLibrary {
+    /// The library's name.
     pub name: String,
+    /// The brick types, indexed by `BrickTypeId`.
     pub types: Vec<BrickType>,
     /// Shared, since every count of bricks against the stock holds it.
     #[serde(skip)]
@@ -163,6 +185,7 @@ impl BrickLibrary {
         self.lookup[((dims.x * self.extent.y + dims.y) * self.extent.z + dims.z) as usize]
     }
 
+    /// The type `id` names.
     pub fn get(&self, id: BrickTypeId) -> &BrickType {
         &self.types[id as usize]
     }

@@ -22,15 +22,21 @@ const DEFAULT_PALETTE: &str = include_str!("../../config/colors/lego-solid.ron")
 /// the user owns of it) and its colour palette.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Settings {
+    /// The pipeline's parameters.
     pub config: PipelineConfig,
+    /// The brick library, with the inventory's stock.
     pub library: BrickLibrary,
     /// The colours a sculpture may use (`color.use_only` applied).
     pub palette: LegoPalette,
     /// Every colour of the palette file, for naming any LDraw code.
     pub full_palette: LegoPalette,
+    /// Where the config was read from (what relative paths start from).
     pub config_path: PathBuf,
+    /// Where the library was read from.
     pub library_path: PathBuf,
+    /// Where the palette was read from, or the built-in one's name.
     pub palette_path: PathBuf,
+    /// Where the inventory was read from; `None`: unlimited.
     pub inventory_path: Option<PathBuf>,
     /// What loading skipped without failing, for the user to read.
     pub warnings: Vec<String>,

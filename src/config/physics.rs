@@ -15,7 +15,9 @@ const STABLELEGO: &str = include_str!("../../config/stability/stablelego.ron");
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PartMass {
+    /// LDraw part number.
     pub part: String,
+    /// Its mass.
     pub grams: f64,
 }
 
@@ -23,9 +25,13 @@ pub struct PartMass {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PlatePart {
+    /// LDraw part number.
     pub part: String,
+    /// Studs along x.
     pub width: u32,
+    /// Studs along z.
     pub length: u32,
+    /// Its mass.
     pub grams: f64,
 }
 
@@ -33,17 +39,22 @@ pub struct PlatePart {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Physics {
+    /// The constants' name, as the reports show it.
     pub name: String,
     /// m/s².
     pub gravity: f64,
+    /// The distance between knobs (7.8 mm for LEGO).
     pub stud_pitch_mm: f64,
+    /// A brick's height without its knob (9.6 mm for LEGO).
     pub brick_height_mm: f64,
     /// Newtons one knob's clutch holds.
     pub clutch_capacity_n: f64,
+    /// The masses of the library's parts.
     pub masses: Vec<PartMass>,
     /// Grams per stud of footprint and brick of height, for parts the list
     /// does not name.
     pub fallback_grams_per_stud: f64,
+    /// The plates `analyze` reads (a third of a brick tall).
     pub plates: Vec<PlatePart>,
 }
 

@@ -4,15 +4,24 @@
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
+/// The pipeline's parameters, one section per stage, as `config/default.ron`
+/// writes them.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PipelineConfig {
+    /// The voxel grid: resolution, up axis, voxel shape, memory guard.
     pub grid: GridConfig,
+    /// How a mesh becomes voxels.
     pub voxelize: VoxelizeConfig,
+    /// Cleaning and hollowing the voxels.
     pub preprocess: PreprocessConfig,
+    /// The cellular automaton.
     pub optimizer: OptimizerConfig,
+    /// The seed's refinement after the automaton.
     pub refine: RefineConfig,
+    /// Joining the layout into one piece.
     pub connect: ConnectConfig,
+    /// Building instructions and output files.
     pub instruct: InstructConfig,
     /// Whether the sculpture stands, and repairing it where it would not.
     /// Configs written before the stage existed leave it out and get the
@@ -36,6 +45,7 @@ pub struct PipelineConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ColorConfig {
+    /// Whether the model's own colours are used.
     pub source: ColorSource,
     /// Paint every visible voxel this LDraw colour, whatever the model has.
     pub single: Option<u16>,
@@ -73,6 +83,7 @@ pub enum ColorSource {
     None,
 }
 
+/// The voxel grid the model is sampled on.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GridConfig {
@@ -81,18 +92,23 @@ pub struct GridConfig {
     pub resolution: u32,
     /// Which axis of the input points up.
     pub up: UpAxis,
+    /// The shape of a voxel: a brick's proportions or a cube.
     pub voxel_aspect: VoxelAspect,
     /// Refuse grids with more cells than this (memory guard).
     pub max_cells: u64,
 }
 
+/// The axis of the input that points up.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
 pub enum UpAxis {
     /// Each format's own convention: Y for OBJ, PLY and glTF (by its
     /// specification), Z for STL and MagicaVoxel.
     Auto,
+    /// The input's x axis points up.
     X,
+    /// The input's y axis points up.
     Y,
+    /// The input's z axis points up.
     Z,
 }
 
@@ -106,6 +122,7 @@ impl UpAxis {
     }
 }
 
+/// The shape of a voxel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum VoxelAspect {
     /// Voxel height = 1.2 × width: a LEGO brick is 9.6 mm tall and 8 mm wide.
@@ -124,12 +141,15 @@ impl VoxelAspect {
     }
 }
 
+/// How a mesh becomes voxels.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VoxelizeConfig {
+    /// The voxelization method.
     pub method: VoxelMethod,
 }
 
+/// A voxelization method (the seed's chapter 3.2, and a hybrid of our own).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
 pub enum VoxelMethod {
     /// Ray parity along X, Y and Z with a 2-of-3 vote.
@@ -145,6 +165,7 @@ pub enum VoxelMethod {
     SeedHybrid,
 }
 
+/// Cleaning the voxels before the automaton.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PreprocessConfig {
@@ -157,6 +178,7 @@ pub struct PreprocessConfig {
     pub remove_isolated: Option<bool>,
     /// Hollow the model to a shell of `shell` thickness.
     pub hollow: bool,
+    /// The shell's thickness from each side.
     pub shell: ShellThickness,
 }
 
@@ -189,15 +211,22 @@ impl PreprocessConfig {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShellThickness {
+    /// Seen from −x.
     pub neg_x: i32,
+    /// Seen from +x.
     pub pos_x: i32,
+    /// Seen from below.
     pub bottom: i32,
+    /// Seen from above.
     pub top: i32,
+    /// Seen from −z.
     pub neg_z: i32,
+    /// Seen from +z.
     pub pos_z: i32,
 }
 
 impl ShellThickness {
+    /// The same thickness `t` from every side.
     pub fn uniform(t: i32) -> Self {
         Self {
             neg_x: t,
@@ -223,6 +252,7 @@ impl ShellThickness {
         }
     }
 
+    /// Each side's thickness with its field name, for messages.
     pub fn named(&self) -> [(&'static str, i32); 6] {
         [
             ("neg_x", self.neg_x),
@@ -235,6 +265,7 @@ impl ShellThickness {
     }
 }
 
+/// The cellular automaton's parameters (the seed's chapter 3.3).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct OptimizerConfig {
@@ -242,9 +273,11 @@ pub struct OptimizerConfig {
     pub max_iterations: u32,
     /// Failed merges before a brick may split (MERGE_FAIL_LIMIT).
     pub merge_fail_limit: u32,
+    /// The seed of every random choice: the same seed gives the same layout.
     pub seed: u64,
     /// Probe cells in parallel; the result is the same either way.
     pub parallel_probe: bool,
+    /// The energy's weights.
     pub weights: EnergyWeights,
 }
 
@@ -252,11 +285,17 @@ pub struct OptimizerConfig {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EnergyWeights {
+    /// Per brick.
     pub num_bricks: f64,
+    /// Per vertical neighbour whose long axis crosses the brick's.
     pub dir_altern: f64,
+    /// Per unit of outline shared with a vertical neighbour.
     pub same_vedge: f64,
+    /// Per distinct vertical neighbour.
     pub num_conn_bricks: f64,
+    /// Per stud of those neighbours' footprints.
     pub area_conn_bricks: f64,
+    /// Per distinct colour among them.
     pub num_distinct_color: f64,
 }
 
@@ -264,8 +303,12 @@ pub struct EnergyWeights {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RefineConfig {
+    /// Run the refinement at all.
     pub enabled: bool,
+    /// Where the L-conflict pass may add voxels.
     pub l_conflicts: LConflictFill,
+    /// Split and merge bricks so the layout uses no more of a type than the
+    /// inventory holds.
     pub fit_quantities: bool,
 }
 
@@ -309,6 +352,7 @@ pub enum Support {
 pub struct StabilityConfig {
     /// Analyse the forces; off, `build` judges by connection alone.
     pub enabled: bool,
+    /// What the sculpture stands on.
     pub support: Support,
     /// Re-tile around joints over capacity and add hidden supports where
     /// that lowers the largest share of capacity used.

@@ -25,13 +25,16 @@ use serde::Serialize;
 /// Where part of the model can never join the rest.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Obstacle {
+    /// The voxel where it fails (grid coordinates).
     pub at: [i32; 3],
+    /// How it touches the rest.
     pub kind: ObstacleKind,
     /// Voxels of the part that cannot join: for `SideBySide`, the voxels
     /// its piece is confined to, whatever the layout.
     pub voxels: usize,
 }
 
+/// How a part that cannot join touches the rest of the model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub enum ObstacleKind {
     /// Face to face within one layer only, beyond the reach of any brick.
@@ -45,6 +48,7 @@ pub enum ObstacleKind {
 }
 
 impl ObstacleKind {
+    /// The kind as a phrase for a sentence about the part.
     pub fn describe(self) -> &'static str {
         match self {
             Self::SideBySide => "touches the rest only side by side in a single layer",
@@ -121,6 +125,7 @@ pub fn obstacles(voxels: &[IVec3]) -> Vec<Obstacle> {
 /// confined to.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Proof {
+    /// Where and how it fails.
     pub obstacle: Obstacle,
     /// Nearest the stuck voxel first.
     pub part: Vec<IVec3>,
@@ -174,6 +179,7 @@ impl BrickSpace {
 }
 
 impl Prover {
+    /// A prover over `voxels` with the library's brick sizes.
     pub fn new(voxels: &[IVec3], library: &BrickLibrary) -> Self {
         let mut boxes: Vec<UVec3> = library
             .types

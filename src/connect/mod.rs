@@ -30,9 +30,13 @@ use std::time::Instant;
 /// What the connect stage did and found.
 #[derive(Resource, Debug, Clone, Default)]
 pub struct ConnectReport {
+    /// Connect rounds run.
     pub rounds: usize,
+    /// What the rounds did.
     pub outcome: RelayoutOutcome,
+    /// Pieces the stage was handed.
     pub components_before: usize,
+    /// Pieces it handed on.
     pub components_after: usize,
     /// Articulation bricks of the final layout.
     pub weak_points: Vec<Brick>,

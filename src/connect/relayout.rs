@@ -83,8 +83,11 @@ fn boundary_pairs(index: &LayoutIndex, labels: &[u32], per_pair: usize) -> Vec<(
 /// What the re-layout did.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct RelayoutOutcome {
+    /// Pieces joined by merging two bricks across them.
     pub direct_merges: usize,
+    /// Windows re-tiled and kept.
     pub relayouts_kept: usize,
+    /// Windows re-tiled in all.
     pub relayouts_tried: usize,
     /// Weak points re-tiled away (see `reinforce`).
     pub reinforcements: usize,

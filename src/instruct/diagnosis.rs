@@ -11,7 +11,9 @@ use serde::Serialize;
 /// A component other than the main one: bricks that are not attached.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct LoosePart {
+    /// Bricks in it.
     pub bricks: usize,
+    /// Its lowest layer.
     pub lowest_layer: i32,
     /// Centre of its bricks' pivots in the layer plane.
     pub around: [i32; 2],
@@ -20,11 +22,16 @@ pub struct LoosePart {
     pub proven: bool,
 }
 
+/// Whether the sculpture can be built, and if not, why.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Diagnosis {
+    /// One piece, no type short, and (where analysed) it stands.
     pub buildable: bool,
+    /// Pieces of the layout.
     pub components: usize,
+    /// Brick types and colours the inventory lacks.
     pub shortfalls: Vec<Shortfall>,
+    /// The pieces other than the largest.
     pub loose_parts: Vec<LoosePart>,
     /// Proof that no layout can be one piece, with the places.
     pub obstacles: Vec<Obstacle>,
@@ -37,6 +44,8 @@ pub struct Diagnosis {
     pub stability: Option<StabilityVerdict>,
 }
 
+/// Judges `layout`: its pieces, what the inventory lacks, the proofs and
+/// the stability verdict, as one diagnosis.
 pub fn diagnose(
     layout: &Layout,
     components: &BrickComponents,
@@ -154,6 +163,7 @@ impl Diagnosis {
         notes
     }
 
+    /// The verdict in one line, as `build` prints it.
     pub fn summary(&self) -> String {
         if self.buildable {
             format!(

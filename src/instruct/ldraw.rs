@@ -16,14 +16,19 @@ use std::fmt::Write;
 
 /// The header lines and bricks of one model.
 pub struct LdrawDoc<'a> {
+    /// The model's title (the first line).
     pub title: &'a str,
+    /// The `0 Name:` line.
     pub file_name: &'a str,
+    /// The `0 Author:` line.
     pub author: &'a str,
     /// Lines after the header, written as `0 ` comments (buildability).
     pub notes: &'a [String],
+    /// The LDraw colour of hidden bricks.
     pub default_color: u16,
 }
 
+/// The LDraw file of `layout`, a `0 STEP` after each step's bricks.
 pub fn to_ldraw(doc: &LdrawDoc, layout: &Layout, steps: &[Step], library: &BrickLibrary) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "0 {}", one_line(doc.title));

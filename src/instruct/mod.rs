@@ -26,10 +26,13 @@ use std::time::Instant;
 /// The finished plan: the layout, its steps and whether it builds.
 #[derive(Resource, Debug, Clone)]
 pub struct BuildPlan {
+    /// The finished layout.
     pub layout: Layout,
+    /// Its pieces.
     pub components: BrickComponents,
     /// The steps, subassemblies and bricks placed below.
     pub order: BuildOrder,
+    /// Whether it can be built, and why not.
     pub diagnosis: Diagnosis,
     /// Steps after which what stands on the table would tip over (only
     /// judged when the stability stage runs on a table).

@@ -28,6 +28,7 @@ pub struct Step {
     pub bricks: Vec<usize>,
     /// The assembly the step builds (0 is the main model).
     pub assembly: usize,
+    /// The layer the step's bricks lie in (voxel y).
     pub layer: i32,
     /// Subassemblies put on in this step, with its bricks.
     pub attaches: Vec<usize>,
@@ -51,6 +52,7 @@ pub struct BuildOrder {
     /// Every step, each subassembly's steps just before the step that
     /// attaches it: the order of a flat instruction file.
     pub steps: Vec<Step>,
+    /// The main model (0), then the subassemblies.
     pub assemblies: Vec<Assembly>,
     /// Bricks placed under a brick already there, each hanging from it.
     pub placed_below: Vec<usize>,
@@ -94,9 +96,13 @@ impl BuildOrder {
 /// How many bricks the steps hold, for the report and the bench.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
 pub struct StepSizes {
+    /// Steps in all.
     pub steps: usize,
+    /// The median bricks in a step.
     pub median: usize,
+    /// The fewest bricks in a step.
     pub min: usize,
+    /// The most bricks in a step.
     pub max: usize,
 }
 

@@ -9,12 +9,17 @@ use std::fmt::Write;
 /// One line of the parts list.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct PartCount {
+    /// LDraw part number.
     pub part: String,
+    /// The part's name.
     pub name: String,
+    /// LDraw colour code.
     pub ldraw_color: u16,
+    /// The colour's name.
     pub color_name: String,
     /// BrickLink's id of the colour (0, "not applicable", if unknown).
     pub bricklink_color: u32,
+    /// How many.
     pub quantity: u32,
 }
 
@@ -60,6 +65,7 @@ fn csv_field(s: &str) -> String {
     }
 }
 
+/// The parts list as CSV, one row per part and colour.
 pub fn to_csv(parts: &[PartCount]) -> String {
     let mut out = String::from("part,name,color,ldraw_color,bricklink_color,quantity\n");
     for p in parts {
@@ -83,6 +89,7 @@ fn xml_text(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
+/// The parts list as a BrickLink wanted list (XML), for buying them.
 pub fn to_bricklink_xml(parts: &[PartCount]) -> String {
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<INVENTORY>\n");
     for p in parts {

@@ -12,22 +12,35 @@ use crate::stage_times::StageTimes;
 use serde_json::{Value, json};
 use std::path::Path;
 
+/// Everything the report of a build says, borrowed from the stages.
 pub struct ReportInput<'a> {
+    /// The model file.
     pub input: &'a Path,
+    /// What reading it found.
     pub input_stats: &'a crate::input::InputStats,
+    /// The settings the build ran with.
     pub settings: &'a Settings,
+    /// The finished layout, its order and its diagnosis.
     pub plan: &'a BuildPlan,
+    /// Bricks, voxels, types and energy of the layout.
     pub stats: &'a LayoutStats,
+    /// What refinement did.
     pub refine: &'a RefineReport,
+    /// What the connect stage did.
     pub connect: &'a ConnectReport,
+    /// What the stability stage found and repaired.
     pub stability: &'a StabilityReport,
+    /// What painting did.
     pub paint: &'a PaintReport,
+    /// How close the bricks' colours are to the model's.
     pub fidelity: &'a ColorFidelity,
     /// Voxels of the hollow model before refinement.
     pub model_voxels: usize,
+    /// Each stage's time.
     pub times: &'a StageTimes,
 }
 
+/// The report as JSON, as `build --report` writes it.
 pub fn report_json(r: &ReportInput) -> Value {
     let sizes = r.plan.order.step_sizes();
     let per_type: Vec<Value> = r

@@ -32,10 +32,13 @@ use glam::DVec3;
 /// coordinates, vertex colours), kept for painting the voxels.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct TriangleMesh {
+    /// Vertex positions.
     pub positions: Vec<DVec3>,
+    /// Triangles as indices into `positions`.
     pub triangles: Vec<[u32; 3]>,
     /// Each triangle's index into `materials`.
     pub material: Vec<Option<u32>>,
+    /// The materials triangles name.
     pub materials: Vec<Material>,
     /// Texture coordinates per position; empty when the mesh has none.
     pub texcoords: Vec<Option<[f32; 2]>>,
@@ -88,6 +91,7 @@ impl TriangleMesh {
         self
     }
 
+    /// The corners of triangle `i`.
     pub fn triangle(&self, i: usize) -> [DVec3; 3] {
         self.triangles[i].map(|v| self.positions[v as usize])
     }

@@ -5,7 +5,9 @@ use std::fmt::Write;
 
 /// An OBJ file and the MTL file it names, when the mesh has materials.
 pub struct ObjFiles {
+    /// The OBJ text.
     pub obj: String,
+    /// The MTL text, when the mesh has materials.
     pub mtl: Option<String>,
 }
 

@@ -108,6 +108,7 @@ impl PropertyAccess for PlyFace {
     }
 }
 
+/// Reads a PLY mesh (ASCII or binary) with its vertex or face colours.
 pub fn load_ply(path: &Path, bytes: &[u8]) -> Result<TriangleMesh, MeshError> {
     let bad = |e: ply_rs_bw::parser::ParseError| MeshError::parse(path, "PLY", e.to_string());
     let mut reader = Reader::new(Cursor::new(bytes));

@@ -10,6 +10,7 @@ use glam::DVec3;
 use std::io::Cursor;
 use std::path::Path;
 
+/// Reads an STL mesh, binary or ASCII.
 pub fn load_stl(path: &Path, bytes: &[u8]) -> Result<TriangleMesh, MeshError> {
     let binary = !bytes.starts_with(b"solid") || binary_length_matches(bytes);
     if !binary {

@@ -13,17 +13,22 @@ pub type Rgb8 = [u8; 3];
 /// map that replaces it where the mesh has texture coordinates.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Material {
+    /// The material's name.
     pub name: String,
     /// Diffuse colour, linear 0..1 per channel as MTL writes it.
     pub diffuse: [f32; 3],
+    /// Its diffuse texture, when it has one that could be read.
     pub texture: Option<Arc<Texture>>,
 }
 
 /// A decoded texture map, rows top to bottom.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Texture {
+    /// Pixels across.
     pub width: u32,
+    /// Pixels down.
     pub height: u32,
+    /// Pixels, row by row from the top.
     pub pixels: Vec<Rgb8>,
 }
 

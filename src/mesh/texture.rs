@@ -16,18 +16,38 @@ const MAX_DECODE_BYTES: u64 = 512 << 20;
 /// to the material's diffuse colour.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum TextureError {
+    /// The texture cannot be read.
     #[error("{path}: cannot read the texture: {reason}")]
-    Read { path: PathBuf, reason: String },
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// What went wrong, as the system or the parser said it.
+        reason: String,
+    },
+    /// The texture's path names no regular file.
     #[error("{path}: not a regular file")]
-    NotAFile { path: PathBuf },
+    NotAFile {
+        /// The file.
+        path: PathBuf,
+    },
+    /// The texture file is too large to read.
     #[error("{path}: the texture is {bytes} bytes, over the limit of {limit}")]
     TooLarge {
+        /// The file.
         path: PathBuf,
+        /// The file's size in bytes.
         bytes: u64,
+        /// The largest size read, in bytes.
         limit: u64,
     },
+    /// The texture's pixels cannot be decoded.
     #[error("{path}: cannot decode the texture: {reason}")]
-    Decode { path: PathBuf, reason: String },
+    Decode {
+        /// The file.
+        path: PathBuf,
+        /// What went wrong, as the system or the parser said it.
+        reason: String,
+    },
 }
 
 /// Reads and decodes the texture at `path`.

@@ -13,13 +13,16 @@ use serde::Serialize;
 pub struct ColorFidelity {
     /// Painted voxels measured.
     pub voxels: usize,
+    /// The mean CIEDE2000 from each voxel's colour to its brick's.
     pub mean_delta_e: f64,
+    /// The 95th percentile of that.
     pub p95_delta_e: f64,
     /// Bricks per LDraw colour (hidden bricks as the default colour), by
     /// code.
     pub bricks_per_color: Vec<(u16, usize)>,
 }
 
+/// How close `layout`'s colours are to the model's painted voxels.
 pub fn color_fidelity(
     layout: &Layout,
     colors: &VoxelColors,

@@ -29,6 +29,7 @@ pub struct PaintReport {
     pub source: &'static str,
     /// Visible voxels of the solid model.
     pub visible: usize,
+    /// How the voxels were painted.
     pub stats: PaintStats,
     /// What loading the model's colours lost (a missing texture, a broken
     /// material file), each naming the file.

@@ -25,10 +25,15 @@ use std::time::Instant;
 /// The refinement passes, in the order they run.
 #[derive(SystemSet, Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum RefinePass {
+    /// Splits bricks that are a piece on their own, with their neighbours
+    /// in the layer, back to 1x1 (the seed's first procedure).
     #[default]
     Hanging,
+    /// Fills the empty corner of L-shaped conflicts between pieces.
     LConflicts,
+    /// Merges again, riskiest bricks first, which only ever joins pieces.
     Remerge,
+    /// Fits the layout to the inventory's quantities.
     Quantities,
 }
 
@@ -50,11 +55,15 @@ pub struct NextRefinePass(pub RefinePass);
 /// What refinement did, for the report.
 #[derive(Resource, Debug, Clone, Default)]
 pub struct RefineReport {
+    /// Bricks the hanging pass split.
     pub hanging_split: usize,
     /// Voxels the L-conflict pass added to the model.
     pub voxels_added: Vec<IVec3>,
+    /// Merges the remerge pass made.
     pub remerges: usize,
+    /// What fitting to the inventory did.
     pub quantity: QuantityFit,
+    /// Pieces before refinement.
     pub components_before: usize,
 }
 

@@ -14,12 +14,16 @@ use std::collections::VecDeque;
 /// What quantity fitting achieved.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct QuantityFit {
+    /// Bricks split.
     pub splits: usize,
+    /// Bricks merged.
     pub merges: usize,
     /// Types still short after fitting; empty when the limits are met.
     pub shortfalls: Vec<Shortfall>,
 }
 
+/// Splits and merges bricks of `index` until no type is used more often
+/// than the inventory holds, where that can be done.
 pub fn fit_quantities(index: &mut LayoutIndex, library: &BrickLibrary) -> QuantityFit {
     let mut counts = TypeCounts::of(index, library);
     let mut fit = QuantityFit::default();

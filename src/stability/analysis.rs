@@ -29,7 +29,9 @@ pub fn over_capacity(share: f64) -> bool {
 pub struct Joint {
     /// The body below, `None` for the baseplate.
     pub lower: Option<usize>,
+    /// The body above.
     pub upper: usize,
+    /// Knobs the two share.
     pub knobs: usize,
     /// The share of a contact point's clutch its most pulled point needs.
     pub utilisation: f64,
@@ -68,6 +70,7 @@ pub struct Analysis {
     pub utilisation: Vec<f64>,
     /// The joints, most used first.
     pub joints: Vec<Joint>,
+    /// The parts no contact can hold, with why.
     pub unheld: Vec<Unheld>,
 }
 

@@ -13,12 +13,16 @@ pub const PLATES_PER_BRICK: i32 = 3;
 /// studs, y in plates).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Body {
+    /// Its lowest corner (studs, plates).
     pub min: IVec3,
+    /// Its extent (studs, plates).
     pub size: IVec3,
+    /// Its mass.
     pub grams: f64,
 }
 
 impl Body {
+    /// The corner opposite `min`.
     pub fn max(&self) -> IVec3 {
         self.min + self.size
     }

@@ -19,7 +19,9 @@ const MAX_DEPTH: usize = 32;
 /// A model to analyse: its bodies and the LDraw part of each.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Model {
+    /// The bricks and plates.
     pub bodies: Vec<Body>,
+    /// Each body's LDraw part, for the heat map.
     pub parts: Vec<String>,
 }
 
@@ -27,9 +29,13 @@ pub struct Model {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{}{}: {message}\n  fix: {fix}", file.display(), line.map(|l| format!(":{l}")).unwrap_or_default())]
 pub struct ModelError {
+    /// The file at fault.
     pub file: PathBuf,
+    /// Its line, from 1; `None` when the fault is the whole file.
     pub line: Option<usize>,
+    /// What is wrong there.
     pub message: String,
+    /// What to change.
     pub fix: String,
 }
 

@@ -26,12 +26,17 @@ const SEARCH: AroundSearch = AroundSearch {
 
 /// What a repair round works on.
 pub struct RepairInput<'a> {
+    /// The sizes a re-tiling may use, with their quantities.
     pub library: &'a BrickLibrary,
+    /// The voxels' colours, which re-tiled bricks keep.
     pub colors: &'a VoxelColors,
+    /// The force model's constants.
     pub physics: &'a Physics,
+    /// What the sculpture stands on.
     pub support: Support,
     /// The model's solid voxels, for hidden columns; `None`: none added.
     pub solid: Option<&'a VoxelGrid>,
+    /// Whether voxels may be added below a foot to reach the ground.
     pub ground_supports: bool,
 }
 

@@ -14,8 +14,11 @@ use std::time::Instant;
 /// The verdict on the layout the connect stage handed over.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct BeforeRepair {
+    /// Whether it stood.
     pub stands: bool,
+    /// Its largest share of a knob's clutch; `None`: nothing held it.
     pub max_utilisation: Option<f64>,
+    /// Parts nothing could hold.
     pub unheld: usize,
 }
 
@@ -27,6 +30,7 @@ pub struct StabilityReport {
     pub analysis: Option<Analysis>,
     /// The bricks `analysis` speaks of, in its order.
     pub bricks: Vec<Brick>,
+    /// The verdict before any repair; `None` when the stage is off.
     pub before: Option<BeforeRepair>,
     /// The repairs kept, in order.
     pub repairs: Vec<Repair>,

@@ -9,9 +9,12 @@ use serde::Serialize;
 /// How many of the most used joints a verdict keeps.
 const WEAKEST_KEPT: usize = 5;
 
+/// What the diagnosis and the report say of stability.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StabilityVerdict {
+    /// What the sculpture stands on.
     pub support: Support,
+    /// Whether it stands.
     pub stands: bool,
     /// The largest share of a knob's clutch used; `None`: nothing holds it.
     pub max_utilisation: Option<f64>,
@@ -19,10 +22,12 @@ pub struct StabilityVerdict {
     pub over_capacity: Vec<Joint>,
     /// The most used joints.
     pub weakest: Vec<Joint>,
+    /// The parts no contact can hold, with why.
     pub unheld: Vec<Unheld>,
 }
 
 impl StabilityVerdict {
+    /// The verdict of `analysis`.
     pub fn of(analysis: &Analysis, support: Support) -> Self {
         Self {
             support,

@@ -4,6 +4,7 @@
 use super::grid::VoxelGrid;
 use glam::IVec3;
 
+/// The six face neighbours of a voxel.
 pub const NEIGHBOURS_6: [IVec3; 6] = [
     IVec3::new(-1, 0, 0),
     IVec3::new(1, 0, 0),
@@ -22,6 +23,7 @@ pub struct VoxelComponents {
     pub sizes: Vec<usize>,
 }
 
+/// The 6-connected components of `grid`'s occupied voxels.
 pub fn components(grid: &VoxelGrid) -> VoxelComponents {
     let mut raw: Vec<Option<u32>> = vec![None; grid.len()];
     let mut sizes = Vec::new();

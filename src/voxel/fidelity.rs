@@ -42,6 +42,7 @@ fn unit(seed: u64, n: u64) -> f64 {
     (splitmix(seed ^ splitmix(n)) >> 11) as f64 / (1u64 << 53) as f64
 }
 
+/// The share of surface samples with a solid voxel within one voxel.
 pub fn surface_kept(mesh: &TriangleMesh, spec: &GridSpec, solid: &VoxelGrid) -> f64 {
     let areas: Vec<f64> = (0..mesh.triangles.len())
         .map(|t| {
@@ -86,6 +87,7 @@ fn within_one_voxel(solid: &VoxelGrid, p: DVec3) -> bool {
     })
 }
 
+/// The share of solid voxels outside the mesh by more than one voxel.
 pub fn excess(mesh: &TriangleMesh, spec: &GridSpec, solid: &VoxelGrid) -> f64 {
     let count = solid.count();
     if count == 0 {
@@ -109,6 +111,7 @@ pub fn excess(mesh: &TriangleMesh, spec: &GridSpec, solid: &VoxelGrid) -> f64 {
     outside_far as f64 / count as f64
 }
 
+/// Intersection over union with a finer reference solid.
 pub fn iou(mesh: &TriangleMesh, spec: &GridSpec, solid: &VoxelGrid) -> f64 {
     let fine_spec = GridSpec {
         dims: spec.dims * 4,

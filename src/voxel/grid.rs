@@ -8,35 +8,52 @@ use serde::Serialize;
 /// `origin + (i, j, k) * voxel_size` to `origin + (i+1, j+1, k+1) * voxel_size`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct GridSpec {
+    /// Voxels along x, y, z.
     pub dims: UVec3,
+    /// The model-space point of the grid's lowest corner.
     pub origin: DVec3,
+    /// A voxel's size in model space.
     pub voxel_size: DVec3,
 }
 
 /// Why a grid could not be placed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum GridError {
+    /// The grid has more cells than the budget allows.
     #[error(
         "a {nx}x{ny}x{nz} grid has {cells} cells, over the budget of {budget} (a run would take about {mib} MiB)\n  fix: lower --resolution or raise grid.max_cells in the config"
     )]
     TooLarge {
+        /// Cells along x.
         nx: u64,
+        /// Cells along y.
         ny: u64,
+        /// Cells along z.
         nz: u64,
+        /// Cells in all.
         cells: u64,
+        /// The most cells allowed (`grid.max_cells`).
         budget: u64,
+        /// The memory a run would take, in MiB.
         mib: u64,
     },
+    /// A run would take more memory than the machine has free.
     #[error(
         "a {nx}x{ny}x{nz} grid would take about {mib} MiB, but only {free_mib} MiB are free\n  fix: lower --resolution"
     )]
     OutOfMemory {
+        /// Cells along x.
         nx: u64,
+        /// Cells along y.
         ny: u64,
+        /// Cells along z.
         nz: u64,
+        /// The memory a run would take, in MiB.
         mib: u64,
+        /// The memory free, in MiB.
         free_mib: u64,
     },
+    /// The model has no extent: all its vertices coincide.
     #[error("the model has no extent (all its vertices coincide)\n  fix: check the input file")]
     NoExtent,
 }
@@ -100,6 +117,7 @@ pub struct VoxelGrid {
 }
 
 impl VoxelGrid {
+    /// An empty grid of `dims` voxels.
     pub fn new(dims: UVec3) -> Self {
         Self {
             dims,
@@ -107,6 +125,7 @@ impl VoxelGrid {
         }
     }
 
+    /// A grid of `dims` voxels with `cells` occupied.
     pub fn from_cells(dims: UVec3, cells: impl IntoIterator<Item = UVec3>) -> Self {
         let mut grid = Self::new(dims);
         for c in cells {
@@ -115,23 +134,28 @@ impl VoxelGrid {
         grid
     }
 
+    /// Voxels along x, y, z.
     pub fn dims(&self) -> UVec3 {
         self.dims
     }
 
+    /// Cells in all, occupied or not.
     pub fn len(&self) -> usize {
         self.cells.len()
     }
 
+    /// Whether the grid has no cell.
     pub fn is_empty(&self) -> bool {
         self.cells.is_empty()
     }
 
+    /// The index of cell `c` in memory order.
     #[inline]
     pub fn index(&self, c: UVec3) -> usize {
         ((c.y as usize * self.dims.z as usize) + c.z as usize) * self.dims.x as usize + c.x as usize
     }
 
+    /// The cell at memory index `index`.
     #[inline]
     pub fn coord(&self, index: usize) -> UVec3 {
         let nx = self.dims.x as usize;
@@ -143,11 +167,13 @@ impl VoxelGrid {
         )
     }
 
+    /// Whether `c` lies inside the grid.
     #[inline]
     pub fn contains(&self, c: IVec3) -> bool {
         c.cmpge(IVec3::ZERO).all() && c.cmplt(self.dims.as_ivec3()).all()
     }
 
+    /// Whether cell `c` is occupied.
     #[inline]
     pub fn get(&self, c: UVec3) -> bool {
         self.cells[self.index(c)]
@@ -159,22 +185,26 @@ impl VoxelGrid {
         self.contains(c) && self.cells[self.index(c.as_uvec3())]
     }
 
+    /// Sets whether cell `c` is occupied.
     #[inline]
     pub fn set(&mut self, c: UVec3, value: bool) {
         let i = self.index(c);
         self.cells[i] = value;
     }
 
+    /// Whether the cell at memory index `i` is occupied.
     #[inline]
     pub fn get_index(&self, i: usize) -> bool {
         self.cells[i]
     }
 
+    /// Sets whether the cell at memory index `i` is occupied.
     #[inline]
     pub fn set_index(&mut self, i: usize, value: bool) {
         self.cells[i] = value;
     }
 
+    /// Occupied cells.
     pub fn count(&self) -> usize {
         self.cells.iter().filter(|&&c| c).count()
     }

@@ -13,6 +13,8 @@ use super::components::{NEIGHBOURS_6, components};
 use super::grid::VoxelGrid;
 use crate::config::ShellThickness;
 
+/// The shell of `solid`: voxels within `shell`'s thickness of the
+/// outside, seen along each axis.
 pub fn hollow(solid: &VoxelGrid, shell: &ShellThickness) -> VoxelGrid {
     let d = solid.dims();
     let (nx, ny, nz) = (d.x as usize, d.y as usize, d.z as usize);

@@ -14,9 +14,11 @@ use glam::IVec3;
 pub struct Cleaning {
     /// Parts joined by added voxels, and the voxels added.
     pub parts_joined: usize,
+    /// Voxels added to join them.
     pub voxels_added: usize,
     /// Parts removed, and their voxels.
     pub parts_removed: usize,
+    /// Voxels removed with them.
     pub voxels_removed: usize,
 }
 

@@ -16,6 +16,7 @@ use glam::DVec3;
 /// would count one crossing twice and flip the parity).
 const JITTER: [f64; 2] = [1.234_567e-7, 2.718_281e-7];
 
+/// The solid of `mesh` on `spec` by ray parity with a 2-of-3 vote.
 pub fn voxelize(mesh: &TriangleMesh, spec: &GridSpec) -> VoxelGrid {
     let dims = spec.dims;
     let mut votes = vec![0u8; (dims.x * dims.y * dims.z) as usize];

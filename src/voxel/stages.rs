@@ -11,6 +11,7 @@ use crate::mesh::TriangleMesh;
 /// preprocessing starts from, and the intermediate grids of each method.
 #[derive(Debug, Clone)]
 pub struct Voxelized {
+    /// Where the grid sits in model space.
     pub spec: GridSpec,
     /// Ray parity result (Ray and Hybrid).
     pub ray: Option<VoxelGrid>,
@@ -31,6 +32,7 @@ pub struct Voxelized {
     pub thin_added: usize,
 }
 
+/// Voxelizes `mesh` on `spec` by `method`, keeping each step's grid.
 pub fn voxelize_mesh(mesh: &TriangleMesh, spec: GridSpec, method: VoxelMethod) -> Voxelized {
     match method {
         VoxelMethod::Ray => {
@@ -113,7 +115,10 @@ pub fn repair_voxel_input(spec: GridSpec, input: VoxelGrid) -> Voxelized {
 /// The clean and hollow grids and what preprocessing added and removed.
 #[derive(Debug, Clone)]
 pub struct Preprocessed {
+    /// The solid after cleaning isolated parts.
     pub clean: VoxelGrid,
+    /// The hollowed shell the automaton tiles (the clean solid when
+    /// hollowing is off).
     pub hollow: VoxelGrid,
     /// Components found before cleaning, largest first (voxel counts).
     pub component_sizes: Vec<usize>,
@@ -125,6 +130,7 @@ pub struct Preprocessed {
     pub hollow_cut_off: usize,
 }
 
+/// Cleans and hollows `solid` as `config` says.
 pub fn preprocess(solid: &VoxelGrid, config: &PreprocessConfig) -> Preprocessed {
     let component_sizes = components(solid).sizes;
     let mode = config.isolated();

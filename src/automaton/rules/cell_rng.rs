@@ -9,10 +9,15 @@ use rand::rngs::Xoshiro256PlusPlus;
 /// What a stream is for, so two choices of one cell never share one.
 #[derive(Debug, Clone, Copy)]
 pub enum Purpose {
+    /// Choosing among merges of equal energy in the probe.
     TieBreak = 1,
+    /// Choosing whether a brick past its fail limit splits.
     Split = 2,
 }
 
+/// The random stream of one cell at one step for one purpose: the same
+/// seed, cell and step give the same numbers in any order of evaluation,
+/// so a parallel probe decides what a serial one does.
 pub fn cell_rng(
     seed: u64,
     layer: i32,

@@ -10,8 +10,12 @@ use std::hash::Hash;
 /// voxel and the key of the brick there).
 #[derive(Debug, Clone, Copy)]
 pub struct CellChoice<K> {
+    /// The brick the cell belongs to.
     pub key: K,
+    /// The brick's pivot voxel, which names it in the seed's Algorithm 7.
     pub pivot: IVec3,
+    /// The neighbour brick it wants to merge with and that brick's pivot;
+    /// `None` when no merge is possible.
     pub target: Option<(K, IVec3)>,
 }
 
@@ -20,7 +24,9 @@ pub struct CellChoice<K> {
 /// meaningful while phase 3 merges the cells they started from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Cluster<K> {
+    /// The bricks of the cluster, each once.
     pub cells: Vec<K>,
+    /// The wanted merges between them, pivot to pivot.
     pub edges: Vec<(IVec3, IVec3)>,
     /// Cells with no possible merge, with their pivots.
     pub loners: Vec<(K, IVec3)>,

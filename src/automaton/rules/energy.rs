@@ -59,6 +59,7 @@ impl EnergyTerms {
         ]
     }
 
+    /// The weighted sum of the terms: the energy of Definition 6.
     pub fn total(&self, w: &EnergyWeights) -> f64 {
         self.weighted(w)
             .iter()
@@ -66,6 +67,7 @@ impl EnergyTerms {
             .sum()
     }
 
+    /// Adds another brick's terms to these.
     pub fn add(&mut self, o: &EnergyTerms) {
         self.num_bricks += o.num_bricks;
         self.dir_altern += o.dir_altern;
@@ -138,6 +140,7 @@ fn same_vedges<G: BrickGrid>(grid: &G, brick: &Brick, y: i32) -> u32 {
     count
 }
 
+/// The energy of one brick where it lies in `grid`.
 pub fn brick_energy<G: BrickGrid>(grid: &G, brick: &Brick, weights: &EnergyWeights) -> f64 {
     brick_terms(grid, brick).total(weights)
 }

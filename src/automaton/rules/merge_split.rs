@@ -12,12 +12,16 @@ use glam::IVec3;
 /// What phase 3 did in one cluster.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct MergeOutcome {
+    /// Merges made.
     pub merges: u32,
+    /// Merges wanted that could not be made.
     pub failures: u32,
+    /// Bricks split back into unit bricks.
     pub splits: u32,
 }
 
 impl MergeOutcome {
+    /// Adds another cluster's outcome to this one.
     pub fn add(&mut self, o: MergeOutcome) {
         self.merges += o.merges;
         self.failures += o.failures;

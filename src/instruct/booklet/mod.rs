@@ -26,10 +26,14 @@ use thiserror::Error;
 /// Why there is no booklet.
 #[derive(Debug, Error)]
 pub enum BookletError {
+    /// The model has more bricks than the pictures can tell apart.
     #[error(
         "{bricks} bricks are more than a booklet's pictures can tell apart ({MAX_BRICKS})\n  fix: build at a lower --resolution"
     )]
-    TooManyBricks { bricks: usize },
+    TooManyBricks {
+        /// Bricks in the model.
+        bricks: usize,
+    },
 }
 
 /// The largest picture of the model, in pixels, and the most pixels a stud
@@ -47,8 +51,11 @@ const MARGIN: f32 = 6.0;
 pub struct PartPicture {
     /// LDraw part number, e.g. `3001`.
     pub part: String,
+    /// The part's name, e.g. "Brick 2 x 4".
     pub name: String,
+    /// Its colour's name.
     pub color_name: String,
+    /// One brick of it, drawn alone.
     pub picture: Picture,
 }
 
@@ -59,6 +66,7 @@ pub struct StepPage {
     pub step: usize,
     /// The assembly the step builds (0 is the main model).
     pub assembly: usize,
+    /// The layer the step's bricks lie in (voxel y), from 0 at the bottom.
     pub layer: i32,
     /// Bricks the picture outlines: the step's own and those of the
     /// subassemblies it attaches.
@@ -70,16 +78,20 @@ pub struct StepPage {
     /// The step's own bricks by part (index into `Booklet::parts`), with
     /// counts.
     pub parts: Vec<(usize, usize)>,
+    /// The model so far, the step's bricks outlined.
     pub picture: Picture,
 }
 
 /// The whole booklet, before it is written as HTML.
 #[derive(Debug, Clone)]
 pub struct Booklet {
+    /// The model's title, from its file name.
     pub title: String,
+    /// The finished model.
     pub cover: Picture,
     /// Every part and colour the model uses, with its count.
     pub parts: Vec<(PartPicture, usize)>,
+    /// A page a step, in building order.
     pub pages: Vec<StepPage>,
     /// The assemblies' names, by index: the model, subassemblies, parts.
     pub assemblies: Vec<String>,

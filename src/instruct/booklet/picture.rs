@@ -29,10 +29,13 @@ pub(crate) enum Look {
 /// A finished picture and how its pixels map to the grid.
 #[derive(Debug, Clone)]
 pub struct Picture {
+    /// Pixels across.
     pub width: u32,
+    /// Pixels down.
     pub height: u32,
     /// PNG, RGBA.
     pub png: Vec<u8>,
+    /// Where the model's points land in it.
     pub projection: Projection,
 }
 

@@ -22,9 +22,13 @@ pub const LAYER_HEIGHT: f32 = 1.2;
 /// `origin + scale · ((X − Z) cos 30°, (X + Z) sin 30° − Y · √(2/3))`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Projection {
+    /// Quarter turns about the vertical axis, 0 to 3.
     pub view: u8,
+    /// The grid's size in studs and layers.
     pub dims: UVec3,
+    /// Pixels a stud.
     pub scale: f32,
+    /// The pixel the turned grid's origin lands on.
     pub origin: Vec2,
 }
 

@@ -14,7 +14,9 @@ use std::path::{Path, PathBuf};
 /// colour of its cells, as read from or written to a voxel file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct VoxelModel {
+    /// Where the grid sits in model space.
     pub spec: GridSpec,
+    /// The occupied cells.
     pub grid: VoxelGrid,
     /// Colours of occupied cells; empty when the model has none.
     pub colors: HashMap<UVec3, [u8; 3]>,
@@ -31,14 +33,19 @@ impl VoxelModel {
     }
 }
 
+/// A voxel file format.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum VoxelFormat {
+    /// The project's own JSON: dimensions, placement and cells.
     Json,
+    /// MagicaVoxel's `.vox`, with its palette.
     MagicaVoxel,
+    /// `.binvox`, as binvox and many tools write it.
     Binvox,
 }
 
 impl VoxelFormat {
+    /// The format a file's extension names; `None` for others.
     pub fn from_path(path: &Path) -> Option<Self> {
         let ext = path.extension()?.to_str()?.to_ascii_lowercase();
         match ext.as_str() {
@@ -77,23 +84,45 @@ impl From<GridError> for ReadError {
     }
 }
 
+/// A voxel file that cannot be read or written.
 #[derive(Debug, thiserror::Error)]
 pub enum VoxelIoError {
+    /// The file cannot be read.
     #[error("{path}: cannot read: {reason}\n  fix: check the path")]
-    Read { path: PathBuf, reason: String },
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// What went wrong, as the system or the parser said it.
+        reason: String,
+    },
+    /// The file is not valid in its format.
     #[error("{path}: not a valid {format} file: {reason}\n  fix: {fix}")]
     Parse {
+        /// The file.
         path: PathBuf,
+        /// The format it was read as.
         format: &'static str,
+        /// What went wrong, as the system or the parser said it.
         reason: String,
+        /// What to do about it.
         fix: &'static str,
     },
+    /// The file's grid is refused by the memory guard.
     #[error("{path}: {source}")]
-    TooLarge { path: PathBuf, source: GridError },
+    TooLarge {
+        /// The file.
+        path: PathBuf,
+        /// Why the grid is refused.
+        source: GridError,
+    },
+    /// The file cannot be written.
     #[error("{path}: {reason}\n  fix: {fix}")]
     Unwritable {
+        /// The file.
         path: PathBuf,
+        /// What went wrong, as the system or the parser said it.
         reason: String,
+        /// What to do about it.
         fix: &'static str,
     },
 }

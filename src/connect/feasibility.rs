@@ -12,6 +12,15 @@
 //!   in a single layer, out of reach of any brick with a vertical contact
 //!   on the far side.
 //!
+//! Following chains of disjoint bricks one by one grows with the number of
+//! chains, so past its limits the prover forgets that a chain's bricks are
+//! disjoint: every library brick through a voxel above or below a brick
+//! reached is reached too, breadth first, each voxel's bricks once. That
+//! reaches every voxel a chain of disjoint bricks reaches and more, so a
+//! closed set it finds is closed for chains too, and it grows with the
+//! voxels reached, not the chains: a thin leg under a one-layer seat is
+//! proven where the chains gave up.
+//!
 //! When either fails, every layout falls apart there.
 
 use super::relayout::{labels, largest_piece};
@@ -21,6 +30,7 @@ use crate::union_find::UnionFind;
 use bevy::platform::collections::{HashMap, HashSet};
 use glam::{IVec3, UVec3};
 use serde::Serialize;
+use std::collections::VecDeque;
 
 /// Where part of the model can never join the rest.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -139,10 +149,16 @@ pub struct Prover {
     open: HashSet<IVec3>,
 }
 
-/// A chain search gives up (proves nothing) past this many voxels reached...
+/// A chain search gives up (and the breadth-first reach takes over) past
+/// this many voxels reached...
 const MAX_CLOSED_VOXELS: usize = 96;
 /// ...or this many bricks placed.
 const MAX_CHAIN_NODES: usize = 4_000;
+/// The breadth-first reach gives up (proves nothing) past this many
+/// voxels: ten times what the chains may reach, so a leg with the part of
+/// a seat a brick on it covers is proven, and what it costs where nothing
+/// is proven stays a small share of the connect stage.
+const MAX_REACH_VOXELS: usize = 1_000;
 
 /// The voxels and every library brick that fits in them, found per voxel
 /// once and kept.
@@ -227,10 +243,12 @@ impl Prover {
         parts.sort_unstable_by_key(|p| p.first().map(|c| (c.y, c.z, c.x)));
         // A part's own voxels are in reach of its chains, so a part too big
         // to be closed is not tried.
-        let most = MAX_CLOSED_VOXELS.min(self.space.set.len() / 2);
+        let most = MAX_REACH_VOXELS.min(self.space.set.len() / 2);
         let mut out = Vec::new();
+        // A part whose bricks reach into a proof's voxels is still tried:
+        // what that proof reached is not proof that this part cannot join.
         for part in &parts {
-            if part.len() <= most && !part.iter().any(|c| self.is_stuck(*c)) {
+            if part.len() <= most && !part.iter().all(|c| self.is_stuck(*c)) {
                 out.extend(self.prove(part));
             }
         }
@@ -242,20 +260,33 @@ impl Prover {
     /// (the half keeps the obstacle on the small side of the split).
     /// So does one whose brick can never touch another brick, unless the
     /// whole model is one brick.
+    /// The breadth-first reach is tried once: from any of the cells it
+    /// covers about the same voxels.
     pub fn prove(&mut self, cells: &[IVec3]) -> Option<Proof> {
+        let mut may_reach = true;
         for &c in cells {
             if self.stuck.contains(&c) || self.open.contains(&c) {
                 continue;
             }
-            match self.closure(c) {
-                Some((part, linked))
-                    if part.len() * 2 <= self.space.set.len()
-                        || !linked && !self.is_one_brick() =>
-                {
+            match self.closure(c, &mut may_reach) {
+                Some(Closure {
+                    reached: part,
+                    linked,
+                    exact,
+                }) if part.len() * 2 <= self.space.set.len() || !linked && !self.is_one_brick() => {
                     // Nearest the stuck voxel first.
                     let mut part: Vec<IVec3> = part.into_iter().collect();
                     part.sort_unstable_by_key(|v| ((*v - c).length_squared(), v.y, v.z, v.x));
-                    self.stuck.extend(part.iter().copied());
+                    // What chains reach is stuck with `c`; what the wider
+                    // breadth-first reach adds may belong to a piece that
+                    // leaves it, so only the cells tried are.
+                    if exact {
+                        self.stuck.extend(part.iter().copied());
+                    } else {
+                        let tried: HashSet<IVec3> = cells.iter().copied().collect();
+                        self.stuck
+                            .extend(part.iter().copied().filter(|v| tried.contains(v)));
+                    }
                     return Some(Proof {
                         obstacle: Obstacle {
                             at: c.to_array(),
@@ -274,9 +305,11 @@ impl Prover {
     }
 
     /// Every voxel some chain of disjoint bricks from `c`'s brick reaches,
-    /// and whether any chain has a second brick; `None` when the search
-    /// gives up.
-    fn closure(&mut self, c: IVec3) -> Option<(HashSet<IVec3>, bool)> {
+    /// or, past the chains' limits, the breadth-first reach; `None` when
+    /// that gives up too.
+    /// `may_reach` says whether the breadth-first reach may still be
+    /// tried, and is cleared when it is.
+    fn closure(&mut self, c: IVec3, may_reach: &mut bool) -> Option<Closure> {
         let first = self.space.bricks_through(c);
         // Past half the model no proof can come (see `prove`).
         let most = MAX_CLOSED_VOXELS.min(self.space.set.len() / 2);
@@ -287,11 +320,58 @@ impl Prover {
             nodes: 0,
             most,
         };
-        for &(pos, dims) in &first {
-            chains.follow(pos, dims, true).ok()?;
+        let followed = first
+            .iter()
+            .try_for_each(|&(pos, dims)| chains.follow(pos, dims, true));
+        if followed.is_err() {
+            return std::mem::take(may_reach)
+                .then(|| self.reach(first))
+                .flatten();
         }
-        let linked = chains.nodes > first.len();
-        Some((chains.reached, linked))
+        Some(Closure {
+            linked: chains.nodes > first.len(),
+            reached: chains.reached,
+            exact: true,
+        })
+    }
+
+    /// Every voxel reached breadth first from the `first` bricks (those
+    /// through `c`), bricks taken to overlap freely (see the module's
+    /// note); `None` past its limit.
+    fn reach(&mut self, first: Vec<(IVec3, UVec3)>) -> Option<Closure> {
+        let most = MAX_REACH_VOXELS.min(self.space.set.len() / 2);
+        let mut reached: HashSet<IVec3> = first
+            .iter()
+            .flat_map(|&(pos, dims)| cells_of(pos, dims))
+            .collect();
+        let mut touched: HashSet<IVec3> = HashSet::new();
+        let mut placed: HashSet<(IVec3, UVec3)> = first.iter().copied().collect();
+        let mut queue: VecDeque<(IVec3, UVec3)> = first.into();
+        let mut linked = false;
+        while let Some((pos, dims)) = queue.pop_front() {
+            let top = pos.y + dims.y as i32;
+            for contact in cells_of(pos, dims.with_y(1)).flat_map(|v| [v - IVec3::Y, v.with_y(top)])
+            {
+                if !self.space.set.contains(&contact) || !touched.insert(contact) {
+                    continue;
+                }
+                for brick in self.space.bricks_through(contact) {
+                    if placed.insert(brick) {
+                        linked = true;
+                        reached.extend(cells_of(brick.0, brick.1));
+                        queue.push_back(brick);
+                    }
+                }
+                if reached.len() > most {
+                    return None;
+                }
+            }
+        }
+        Some(Closure {
+            reached,
+            linked,
+            exact: false,
+        })
     }
 
     /// Whether the whole set is exactly one library brick.
@@ -302,6 +382,16 @@ impl Prover {
         let dims = (hi - lo + 1).as_uvec3();
         (dims.x * dims.y * dims.z) as usize == set.len() && self.space.boxes.contains(&dims)
     }
+}
+
+/// The voxels a piece through one voxel is confined to in every layout.
+struct Closure {
+    reached: HashSet<IVec3>,
+    /// Some brick beyond those through the voxel is reached.
+    linked: bool,
+    /// Reached by chains of disjoint bricks, not the wider breadth-first
+    /// reach.
+    exact: bool,
 }
 
 /// A depth-first walk over chains of disjoint bricks.
@@ -431,6 +521,29 @@ mod tests {
         assert!(prove_any(&block([0, 0, 0], [3, 1, 3])).is_some());
         assert_eq!(prove_any(&block([0, 0, 0], [4, 1, 2])), None);
         assert_eq!(prove_any(&block([0, 0, 0], [3, 3, 3])), None);
+    }
+
+    #[test]
+    fn a_thin_leg_under_a_one_layer_seat_is_proven_where_chains_give_up() {
+        // A chair: a seat one layer thick (24 x 24 at y 12) on a front leg
+        // two voxels wide, a back along its far edge on two back legs.
+        let mut v = block([0, 12, 0], [24, 13, 24]);
+        v.extend(block([12, 0, 0], [14, 12, 1]));
+        v.extend(block([0, 13, 23], [24, 25, 24]));
+        v.extend(block([0, 0, 23], [1, 12, 24]));
+        v.extend(block([23, 0, 23], [24, 12, 24]));
+        let mut p = Prover::new(&v, &Settings::embedded_default().library);
+        let foot = IVec3::new(12, 0, 0);
+        let proof = p.prove(&[foot]).expect("the front leg is stuck");
+        // Chains of 1x1s and 1x2s wind up and down the leg past any limit;
+        // reached breadth first: the leg's 24 voxels, and in the seat what
+        // a brick through the leg's top covers: rows z 0 and 1 from x 5
+        // to 20 (2x8s along x) and x 11 to 14 from z 2 to 7 (2x8s along z).
+        assert_eq!(proof.obstacle.voxels, 24 + 2 * 16 + 4 * 6);
+        assert_eq!(proof.obstacle.at, foot.to_array());
+        // Only the voxels tried are stuck: a seat voxel reached may be in
+        // a piece that leaves the leg.
+        assert!(p.is_stuck(foot) && !p.is_stuck(IVec3::new(12, 12, 0)));
     }
 
     #[test]

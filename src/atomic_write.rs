@@ -4,6 +4,10 @@
 //! and the temporary name fits wherever the final one does), written and
 //! synced, then renamed over the target; the folder is synced after the
 //! rename. A set of files is committed only once every one is ready.
+//!
+//! The file ends with the mode a plain write would give it: a replaced
+//! file's own, a new one's as `File::create` makes it (0666 less the
+//! umask), not the owner-only mode temporary files are created with.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -61,8 +65,12 @@ impl OutputSet {
         let mut ready = Vec::with_capacity(self.files.len());
         for (path, bytes) in &self.files {
             let dir = folder_of(path);
-            let mut tmp = tempfile::Builder::new()
-                .prefix(".legolizer-")
+            let mut builder = tempfile::Builder::new();
+            builder.prefix(".legolizer-");
+            if let Some(mode) = mode_for(path) {
+                builder.permissions(mode);
+            }
+            let mut tmp = builder
                 .tempfile_in(dir)
                 .map_err(|e| WriteError::io(path, e))?;
             tmp.write_all(bytes)
@@ -78,6 +86,25 @@ impl OutputSet {
             }
         }
         Ok(())
+    }
+}
+
+/// The mode `path` is to end with (see the module's note); `None` where
+/// the platform has no modes to give.
+fn mode_for(path: &Path) -> Option<std::fs::Permissions> {
+    if let Ok(meta) = std::fs::metadata(path)
+        && meta.is_file()
+    {
+        return Some(meta.permissions());
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        Some(std::fs::Permissions::from_mode(0o666))
+    }
+    #[cfg(not(unix))]
+    {
+        None
     }
 }
 
@@ -147,6 +174,28 @@ mod tests {
         set.commit().unwrap();
         assert_eq!(std::fs::read(dir.join("b.txt")).unwrap(), b"b");
         assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_file_gets_the_mode_a_plain_write_gives_it() {
+        use std::os::unix::fs::PermissionsExt;
+        let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+        let dir = std::env::temp_dir().join("legolizer-atomic-mode");
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        // A new file: as `File::create` makes one in the same process,
+        // whatever the umask; not the temporary file's 0600.
+        let plain = dir.join("plain.txt");
+        std::fs::File::create(&plain).unwrap();
+        let new = dir.join("new.txt");
+        write_atomic(&new, b"new").unwrap();
+        assert_eq!(mode(&new), mode(&plain));
+        // A replaced file keeps its own mode.
+        std::fs::set_permissions(&new, std::fs::Permissions::from_mode(0o640)).unwrap();
+        write_atomic(&new, b"again").unwrap();
+        assert_eq!(mode(&new), 0o640);
+        assert_eq!(std::fs::read(&new).unwrap(), b"again");
     }
 
     #[cfg(unix)]

@@ -155,10 +155,11 @@ const MAX_CLOSED_VOXELS: usize = 96;
 /// ...or this many bricks placed.
 const MAX_CHAIN_NODES: usize = 4_000;
 /// The breadth-first reach gives up (proves nothing) past this many
-/// voxels: ten times what the chains may reach, so a leg with the part of
-/// a seat a brick on it covers is proven, and what it costs where nothing
-/// is proven stays a small share of the connect stage.
-const MAX_REACH_VOXELS: usize = 1_000;
+/// voxels: three times what the chains may reach, so a leg with the part
+/// of a seat a brick on it covers is proven, and what it costs where
+/// nothing is proven stays small (0.1 s more connect on the bunny at 128,
+/// with 32 loose parts tried every round).
+const MAX_REACH_VOXELS: usize = 300;
 
 /// The voxels and every library brick that fits in them, found per voxel
 /// once and kept.
@@ -260,6 +261,7 @@ impl Prover {
     /// (the half keeps the obstacle on the small side of the split).
     /// So does one whose brick can never touch another brick, unless the
     /// whole model is one brick.
+    ///
     /// The breadth-first reach is tried once: from any of the cells it
     /// covers about the same voxels.
     pub fn prove(&mut self, cells: &[IVec3]) -> Option<Proof> {
@@ -306,9 +308,8 @@ impl Prover {
 
     /// Every voxel some chain of disjoint bricks from `c`'s brick reaches,
     /// or, past the chains' limits, the breadth-first reach; `None` when
-    /// that gives up too.
-    /// `may_reach` says whether the breadth-first reach may still be
-    /// tried, and is cleared when it is.
+    /// that gives up too. `may_reach` says whether the breadth-first reach
+    /// may still be tried, and is cleared when it is.
     fn closure(&mut self, c: IVec3, may_reach: &mut bool) -> Option<Closure> {
         let first = self.space.bricks_through(c);
         // Past half the model no proof can come (see `prove`).

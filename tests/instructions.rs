@@ -10,7 +10,8 @@ use legolizer::connectivity::brick_components;
 use legolizer::instruct::booklet::{LAYER_HEIGHT, OUTLINE, Projection, make_booklet, to_html};
 use legolizer::instruct::ldraw::{LdrawDoc, to_ldraw, to_mpd};
 use legolizer::instruct::parts::{part_counts, to_bricklink_xml, to_csv};
-use legolizer::instruct::{BuildPlan, build_order, plan, tipping_steps};
+use legolizer::instruct::{BuildPlan, TableWeights, build_order, plan, tipping_steps};
+use legolizer::stability::bodies_of;
 
 fn library() -> BrickLibrary {
     Settings::embedded_default().library
@@ -273,7 +274,7 @@ fn a_second_leg_is_a_subassembly_built_up_from_the_table() {
         bricks,
     }
     .sorted();
-    let p = build_order(&layout, 6);
+    let p = build_order(&layout, 6, None);
     let at = |s: &legolizer::instruct::Step| -> Vec<(i32, i32)> {
         s.bricks
             .iter()
@@ -319,7 +320,7 @@ fn a_foot_goes_down_on_the_table_before_the_brick_standing_on_it() {
         ],
     }
     .sorted();
-    let p = build_order(&layout, 6);
+    let p = build_order(&layout, 6, None);
     let steps: Vec<Vec<IVec3>> = p
         .steps
         .iter()
@@ -346,6 +347,61 @@ fn a_foot_goes_down_on_the_table_before_the_brick_standing_on_it() {
 }
 
 #[test]
+fn a_brick_that_leans_out_waits_for_the_one_that_balances_it() {
+    // A 2x2 foot (1.15 g, x 3 to 5) and, on it, a 1x4 leaning left
+    // (1.57 g, centre x 2), a 1x2 leaning right (0.81 g, centre x 5) and
+    // a 1x4 further right (1.57 g, centre x 6), one brick a step. In the
+    // sweep's order the left 1x4 goes first, and foot and 1x4 have their
+    // centre of mass at x = (1.15 × 4 + 1.57 × 2) / 2.72 = 2.85, off the
+    // foot. With the weights the 1x2 goes first (centre 4.41), then the
+    // left 1x4 (3.34), then the right one (4.16): nothing tips.
+    let layout = Layout {
+        dims: UVec3::new(8, 2, 2),
+        bricks: vec![
+            Brick::wildcard([3, 0, 0], [2, 1, 2]),
+            Brick::wildcard([0, 1, 0], [4, 1, 1]),
+            Brick::wildcard([4, 1, 0], [2, 1, 1]),
+            Brick::wildcard([4, 1, 1], [4, 1, 1]),
+        ],
+    }
+    .sorted();
+    let s = Settings::embedded_default();
+    let bodies = bodies_of(&layout, &s.library, &s.physics);
+    let weights = TableWeights {
+        bodies: &bodies,
+        plate_height: s.physics.plate_height(),
+    };
+    let first_x = |p: &legolizer::instruct::BuildOrder| -> Vec<i32> {
+        p.steps
+            .iter()
+            .map(|s| layout.bricks[s.bricks[0]].pos.x)
+            .collect()
+    };
+    let swept = build_order(&layout, 1, None);
+    assert_eq!(first_x(&swept), vec![3, 0, 4, 4]);
+    assert_eq!(
+        tipping_steps(&layout, &swept, &s.library, &s.physics),
+        vec![1]
+    );
+    let balanced = build_order(&layout, 1, Some(weights));
+    let placed: Vec<IVec3> = balanced
+        .steps
+        .iter()
+        .map(|s| layout.bricks[s.bricks[0]].pos)
+        .collect();
+    assert_eq!(
+        placed,
+        vec![
+            IVec3::new(3, 0, 0),
+            IVec3::new(4, 1, 0),
+            IVec3::new(0, 1, 0),
+            IVec3::new(4, 1, 1),
+        ]
+    );
+    assert!(tipping_steps(&layout, &balanced, &s.library, &s.physics).is_empty());
+}
+
+#[test]
 fn a_brick_with_nothing_under_it_goes_in_after_the_brick_holding_it() {
     // A 1x4 bar on a post two high; a 1x1 hangs under the bar's far end,
     // one layer above the table.
@@ -359,7 +415,7 @@ fn a_brick_with_nothing_under_it_goes_in_after_the_brick_holding_it() {
         ],
     }
     .sorted();
-    let p = build_order(&layout, 6);
+    let p = build_order(&layout, 6, None);
     let order: Vec<IVec3> = p.bricks().iter().map(|&i| layout.bricks[i].pos).collect();
     assert_eq!(
         order,

@@ -10,16 +10,17 @@ mod prefix_balance;
 pub mod report;
 
 pub use diagnosis::{Diagnosis, LoosePart, diagnose};
-pub use order::{Assembly, BuildOrder, Step, StepSizes, build_order};
+pub use order::{Assembly, BuildOrder, Step, StepSizes, TableWeights, build_order};
 pub use prefix_balance::tipping_steps;
 
 use crate::brick::{Brick, Layout, TypeCounts, name_colors, world_layout};
 use crate::color::LegoPalette;
+use crate::config::Physics;
 use crate::config::Stock;
 use crate::connect::{ConnectReport, Obstacle, Prover, obstacles, weak_points};
 use crate::connectivity::{BrickComponents, brick_components};
 use crate::run_state::{PipelineRequest, PipelineState, RunTimes, forget};
-use crate::stability::{StabilityReport, StabilityVerdict};
+use crate::stability::{StabilityReport, StabilityVerdict, bodies_of};
 use bevy::prelude::*;
 use std::time::Instant;
 
@@ -68,10 +69,13 @@ pub fn plan(
         proof,
         &weak,
         None,
+        None,
     )
 }
 
 /// The plan when the connect stage has found the obstacles and weak points.
+/// With `table` (the force model's constants), the order keeps what
+/// stands on the table standing where it can (see `build_order`).
 pub fn plan_with(
     layout: Layout,
     library: &crate::config::BrickLibrary,
@@ -80,9 +84,17 @@ pub fn plan_with(
     obstacles: Vec<Obstacle>,
     weak: &[Brick],
     stability: Option<StabilityVerdict>,
+    table: Option<&Physics>,
 ) -> BuildPlan {
     let components = brick_components(&layout);
-    let order = build_order(&layout, bricks_per_step);
+    let bodies = table.map(|physics| bodies_of(&layout, library, physics));
+    let weights = table
+        .zip(bodies.as_deref())
+        .map(|(physics, bodies)| TableWeights {
+            bodies,
+            plate_height: physics.plate_height(),
+        });
+    let order = build_order(&layout, bricks_per_step, weights);
     let mut shortfalls = TypeCounts::of(&layout.index(), library).shortfalls();
     name_colors(&mut shortfalls, palette);
     let mut diagnosis = diagnose(&layout, &components, shortfalls, obstacles, weak, stability);
@@ -111,6 +123,8 @@ fn make_plan(world: &mut World) {
         .analysis
         .as_ref()
         .map(|a| StabilityVerdict::of(a, settings.config.stability.support));
+    let config = &settings.config.stability;
+    let on_table = config.enabled && config.support == crate::config::Support::Table;
     let mut plan = plan_with(
         layout,
         &settings.library,
@@ -119,9 +133,9 @@ fn make_plan(world: &mut World) {
         connect.obstacles.clone(),
         &connect.weak_points,
         stability,
+        on_table.then_some(&settings.physics),
     );
-    let stability = &settings.config.stability;
-    if stability.enabled && stability.support == crate::config::Support::Table {
+    if on_table {
         plan.tipping_steps = tipping_steps(
             &plan.layout,
             &plan.order,

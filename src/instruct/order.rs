@@ -15,10 +15,16 @@
 //! done, and is counted as placed below a brick already there. So a person
 //! builds both legs up from the table, and only where the shape hangs does
 //! a brick go in from below.
+//!
+//! Given what the bricks weigh, the bricks of a round that join no leg go
+//! in so that what stands on the table keeps standing where some order of
+//! them lets it.
 
 use crate::brick::{Brick, BrickGrid, Layout, LayoutIndex};
+use crate::stability::{Balance, Body};
 use crate::union_find::UnionFind;
 use serde::Serialize;
+use std::collections::VecDeque;
 
 /// One building step: a few bricks of one layer, placed together, and the
 /// subassemblies this step attaches.
@@ -113,8 +119,23 @@ struct Piece {
     layers: (i32, i32),
 }
 
-/// Plans the build of `layout` in steps of about `per_step` bricks.
-pub fn build_order(layout: &Layout, per_step: usize) -> BuildOrder {
+/// What the bricks weigh and where, for an order whose every prefix on
+/// the table should stand.
+#[derive(Debug, Clone, Copy)]
+pub struct TableWeights<'a> {
+    /// The layout's bricks as the force model sees them, in its order.
+    pub bodies: &'a [Body],
+    /// A plate's height in studs.
+    pub plate_height: f64,
+}
+
+/// Plans the build of `layout` in steps of about `per_step` bricks. With
+/// `weights`, the bricks of a layer that neither join a leg nor wait for
+/// one go in so that what stands on the table keeps standing wherever
+/// some order of them does: each is the first, in the sweep's order,
+/// after which the assembly still stands (the first of all when none
+/// does), so a brick that leans out waits for those that balance it.
+pub fn build_order(layout: &Layout, per_step: usize, weights: Option<TableWeights>) -> BuildOrder {
     let n = layout.bricks.len();
     let index = layout.index();
     let mut uf = UnionFind::new(n);
@@ -185,6 +206,7 @@ pub fn build_order(layout: &Layout, per_step: usize) -> BuildOrder {
         index,
         assembly: vec![usize::MAX; n],
         table: layers.first().copied().unwrap_or(0),
+        weights,
     };
     for root in roots {
         emit(layout, &pieces, root, None, per_step, &mut built, &mut out);
@@ -206,14 +228,58 @@ impl Piece {
 
 /// Where each brick is while the steps are written: `usize::MAX` until
 /// placed, then the assembly it is part of.
-struct Built {
+struct Built<'a> {
     index: LayoutIndex,
     assembly: Vec<usize>,
     /// The lowest layer: what stands on the table.
     table: i32,
+    weights: Option<TableWeights<'a>>,
 }
 
-impl Built {
+impl Built<'_> {
+    /// `chunk`'s steps of `run`, their bricks picked as `build_order` says
+    /// while assembly `a` stands on the table.
+    fn balanced_chunks(
+        &self,
+        layout: &Layout,
+        run: &[usize],
+        per_step: usize,
+        a: usize,
+    ) -> Vec<Vec<usize>> {
+        let steps = chunk(layout, run, per_step);
+        let Some(w) = self.weights else {
+            return steps;
+        };
+        let mut members: Vec<usize> = (0..self.assembly.len())
+            .filter(|&k| self.assembly[k] == a)
+            .collect();
+        if Balance::of(w.bodies, &members, w.plate_height)
+            .hull
+            .is_empty()
+        {
+            return steps;
+        }
+        let mut left: Vec<usize> = steps.iter().flatten().copied().collect();
+        let mut out = Vec::with_capacity(steps.len());
+        for step in &steps {
+            let mut picked = Vec::with_capacity(step.len());
+            for _ in 0..step.len() {
+                let mut stands_with = |b: usize| {
+                    members.push(b);
+                    let stands = Balance::of(w.bodies, &members, w.plate_height).stands();
+                    members.pop();
+                    stands
+                };
+                let at = (0..left.len()).find(|&k| stands_with(left[k])).unwrap_or(0);
+                let b = left.remove(at);
+                members.push(b);
+                picked.push(b);
+            }
+            out.push(picked);
+        }
+        out
+    }
+
     /// Whether a brick of assembly `a` touches `b` at layer `y`.
     fn touches(&self, b: &Brick, y: i32, a: usize) -> bool {
         b.footprint_at(y)
@@ -276,10 +342,19 @@ fn emit(
                         taken.iter().any(|&o| reaches_table(pieces, o, built.table))
                     })
                 });
-                let steps = chunk(layout, &joiners, per_step)
-                    .into_iter()
-                    .chain(chunk(layout, &rest, per_step));
-                for step_bricks in steps {
+                let mut steps: VecDeque<Vec<usize>> = chunk(layout, &joiners, per_step).into();
+                let mut rest = Some(rest);
+                loop {
+                    // The rest is ordered once the joiners, and the legs
+                    // they bring, stand.
+                    if steps.is_empty()
+                        && let Some(r) = rest.take()
+                    {
+                        steps = built.balanced_chunks(layout, &r, per_step, me).into();
+                    }
+                    let Some(step_bricks) = steps.pop_front() else {
+                        break;
+                    };
                     let mut attaches = Vec::new();
                     let mut feet = Vec::new();
                     for &i in &step_bricks {

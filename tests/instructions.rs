@@ -371,32 +371,25 @@ fn a_brick_that_leans_out_waits_for_the_one_that_balances_it() {
         bodies: &bodies,
         plate_height: s.physics.plate_height(),
     };
-    let first_x = |p: &legolizer::instruct::BuildOrder| -> Vec<i32> {
+    let placed = |p: &legolizer::instruct::BuildOrder| -> Vec<[i32; 3]> {
         p.steps
             .iter()
-            .map(|s| layout.bricks[s.bricks[0]].pos.x)
+            .map(|s| layout.bricks[s.bricks[0]].pos.to_array())
             .collect()
     };
     let swept = build_order(&layout, 1, None);
-    assert_eq!(first_x(&swept), vec![3, 0, 4, 4]);
+    assert_eq!(
+        placed(&swept),
+        vec![[3, 0, 0], [0, 1, 0], [4, 1, 0], [4, 1, 1]]
+    );
     assert_eq!(
         tipping_steps(&layout, &swept, &s.library, &s.physics),
         vec![1]
     );
     let balanced = build_order(&layout, 1, Some(weights));
-    let placed: Vec<IVec3> = balanced
-        .steps
-        .iter()
-        .map(|s| layout.bricks[s.bricks[0]].pos)
-        .collect();
     assert_eq!(
-        placed,
-        vec![
-            IVec3::new(3, 0, 0),
-            IVec3::new(4, 1, 0),
-            IVec3::new(0, 1, 0),
-            IVec3::new(4, 1, 1),
-        ]
+        placed(&balanced),
+        vec![[3, 0, 0], [4, 1, 0], [0, 1, 0], [4, 1, 1]]
     );
     assert!(tipping_steps(&layout, &balanced, &s.library, &s.physics).is_empty());
 }

@@ -23,6 +23,7 @@
 use crate::brick::{Brick, BrickGrid, Layout, LayoutIndex};
 use crate::stability::{Balance, Body};
 use crate::union_find::UnionFind;
+use glam::DVec2;
 use serde::Serialize;
 use std::collections::VecDeque;
 
@@ -253,25 +254,38 @@ impl Built<'_> {
         let mut members: Vec<usize> = (0..self.assembly.len())
             .filter(|&k| self.assembly[k] == a)
             .collect();
-        if Balance::of(w.bodies, &members, w.plate_height)
-            .hull
-            .is_empty()
-        {
+        let mut balance = Balance::of(w.bodies, &members, w.plate_height);
+        if balance.hull.is_empty() {
             return steps;
         }
+        let mut mass: f64 = members.iter().map(|&i| w.bodies[i].grams).sum();
+        // The balance with one brick more: off the table only the centre
+        // moves, so the hull is kept and the centre weighed in.
+        let with = |members: &[usize], balance: &Balance, mass: f64, b: usize| {
+            let body = &w.bodies[b];
+            if body.min.y == 0 {
+                let mut grown = members.to_vec();
+                grown.push(b);
+                return Balance::of(w.bodies, &grown, w.plate_height);
+            }
+            let c = body.centre(w.plate_height);
+            Balance {
+                centre: (balance.centre * mass + DVec2::new(c.x, c.z) * body.grams)
+                    / (mass + body.grams),
+                hull: balance.hull.clone(),
+            }
+        };
         let mut left: Vec<usize> = steps.iter().flatten().copied().collect();
         let mut out = Vec::with_capacity(steps.len());
         for step in &steps {
             let mut picked = Vec::with_capacity(step.len());
             for _ in 0..step.len() {
-                let mut stands_with = |b: usize| {
-                    members.push(b);
-                    let stands = Balance::of(w.bodies, &members, w.plate_height).stands();
-                    members.pop();
-                    stands
-                };
-                let at = (0..left.len()).find(|&k| stands_with(left[k])).unwrap_or(0);
+                let at = (0..left.len())
+                    .find(|&k| with(&members, &balance, mass, left[k]).stands())
+                    .unwrap_or(0);
                 let b = left.remove(at);
+                balance = with(&members, &balance, mass, b);
+                mass += w.bodies[b].grams;
                 members.push(b);
                 picked.push(b);
             }

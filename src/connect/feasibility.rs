@@ -171,6 +171,12 @@ struct BrickSpace {
 }
 
 impl BrickSpace {
+    /// `limit`, or half the voxels if that is fewer: past half the model no
+    /// proof can come (see `Prover::prove`).
+    fn at_most_half(&self, limit: usize) -> usize {
+        limit.min(self.set.len() / 2)
+    }
+
     /// Library bricks (pivot, size) that cover `c` and lie inside the set.
     fn bricks_through(&mut self, c: IVec3) -> Vec<(IVec3, UVec3)> {
         if let Some(list) = self.through.get(&c) {
@@ -244,7 +250,7 @@ impl Prover {
         parts.sort_unstable_by_key(|p| p.first().map(|c| (c.y, c.z, c.x)));
         // A part's own voxels are in reach of its chains, so a part too big
         // to be closed is not tried.
-        let most = MAX_REACH_VOXELS.min(self.space.set.len() / 2);
+        let most = self.space.at_most_half(MAX_REACH_VOXELS);
         let mut out = Vec::new();
         // A part whose bricks reach into a proof's voxels is still tried:
         // what that proof reached is not proof that this part cannot join.
@@ -312,8 +318,7 @@ impl Prover {
     /// may still be tried, and is cleared when it is.
     fn closure(&mut self, c: IVec3, may_reach: &mut bool) -> Option<Closure> {
         let first = self.space.bricks_through(c);
-        // Past half the model no proof can come (see `prove`).
-        let most = MAX_CLOSED_VOXELS.min(self.space.set.len() / 2);
+        let most = self.space.at_most_half(MAX_CLOSED_VOXELS);
         let mut chains = Chains {
             space: &mut self.space,
             occupied: HashSet::new(),
@@ -340,7 +345,7 @@ impl Prover {
     /// through `c`), bricks taken to overlap freely (see the module's
     /// note); `None` past its limit.
     fn reach(&mut self, first: Vec<(IVec3, UVec3)>) -> Option<Closure> {
-        let most = MAX_REACH_VOXELS.min(self.space.set.len() / 2);
+        let most = self.space.at_most_half(MAX_REACH_VOXELS);
         let mut reached: HashSet<IVec3> = first
             .iter()
             .flat_map(|&(pos, dims)| cells_of(pos, dims))

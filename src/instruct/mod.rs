@@ -11,6 +11,7 @@ pub mod report;
 
 pub use diagnosis::{Diagnosis, LoosePart, diagnose};
 pub use order::{Assembly, BuildOrder, Step, StepSizes, TableWeights, build_order};
+use prefix_balance::steps_that_tip;
 pub use prefix_balance::tipping_steps;
 
 use crate::brick::{Brick, Layout, TypeCounts, name_colors, world_layout};
@@ -75,7 +76,8 @@ pub fn plan(
 
 /// The plan when the connect stage has found the obstacles and weak points.
 /// With `table` (the force model's constants), the order keeps what
-/// stands on the table standing where it can (see `build_order`).
+/// stands on the table standing where it can (see `build_order`), and the
+/// steps after which it would still tip are found.
 pub fn plan_with(
     layout: Layout,
     library: &crate::config::BrickLibrary,
@@ -87,14 +89,14 @@ pub fn plan_with(
     table: Option<&Physics>,
 ) -> BuildPlan {
     let components = brick_components(&layout);
-    let bodies = table.map(|physics| bodies_of(&layout, library, physics));
-    let weights = table
-        .zip(bodies.as_deref())
-        .map(|(physics, bodies)| TableWeights {
-            bodies,
-            plate_height: physics.plate_height(),
-        });
+    let bodies =
+        table.map(|physics| (bodies_of(&layout, library, physics), physics.plate_height()));
+    let weights = bodies.as_ref().map(|(bodies, plate_height)| TableWeights {
+        bodies,
+        plate_height: *plate_height,
+    });
     let order = build_order(&layout, bricks_per_step, weights);
+    let tipping_steps = weights.map_or_else(Vec::new, |w| steps_that_tip(&order, w));
     let mut shortfalls = TypeCounts::of(&layout.index(), library).shortfalls();
     name_colors(&mut shortfalls, palette);
     let mut diagnosis = diagnose(&layout, &components, shortfalls, obstacles, weak, stability);
@@ -104,7 +106,7 @@ pub fn plan_with(
         components,
         order,
         diagnosis,
-        tipping_steps: Vec::new(),
+        tipping_steps,
     }
 }
 
@@ -125,7 +127,7 @@ fn make_plan(world: &mut World) {
         .map(|a| StabilityVerdict::of(a, settings.config.stability.support));
     let config = &settings.config.stability;
     let on_table = config.enabled && config.support == crate::config::Support::Table;
-    let mut plan = plan_with(
+    let plan = plan_with(
         layout,
         &settings.library,
         &settings.full_palette,
@@ -135,14 +137,6 @@ fn make_plan(world: &mut World) {
         stability,
         on_table.then_some(&settings.physics),
     );
-    if on_table {
-        plan.tipping_steps = tipping_steps(
-            &plan.layout,
-            &plan.order,
-            &settings.library,
-            &settings.physics,
-        );
-    }
     world.insert_resource(plan);
     world
         .resource_mut::<RunTimes>()

@@ -23,9 +23,7 @@
 use crate::brick::{Brick, BrickGrid, Layout, LayoutIndex};
 use crate::stability::{Balance, Body};
 use crate::union_find::UnionFind;
-use glam::DVec2;
 use serde::Serialize;
-use std::collections::VecDeque;
 
 /// One building step: a few bricks of one layer, placed together, and the
 /// subassemblies this step attaches.
@@ -258,22 +256,8 @@ impl Built<'_> {
         if balance.hull.is_empty() {
             return steps;
         }
-        let mut mass: f64 = members.iter().map(|&i| w.bodies[i].grams).sum();
-        // The balance with one brick more: off the table only the centre
-        // moves, so the hull is kept and the centre weighed in.
-        let with = |members: &[usize], balance: &Balance, mass: f64, b: usize| {
-            let body = &w.bodies[b];
-            if body.min.y == 0 {
-                let mut grown = members.to_vec();
-                grown.push(b);
-                return Balance::of(w.bodies, &grown, w.plate_height);
-            }
-            let c = body.centre(w.plate_height);
-            Balance {
-                centre: (balance.centre * mass + DVec2::new(c.x, c.z) * body.grams)
-                    / (mass + body.grams),
-                hull: balance.hull.clone(),
-            }
+        let with = |balance: &Balance, members: &[usize], b: usize| {
+            balance.with(w.bodies, members, b, w.plate_height)
         };
         let mut left: Vec<usize> = steps.iter().flatten().copied().collect();
         let mut out = Vec::with_capacity(steps.len());
@@ -281,11 +265,10 @@ impl Built<'_> {
             let mut picked = Vec::with_capacity(step.len());
             for _ in 0..step.len() {
                 let at = (0..left.len())
-                    .find(|&k| with(&members, &balance, mass, left[k]).stands())
+                    .find(|&k| with(&balance, &members, left[k]).stands())
                     .unwrap_or(0);
                 let b = left.remove(at);
-                balance = with(&members, &balance, mass, b);
-                mass += w.bodies[b].grams;
+                balance = with(&balance, &members, b);
                 members.push(b);
                 picked.push(b);
             }
@@ -356,46 +339,43 @@ fn emit(
                         taken.iter().any(|&o| reaches_table(pieces, o, built.table))
                     })
                 });
-                let mut steps: VecDeque<Vec<usize>> = chunk(layout, &joiners, per_step).into();
-                let mut rest = Some(rest);
-                loop {
-                    // The rest is ordered once the joiners, and the legs
-                    // they bring, stand.
-                    if steps.is_empty()
-                        && let Some(r) = rest.take()
-                    {
-                        steps = built.balanced_chunks(layout, &r, per_step, me).into();
-                    }
-                    let Some(step_bricks) = steps.pop_front() else {
-                        break;
+                // The rest is ordered once the joiners, and the legs they
+                // bring, stand.
+                for (group, balanced) in [(joiners, false), (rest, true)] {
+                    let steps = if balanced {
+                        built.balanced_chunks(layout, &group, per_step, me)
+                    } else {
+                        chunk(layout, &group, per_step)
                     };
-                    let mut attaches = Vec::new();
-                    let mut feet = Vec::new();
-                    for &i in &step_bricks {
-                        let at = run.iter().position(|(r, _)| *r == i).expect("in the run");
-                        let (_, taken) = run.swap_remove(at);
-                        for o in taken {
-                            if pieces[o].is_flat() {
-                                let brick = pieces[o].bricks[0].0;
-                                if pieces[o].layers.0 == built.table {
-                                    feet.push(brick);
+                    for step_bricks in steps {
+                        let mut attaches = Vec::new();
+                        let mut feet = Vec::new();
+                        for &i in &step_bricks {
+                            let at = run.iter().position(|(r, _)| *r == i).expect("in the run");
+                            let (_, taken) = run.swap_remove(at);
+                            for o in taken {
+                                if pieces[o].is_flat() {
+                                    let brick = pieces[o].bricks[0].0;
+                                    if pieces[o].layers.0 == built.table {
+                                        feet.push(brick);
+                                    } else {
+                                        hanging.push(brick);
+                                    }
                                 } else {
-                                    hanging.push(brick);
+                                    let a = emit(layout, pieces, o, Some(me), per_step, built, out);
+                                    for j in all_bricks(pieces, o) {
+                                        built.assembly[j] = me;
+                                    }
+                                    attaches.push(a);
                                 }
-                            } else {
-                                let a = emit(layout, pieces, o, Some(me), per_step, built, out);
-                                for j in all_bricks(pieces, o) {
-                                    built.assembly[j] = me;
-                                }
-                                attaches.push(a);
                             }
                         }
+                        // The feet this step's bricks stand on go down first.
+                        for feet_step in chunk(layout, &feet, per_step) {
+                            push_step(out, me, built.table, feet_step, Vec::new(), built);
+                        }
+                        push_step(out, me, layer, step_bricks, attaches, built);
                     }
-                    // The feet this step's bricks stand on go down first.
-                    for feet_step in chunk(layout, &feet, per_step) {
-                        push_step(out, me, built.table, feet_step, Vec::new(), built);
-                    }
-                    push_step(out, me, layer, step_bricks, attaches, built);
                 }
             } else {
                 // One-layer pieces go in under the bricks that hold them.

@@ -2,7 +2,7 @@
 //! not only at the end: the lever rule on each assembly that touches the
 //! table, as its bricks and the subassemblies attached so far add up.
 
-use super::order::BuildOrder;
+use super::order::{BuildOrder, TableWeights};
 use crate::brick::Layout;
 use crate::config::{BrickLibrary, Physics};
 use crate::stability::{Balance, bodies_of};
@@ -18,6 +18,17 @@ pub fn tipping_steps(
     physics: &Physics,
 ) -> Vec<usize> {
     let bodies = bodies_of(layout, library, physics);
+    steps_that_tip(
+        order,
+        TableWeights {
+            bodies: &bodies,
+            plate_height: physics.plate_height(),
+        },
+    )
+}
+
+/// `tipping_steps` with the bodies already made.
+pub(super) fn steps_that_tip(order: &BuildOrder, weights: TableWeights) -> Vec<usize> {
     let mut built: Vec<Vec<usize>> = vec![Vec::new(); order.assemblies.len()];
     let mut out = Vec::new();
     for (s, step) in order.steps.iter().enumerate() {
@@ -26,7 +37,7 @@ pub fn tipping_steps(
         for &a in &step.attaches {
             members.append(&mut built[a]);
         }
-        let balance = Balance::of(&bodies, &members, physics.plate_height());
+        let balance = Balance::of(weights.bodies, &members, weights.plate_height);
         if !balance.hull.is_empty() && !balance.stands() {
             out.push(s);
         }

@@ -9,6 +9,8 @@ use glam::DVec2;
 pub struct Balance {
     /// Its centre of mass in (x, z), studs.
     pub centre: DVec2,
+    /// Its weight: its bodies' grams together.
+    pub mass: f64,
     /// The hull of its footprint on the table, counter-clockwise; empty
     /// when nothing of it touches the table.
     pub hull: Vec<DVec2>,
@@ -29,7 +31,7 @@ impl Balance {
         let corners: Vec<DVec2> = members
             .iter()
             .map(|&i| bodies[i])
-            .filter(|b| b.min.y == 0)
+            .filter(on_table)
             .flat_map(|b| {
                 let (lo, hi) = (b.min.as_dvec3(), b.max().as_dvec3());
                 [(lo.x, lo.z), (hi.x, lo.z), (lo.x, hi.z), (hi.x, hi.z)]
@@ -38,7 +40,27 @@ impl Balance {
             .collect();
         Self {
             centre,
+            mass,
             hull: convex_hull(corners),
+        }
+    }
+
+    /// The balance once body `b` joins `members`, whose balance this is:
+    /// off the table only the centre moves, so the hull is kept and `b`
+    /// weighed into the centre; on the table the hull grows too.
+    pub fn with(&self, bodies: &[Body], members: &[usize], b: usize, plate_height: f64) -> Self {
+        let body = &bodies[b];
+        if on_table(body) {
+            let mut grown = members.to_vec();
+            grown.push(b);
+            return Self::of(bodies, &grown, plate_height);
+        }
+        let c = body.centre(plate_height);
+        let mass = self.mass + body.grams;
+        Self {
+            centre: (self.centre * self.mass + DVec2::new(c.x, c.z) * body.grams) / mass,
+            mass,
+            hull: self.hull.clone(),
         }
     }
 
@@ -51,6 +73,11 @@ impl Balance {
                 (b - a).perp_dot(self.centre - a) >= -1e-9
             })
     }
+}
+
+/// Whether a body touches the table.
+fn on_table(body: &Body) -> bool {
+    body.min.y == 0
 }
 
 /// Andrew's monotone chain: the hull counter-clockwise, without collinear
@@ -94,6 +121,28 @@ mod tests {
             size: IVec3::from_array(size),
             grams,
         }
+    }
+
+    #[test]
+    fn a_body_weighed_in_gives_the_balance_of_all_of_them() {
+        // A 2x2 foot, a 1x4 above leaning out, and a second foot.
+        let bodies = [
+            body([0, 0, 0], [2, 3, 2], 1.15),
+            body([-2, 3, 0], [4, 3, 1], 1.57),
+            body([4, 0, 0], [1, 3, 1], 0.43),
+        ];
+        let foot = Balance::of(&bodies, &[0], 0.4);
+        let arm = foot.with(&bodies, &[0], 1, 0.4);
+        let of_both = Balance::of(&bodies, &[0, 1], 0.4);
+        assert!((arm.centre - of_both.centre).length() < 1e-12);
+        assert_eq!((arm.mass, &arm.hull), (of_both.mass, &of_both.hull));
+        // (1.15 × 1 + 1.57 × 0) / 2.72 in x: over the foot's edge at 0.
+        assert!((arm.centre.x - 1.15 / 2.72).abs() < 1e-12);
+        // A second foot widens the hull.
+        let wide = arm.with(&bodies, &[0, 1], 2, 0.4);
+        assert_eq!(wide, Balance::of(&bodies, &[0, 1, 2], 0.4));
+        let right = |b: &Balance| b.hull.iter().map(|p| p.x).fold(f64::MIN, f64::max);
+        assert_eq!((right(&arm), right(&wide)), (2.0, 5.0));
     }
 
     #[test]

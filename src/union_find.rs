@@ -1,6 +1,6 @@
 //! Disjoint sets with path halving and union by size.
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct UnionFind {
     parent: Vec<u32>,
     size: Vec<u32>,
@@ -47,19 +47,29 @@ impl UnionFind {
 
     /// A dense set id per element, numbered in order of first appearance.
     pub fn labels(&mut self) -> (Vec<u32>, usize) {
+        let (mut labels, mut root_ids) = (Vec::new(), Vec::new());
+        let count = self.labels_into(&mut labels, &mut root_ids);
+        (labels, count)
+    }
+
+    /// [`labels`](Self::labels) into `labels`, with `root_ids` as scratch:
+    /// both keep their allocations, for a caller that labels every step.
+    /// Returns the number of sets.
+    pub fn labels_into(&mut self, labels: &mut Vec<u32>, root_ids: &mut Vec<u32>) -> usize {
         let n = self.parent.len();
-        let mut id_of_root = vec![u32::MAX; n];
-        let mut labels = Vec::with_capacity(n);
+        root_ids.clear();
+        root_ids.resize(n, u32::MAX);
+        labels.clear();
         let mut next = 0;
         for x in 0..n as u32 {
             let r = self.find(x) as usize;
-            if id_of_root[r] == u32::MAX {
-                id_of_root[r] = next;
+            if root_ids[r] == u32::MAX {
+                root_ids[r] = next;
                 next += 1;
             }
-            labels.push(id_of_root[r]);
+            labels.push(root_ids[r]);
         }
-        (labels, next as usize)
+        next as usize
     }
 }
 

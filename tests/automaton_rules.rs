@@ -5,7 +5,7 @@ use glam::{IVec3, UVec3};
 use legolizer::automaton::rules::cluster::Cluster;
 use legolizer::automaton::rules::energy::{EnergyTerms, brick_terms};
 use legolizer::automaton::rules::merge_rule::{MergeFailure, try_merge};
-use legolizer::automaton::rules::merge_split::merge_cluster;
+use legolizer::automaton::rules::merge_split::{MergeScratch, merge_cluster};
 use legolizer::automaton::rules::probe::best_merge;
 use legolizer::brick::{Brick, BrickColor, BrickGrid, Layout, LayoutIndex, VoxelColors};
 use legolizer::config::{BrickLibrary, Settings};
@@ -247,7 +247,7 @@ fn probe_picks_the_lowest_energy_merge() {
     // Left merge: 1x2 over {1x1, 1x2}: 2 bricks, area 3, dirAltern 0.
     // Right merge: 1x2 over the 1x2 only: 1 brick, area 2.
     assert_eq!(
-        best_merge(&g, &cell, &lib, &w, || &mut rng),
+        best_merge(&g, &cell, &lib, &w, None, || &mut rng),
         Some(IVec3::new(0, 1, 0))
     );
     // With the left neighbour red and the cell blue, only the right is possible.
@@ -257,13 +257,55 @@ fn probe_picks_the_lowest_energy_merge() {
     let key = g.insert(b([1, 1, 0], [1, 1, 1], BLUE));
     let cell = g.brick(key);
     assert_eq!(
-        best_merge(&g, &cell, &lib, &w, || &mut rng),
+        best_merge(&g, &cell, &lib, &w, None, || &mut rng),
         Some(IVec3::new(2, 1, 0))
     );
     // Red on both sides: nothing is possible.
     g.remove(g.key_at(IVec3::new(2, 1, 0)).unwrap());
     g.insert(b([2, 1, 0], [1, 1, 1], RED));
-    assert_eq!(best_merge(&g, &cell, &lib, &w, || &mut rng), None);
+    assert_eq!(best_merge(&g, &cell, &lib, &w, None, || &mut rng), None);
+}
+
+#[test]
+fn the_probe_memo_reuses_an_energy_only_for_the_same_merged_brick() {
+    use legolizer::automaton::rules::probe::candidates;
+    use legolizer::brick::ProbeMemo;
+    let lib = library();
+    let w = Settings::embedded_default().config.optimizer.weights;
+    let g = probe_layout(&[]);
+    let cell = g.brick(g.key_at(IVec3::new(1, 1, 0)).unwrap());
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(1);
+    let mut memo: ProbeMemo = [None; 5];
+    // With an empty memo the answer is the one without (the left merge),
+    // and the memo now holds every merge the four probes offered with its
+    // energy.
+    assert_eq!(
+        best_merge(&g, &cell, &lib, &w, Some(&mut memo), || &mut rng),
+        Some(IVec3::new(0, 1, 0))
+    );
+    let offered: Vec<_> = candidates(&g, &cell, &lib, &w)
+        .map(|c| c.merge.ok())
+        .collect();
+    assert_eq!(memo[..4], offered[..]);
+    assert!(offered[0].is_some() && offered[2].is_some());
+    // A remembered energy for the same merged brick is believed: the right
+    // merge (probe 2), remembered as very low, wins.
+    let right = memo[2].unwrap().0;
+    memo[2] = Some((right, -1000.0));
+    assert_eq!(
+        best_merge(&g, &cell, &lib, &w, Some(&mut memo), || &mut rng),
+        Some(IVec3::new(2, 1, 0))
+    );
+    // One remembered for another brick is not: the energy is computed
+    // again and the memo corrected.
+    let mut elsewhere = right;
+    elsewhere.pos.z += 5;
+    memo[2] = Some((elsewhere, -1000.0));
+    assert_eq!(
+        best_merge(&g, &cell, &lib, &w, Some(&mut memo), || &mut rng),
+        Some(IVec3::new(0, 1, 0))
+    );
+    assert_eq!(memo[..4], offered[..]);
 }
 
 #[test]
@@ -279,15 +321,17 @@ fn deferred_merges_complete_a_cluster() {
     ]);
     let keys: Vec<u32> = g.keys().collect();
     let cluster = Cluster {
-        cells: keys,
+        cells: &keys,
         // A's edge comes first so it must be deferred.
-        edges: vec![
+        edges: &[
             (IVec3::new(0, 0, 0), IVec3::new(1, 0, 0)),
             (IVec3::new(1, 0, 0), IVec3::new(1, 0, 1)),
         ],
-        loners: vec![],
+        loners: &[],
     };
-    let out = merge_cluster(&mut g, &cluster, &lib, 11, &VoxelColors::default(), |_| 0.0);
+    let mut scratch = MergeScratch::default();
+    let colors = VoxelColors::default();
+    let out = merge_cluster(&mut g, cluster, &lib, 11, &colors, |_| 0.0, &mut scratch);
     assert_eq!(out.merges, 2);
     assert_eq!(out.failures, 0);
     assert_eq!(g.layout().bricks, vec![b([0, 0, 0], [2, 1, 2], W)]);
@@ -298,20 +342,25 @@ fn bricks_split_only_past_the_fail_limit_and_with_their_probability() {
     let lib = library();
     let mut g = grid(vec![b([0, 0, 0], [4, 1, 1], W)]);
     let key = g.keys().next().unwrap();
+    let (cells, loners) = ([key], [(key, IVec3::ZERO)]);
     let cluster = Cluster {
-        cells: vec![key],
-        edges: vec![],
-        loners: vec![(key, IVec3::ZERO)],
+        cells: &cells,
+        edges: &[],
+        loners: &loners,
     };
+    let mut scratch = MergeScratch::default();
+    let colors = VoxelColors::default();
+    let mut merge =
+        |roll: f64| merge_cluster(&mut g, cluster, &lib, 11, &colors, |_| roll, &mut scratch);
     // Eleven failures are allowed; the twelfth may split (1x4: p = 0.6).
     for n in 1..=11 {
-        let out = merge_cluster(&mut g, &cluster, &lib, 11, &VoxelColors::default(), |_| 0.0);
+        let out = merge(0.0);
         assert_eq!((out.failures, out.splits), (1, 0), "failure {n}");
     }
     // A roll of 0.7 does not pass p = 0.6.
-    let out = merge_cluster(&mut g, &cluster, &lib, 11, &VoxelColors::default(), |_| 0.7);
+    let out = merge(0.7);
     assert_eq!(out.splits, 0);
-    let out = merge_cluster(&mut g, &cluster, &lib, 11, &VoxelColors::default(), |_| 0.5);
+    let out = merge(0.5);
     assert_eq!(out.splits, 1);
     let bricks = g.layout().bricks;
     assert_eq!(bricks.len(), 4);
@@ -355,7 +404,7 @@ fn the_probe_candidates_say_what_each_neighbour_offers() {
     // The probe phase takes the lowest of them.
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(1);
     assert_eq!(
-        best_merge(&g, &cell, &lib, &w, || &mut rng),
+        best_merge(&g, &cell, &lib, &w, None, || &mut rng),
         Some(IVec3::new(0, 1, 0))
     );
     // A red neighbour beside a blue cell is refused for its colour.

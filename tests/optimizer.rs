@@ -194,9 +194,9 @@ fn a_rerun_in_the_same_world_gives_what_a_fresh_world_gives() {
 #[test]
 fn the_phase_summaries_of_a_step_are_what_the_rules_give() {
     use legolizer::automaton::rules::cell_rng::{Purpose, cell_rng};
-    use legolizer::automaton::rules::cluster::{CellChoice, clusters};
+    use legolizer::automaton::rules::cluster::{CellChoice, ClusterSet};
     use legolizer::automaton::rules::energy::brick_energy;
-    use legolizer::automaton::rules::merge_split::merge_cluster;
+    use legolizer::automaton::rules::merge_split::{MergeScratch, merge_cluster};
     use legolizer::automaton::rules::probe::best_merge;
     use legolizer::automaton::{CaPhase, StepStats};
     use legolizer::brick::{BrickGrid, VoxelColors};
@@ -236,7 +236,7 @@ fn the_phase_summaries_of_a_step_are_what_the_rules_give() {
         .map(|key| {
             let cell = index.brick(key);
             let rng = || cell_rng(opt.seed, 0, 0, cell.pos, Purpose::TieBreak);
-            let best = best_merge(&index, &cell, &library, &opt.weights, rng);
+            let best = best_merge(&index, &cell, &library, &opt.weights, None, rng);
             CellChoice {
                 key,
                 pivot: cell.pos,
@@ -245,10 +245,12 @@ fn the_phase_summaries_of_a_step_are_what_the_rules_give() {
         })
         .collect();
     let picked = choices.iter().filter(|c| c.target.is_some()).count();
-    let found = clusters(&choices);
+    let mut found = ClusterSet::default();
+    found.rebuild(&choices);
     let largest = found.iter().map(|c| c.cells.len()).max().unwrap();
     let (mut merges, mut failures, mut splits) = (0, 0, 0);
-    for cluster in &found {
+    let mut scratch = MergeScratch::default();
+    for cluster in found.iter() {
         let roll = |pivot| cell_rng(opt.seed, 0, 0, pivot, Purpose::Split).random::<f64>();
         let o = merge_cluster(
             &mut index,
@@ -257,6 +259,7 @@ fn the_phase_summaries_of_a_step_are_what_the_rules_give() {
             opt.merge_fail_limit,
             &colors,
             roll,
+            &mut scratch,
         );
         (merges, failures, splits) = (merges + o.merges, failures + o.failures, splits + o.splits);
     }

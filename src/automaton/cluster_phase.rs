@@ -1,6 +1,6 @@
 //! Phase 2 as a system: gathers the cells' choices and computes clusters.
 
-use super::rules::cluster::{CellChoice, clusters};
+use super::rules::cluster::CellChoice;
 use super::{CaPhase, CaStep, Clusters, StepStats};
 use crate::brick::{ActiveLayer, BestMerge, GridPos, Occupancy};
 use bevy::prelude::*;
@@ -14,16 +14,15 @@ fn cluster(
     occupancy: Res<Occupancy>,
     mut out: ResMut<Clusters>,
     mut stats: ResMut<StepStats>,
+    mut choices: Local<Vec<CellChoice<Entity>>>,
 ) {
-    let choices: Vec<CellChoice<Entity>> = cells
-        .iter()
-        .map(|(key, pos, best)| CellChoice {
-            key,
-            pivot: pos.0,
-            target: best.0.and_then(|v| occupancy.get(v).map(|t| (t, v))),
-        })
-        .collect();
-    out.0 = clusters(&choices);
+    choices.clear();
+    choices.extend(cells.iter().map(|(key, pos, best)| CellChoice {
+        key,
+        pivot: pos.0,
+        target: best.0.and_then(|v| occupancy.get(v).map(|t| (t, v))),
+    }));
+    out.0.rebuild(&choices);
     stats.clusters = out.0.len();
     stats.largest_cluster = out.0.iter().map(|c| c.cells.len()).max().unwrap_or(0);
 }

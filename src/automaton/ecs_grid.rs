@@ -61,19 +61,18 @@ pub struct BrickEdits<'w, 's> {
             &'static GridPos,
             &'static BrickDims,
             &'static BrickColor,
-            &'static MergeFails,
+            &'static mut MergeFails,
         ),
     >,
 }
 
 /// Write access for the rules. Spawns and despawns are deferred commands,
 /// so bricks made during this phase live in `fresh` until the commands
-/// apply; the pointer matrix is updated at once, so later merges of the
-/// same phase see them.
+/// apply; the pointer matrix and the failure counts of existing bricks are
+/// updated at once, so later merges of the same phase see them.
 pub struct EcsStore<'a, 'w, 's> {
     edits: &'a mut BrickEdits<'w, 's>,
     fresh: HashMap<Entity, (Brick, u32)>,
-    fails: HashMap<Entity, u32>,
     /// The layer being optimized: new bricks reaching into it are active.
     layer: i32,
 }
@@ -85,15 +84,12 @@ impl<'a, 'w, 's> EcsStore<'a, 'w, 's> {
             edits,
             layer,
             fresh: HashMap::default(),
-            fails: HashMap::default(),
         }
     }
 
-    /// Writes the changed failure counts as components.
+    /// Writes the failure counts of the bricks made in this phase as
+    /// components.
     pub fn finish(self) {
-        for (entity, fails) in self.fails {
-            self.edits.commands.entity(entity).insert(MergeFails(fails));
-        }
         for (entity, (_, fails)) in self.fresh {
             if fails > 0 {
                 self.edits.commands.entity(entity).insert(MergeFails(fails));
@@ -122,7 +118,6 @@ impl<'a, 'w, 's> EcsStore<'a, 'w, 's> {
         let brick = self.brick(entity);
         self.edits.occupancy.fill(brick.cells(), None);
         self.fresh.remove(&entity);
-        self.fails.remove(&entity);
         self.edits.commands.entity(entity).despawn();
     }
 }
@@ -148,17 +143,14 @@ impl BrickStore for EcsStore<'_, '_, '_> {
         if let Some((_, f)) = self.fresh.get(&key) {
             return *f;
         }
-        if let Some(f) = self.fails.get(&key) {
-            return *f;
-        }
         self.edits.bricks.get(key).map_or(0, |(_, _, _, f)| f.0)
     }
 
     fn set_fails(&mut self, key: Entity, fails: u32) {
         if let Some((_, f)) = self.fresh.get_mut(&key) {
             *f = fails;
-        } else {
-            self.fails.insert(key, fails);
+        } else if let Ok((_, _, _, mut f)) = self.edits.bricks.get_mut(key) {
+            f.0 = fails;
         }
     }
 

@@ -4,7 +4,7 @@
 use super::ecs_grid::{BrickQuery, EcsGrid, brick_of};
 use super::rules::energy::brick_energy;
 use super::{CaClock, CaConfig, CaPhase, CaStep, LayerBest, StepStats};
-use crate::brick::{ActiveLayer, Occupancy};
+use crate::brick::{ActiveLayer, BrickEnergy, Occupancy, ProbeEnergies};
 use bevy::prelude::*;
 
 pub(super) fn plugin(app: &mut App) {
@@ -33,12 +33,19 @@ fn start_layer(
     };
     let layer = occupancy.bricks_in_layer(clock.layer);
     let weights = &config.optimizer.weights;
-    let cost = layer
+    let energies: Vec<f64> = layer
         .iter()
         .map(|&e| brick_energy(&grid, &grid_brick(&bricks, e), weights))
-        .sum();
-    for &e in &layer {
-        commands.entity(e).insert(ActiveLayer);
+        .collect();
+    let cost = energies.iter().sum();
+    // The energies are fresh, and the probes remember none: the layers
+    // below were optimized since the layer's bricks were made.
+    for (&e, &energy) in layer.iter().zip(&energies) {
+        commands.entity(e).insert((
+            ActiveLayer,
+            BrickEnergy(Some(energy)),
+            ProbeEnergies::default(),
+        ));
     }
     stats.start_bricks = layer.len();
     stats.start_cost = cost;

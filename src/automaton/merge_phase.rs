@@ -2,7 +2,7 @@
 
 use super::ecs_grid::{BrickEdits, EcsStore};
 use super::rules::cell_rng::{Purpose, cell_rng};
-use super::rules::merge_split::{MergeOutcome, merge_cluster};
+use super::rules::merge_split::{MergeOutcome, MergeScratch, merge_cluster};
 use super::{CaClock, CaConfig, CaPhase, CaStep, Clusters, StepStats};
 use crate::brick::VoxelColors;
 use bevy::prelude::*;
@@ -19,11 +19,12 @@ fn merge_split(
     clock: Res<CaClock>,
     colors: Res<VoxelColors>,
     mut stats: ResMut<StepStats>,
+    mut scratch: Local<MergeScratch<Entity>>,
 ) {
     let opt = &config.optimizer;
     let mut store = EcsStore::new(&mut edits, clock.layer);
     let mut outcome = MergeOutcome::default();
-    for cluster in &clusters.0 {
+    for cluster in clusters.0.iter() {
         let roll = |pivot| {
             cell_rng(opt.seed, clock.layer, clock.step, pivot, Purpose::Split).random::<f64>()
         };
@@ -34,6 +35,7 @@ fn merge_split(
             opt.merge_fail_limit,
             &colors,
             roll,
+            &mut scratch,
         ));
     }
     store.finish();

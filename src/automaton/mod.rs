@@ -23,7 +23,7 @@ use crate::brick::{Brick, Occupancy};
 use crate::config::{BrickLibrary, OptimizerConfig};
 use bevy::ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
 use bevy::prelude::*;
-use rules::cluster::Cluster;
+use rules::cluster::ClusterSet;
 
 /// One time step of the automaton on the active layer.
 #[derive(ScheduleLabel, Debug, Clone, PartialEq, Eq, Hash)]
@@ -116,7 +116,7 @@ pub fn bricks_in_window((lo, hi): (i32, i32), occupancy: &Occupancy) -> Vec<Enti
 
 /// Phase 2's result, consumed by phase 3.
 #[derive(Resource, Debug, Clone, Default)]
-pub struct Clusters(pub Vec<Cluster<Entity>>);
+pub struct Clusters(pub ClusterSet<Entity>);
 
 /// Runs only one phase of the next time step (a viewer stepping phase by
 /// phase); `None`, the default, runs them all.

@@ -7,7 +7,9 @@ use super::ecs_grid::{BrickQuery, EcsGrid, brick_of};
 use super::rules::cell_rng::{Purpose, cell_rng};
 use super::rules::probe::best_merge;
 use super::{CaClock, CaConfig, CaPhase, CaStep, StepStats};
-use crate::brick::{ActiveLayer, BestMerge, BrickColor, BrickDims, GridPos, Occupancy};
+use crate::brick::{
+    ActiveLayer, BestMerge, BrickColor, BrickDims, GridPos, Occupancy, ProbeEnergies,
+};
 use bevy::prelude::*;
 
 pub(super) fn plugin(app: &mut App) {
@@ -22,6 +24,7 @@ type Cells<'w, 's> = Query<
         &'static BrickDims,
         &'static BrickColor,
         &'static mut BestMerge,
+        &'static mut ProbeEnergies,
     ),
     With<ActiveLayer>,
 >;
@@ -39,27 +42,36 @@ fn probe(
         bricks: &bricks,
     };
     let opt = &config.optimizer;
-    let choose =
-        |(pos, dims, color, mut best): (&GridPos, &BrickDims, &BrickColor, Mut<BestMerge>)| {
-            let cell = brick_of(pos, dims, color);
-            let rng = || {
-                cell_rng(
-                    opt.seed,
-                    clock.layer,
-                    clock.step,
-                    cell.pos,
-                    Purpose::TieBreak,
-                )
-            };
-            best.0 = best_merge(&grid, &cell, &config.library, &opt.weights, rng);
+    // With a tall brick in the library a merge may change the bricks above
+    // or below, so no energy is remembered.
+    let remember = config.library.max_height() == 1;
+    let choose = |(pos, dims, color, mut best, mut memo): (
+        &GridPos,
+        &BrickDims,
+        &BrickColor,
+        Mut<BestMerge>,
+        Mut<ProbeEnergies>,
+    )| {
+        let cell = brick_of(pos, dims, color);
+        let memo = remember.then_some(&mut memo.0);
+        let rng = || {
+            cell_rng(
+                opt.seed,
+                clock.layer,
+                clock.step,
+                cell.pos,
+                Purpose::TieBreak,
+            )
         };
+        best.0 = best_merge(&grid, &cell, &config.library, &opt.weights, memo, rng);
+    };
     if opt.parallel_probe {
         cells.par_iter_mut().for_each(choose);
     } else {
         cells.iter_mut().for_each(choose);
     }
     let (mut picked, mut found_none) = (0, 0);
-    for (_, _, _, best) in &cells {
+    for (_, _, _, best, _) in &cells {
         if best.0.is_some() {
             picked += 1;
         } else {

@@ -3,15 +3,28 @@
 use super::ecs_grid::{BrickQuery, EcsGrid, brick_of};
 use super::rules::energy::brick_energy;
 use super::{CaClock, CaConfig, CaPhase, CaStep, LayerBest, LayerTrace, StepStats};
-use crate::brick::{ActiveLayer, Occupancy};
+use crate::brick::{ActiveLayer, BrickColor, BrickDims, BrickEnergy, GridPos, Occupancy};
 use bevy::prelude::*;
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(CaStep, score.in_set(CaPhase::Score));
 }
 
+/// The active bricks with their energies, which the phase fills in.
+type ActiveEnergies<'w, 's> = Query<
+    'w,
+    's,
+    (
+        &'static GridPos,
+        &'static BrickDims,
+        &'static BrickColor,
+        &'static mut BrickEnergy,
+    ),
+    With<ActiveLayer>,
+>;
+
 fn score(
-    active: Query<Entity, With<ActiveLayer>>,
+    mut active: ActiveEnergies,
     bricks: BrickQuery,
     occupancy: Res<Occupancy>,
     config: Res<CaConfig>,
@@ -29,9 +42,19 @@ fn score(
         let (p, d, c) = bricks.get(e).expect("live brick");
         brick_of(p, d, c)
     };
+    // With a tall brick in the library a merge may change the bricks above
+    // or below an active brick, so every energy is computed afresh.
+    let reuse = config.library.max_height() == 1;
     let cost: f64 = active
-        .iter()
-        .map(|e| brick_energy(&grid, &brick(e), weights))
+        .iter_mut()
+        .map(|(pos, dims, color, mut energy)| match energy.0 {
+            Some(e) if reuse => e,
+            _ => {
+                let e = brick_energy(&grid, &brick_of(pos, dims, color), weights);
+                energy.0 = Some(e);
+                e
+            }
+        })
         .sum();
     stats.layer_cost = cost;
     stats.bricks_in_layer = active.iter().len();

@@ -20,6 +20,26 @@ pub struct MergeFails(pub u32);
 #[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct BestMerge(pub Option<IVec3>);
 
+/// The brick's energy where it lies (the seed's Definition 6), once the
+/// score phase has computed it. It depends on the bricks directly above
+/// and below, which no time step changes while the library's bricks are
+/// all one layer tall, so the score phase computes it once per brick and
+/// layer instead of once per step; `None` until then.
+#[derive(Component, Debug, Clone, Copy, Default, PartialEq)]
+pub struct BrickEnergy(pub Option<f64>);
+
+/// The merge each of a cell's five probes offered when it last probed,
+/// with its energy: while the bricks above and below stay as they are (a
+/// library of one-layer bricks, within one layer), the same merged brick
+/// has the same energy, and most probes offer the same merge step after
+/// step.
+pub type ProbeMemo = [Option<(Brick, f64)>; 5];
+
+/// The probe phase's [`ProbeMemo`] of this cell; empty for a new brick and
+/// at the start of its layer.
+#[derive(Component, Debug, Clone, Copy, Default, PartialEq)]
+pub struct ProbeEnergies(pub ProbeMemo);
+
 /// Marks the bricks of the layer the automaton is working on.
 #[derive(Component, Debug, Clone, Copy, Default)]
 pub struct ActiveLayer;
@@ -37,6 +57,10 @@ pub struct BrickBundle {
     pub fails: MergeFails,
     /// A new brick has probed for no merge yet.
     pub best: BestMerge,
+    /// A new brick's energy is not known yet.
+    pub energy: BrickEnergy,
+    /// Nor those of its merges.
+    pub probed: ProbeEnergies,
 }
 
 impl BrickBundle {
@@ -48,6 +72,8 @@ impl BrickBundle {
             color: brick.color,
             fails: MergeFails(0),
             best: BestMerge(None),
+            energy: BrickEnergy(None),
+            probed: ProbeEnergies::default(),
         }
     }
 }

@@ -13,7 +13,10 @@ mod voxel_colors;
 mod world_sync;
 
 pub use color::BrickColor;
-pub use components::{ActiveLayer, BestMerge, BrickBundle, BrickDims, GridPos, MergeFails};
+pub use components::{
+    ActiveLayer, BestMerge, BrickBundle, BrickDims, BrickEnergy, GridPos, MergeFails,
+    ProbeEnergies, ProbeMemo,
+};
 pub use cuboid::{Axis, Brick};
 pub use grid_view::{BrickGrid, BrickStore};
 pub use layout::{Layout, LayoutIndex};

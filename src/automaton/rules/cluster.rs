@@ -22,53 +22,164 @@ pub struct CellChoice<K> {
 /// A potential mergeable cluster: its cells in pivot order and the best-
 /// merge edges among them, as (source pivot, probed voxel) so that they stay
 /// meaningful while phase 3 merges the cells they started from.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Cluster<K> {
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cluster<'a, K> {
     /// The bricks of the cluster, each once.
-    pub cells: Vec<K>,
+    pub cells: &'a [K],
     /// The wanted merges between them, pivot to pivot.
-    pub edges: Vec<(IVec3, IVec3)>,
+    pub edges: &'a [(IVec3, IVec3)],
     /// Cells with no possible merge, with their pivots.
-    pub loners: Vec<(K, IVec3)>,
+    pub loners: &'a [(K, IVec3)],
 }
 
-/// Clusters in order of their first cell's pivot (layer, z, x); a cell with
-/// no best merge is a cluster of its own without edges.
-pub fn clusters<K: Copy + Eq + Hash>(choices: &[CellChoice<K>]) -> Vec<Cluster<K>> {
-    let mut order: Vec<usize> = (0..choices.len()).collect();
-    order.sort_by_key(|&i| pivot_order(choices[i].pivot));
-    let mut index: HashMap<K, u32> = HashMap::with_capacity(choices.len());
-    for (n, &i) in order.iter().enumerate() {
-        index.insert(choices[i].key, n as u32);
-    }
-    let mut uf = UnionFind::new(order.len());
-    for (n, &i) in order.iter().enumerate() {
-        if let Some((target, _)) = choices[i].target {
-            // A target outside the listed cells (a brick below, for a
-            // vertical merge) joins nothing else this step.
-            if let Some(&t) = index.get(&target) {
-                uf.union(n as u32, t);
-            }
-        }
-    }
-    let (labels, count) = uf.labels();
-    let mut out: Vec<Cluster<K>> = (0..count)
-        .map(|_| Cluster {
+/// The clusters of one time step, in order of their first cell's pivot
+/// (layer, z, x); a cell with no best merge is a cluster of its own
+/// without edges.
+///
+/// The clusters lie one after another in three flat lists, and every list
+/// and scratch buffer is kept from step to step: phase 2 runs every step,
+/// and one allocation per cluster cost more than finding them.
+#[derive(Debug, Clone)]
+pub struct ClusterSet<K> {
+    cells: Vec<K>,
+    edges: Vec<(IVec3, IVec3)>,
+    loners: Vec<(K, IVec3)>,
+    /// Where each cluster's cells, edges and loners end in the lists.
+    ends: Vec<[u32; 3]>,
+    scratch: Scratch<K>,
+}
+
+/// The buffers [`ClusterSet::rebuild`] works in.
+#[derive(Debug, Clone)]
+struct Scratch<K> {
+    order: Vec<u32>,
+    index: HashMap<K, u32>,
+    sets: UnionFind,
+    labels: Vec<u32>,
+    root_ids: Vec<u32>,
+    /// The next free slot of each cluster in cells, edges and loners.
+    fill: Vec<[u32; 3]>,
+}
+
+impl<K> Default for ClusterSet<K> {
+    fn default() -> Self {
+        Self {
             cells: Vec::new(),
             edges: Vec::new(),
             loners: Vec::new(),
-        })
-        .collect();
-    for (n, &i) in order.iter().enumerate() {
-        let c = &choices[i];
-        let cluster = &mut out[labels[n] as usize];
-        cluster.cells.push(c.key);
-        match c.target {
-            Some((_, voxel)) => cluster.edges.push((c.pivot, voxel)),
-            None => cluster.loners.push((c.key, c.pivot)),
+            ends: Vec::new(),
+            scratch: Scratch {
+                order: Vec::new(),
+                index: HashMap::default(),
+                sets: UnionFind::default(),
+                labels: Vec::new(),
+                root_ids: Vec::new(),
+                fill: Vec::new(),
+            },
         }
     }
-    out
+}
+
+impl<K: Copy + Eq + Hash> ClusterSet<K> {
+    /// The clusters of `choices`, replacing those of the last step.
+    pub fn rebuild(&mut self, choices: &[CellChoice<K>]) {
+        let s = &mut self.scratch;
+        // Pivots are distinct, so an unstable sort gives the one order.
+        s.order.clear();
+        s.order.extend(0..choices.len() as u32);
+        s.order
+            .sort_unstable_by_key(|&i| pivot_order(choices[i as usize].pivot));
+        s.index.clear();
+        for (n, &i) in s.order.iter().enumerate() {
+            s.index.insert(choices[i as usize].key, n as u32);
+        }
+        s.sets.reset(choices.len());
+        for (n, &i) in s.order.iter().enumerate() {
+            if let Some((target, _)) = choices[i as usize].target {
+                // A target outside the listed cells (a brick below, for a
+                // vertical merge) joins nothing else this step.
+                if let Some(&t) = s.index.get(&target) {
+                    s.sets.union(n as u32, t);
+                }
+            }
+        }
+        let count = s.sets.labels_into(&mut s.labels, &mut s.root_ids);
+        // Count each cluster's cells, edges and loners, then place them in
+        // pivot order at their cluster's place in the flat lists.
+        self.ends.clear();
+        self.ends.resize(count, [0; 3]);
+        for (n, &i) in s.order.iter().enumerate() {
+            let end = &mut self.ends[s.labels[n] as usize];
+            end[0] += 1;
+            end[if choices[i as usize].target.is_some() {
+                1
+            } else {
+                2
+            }] += 1;
+        }
+        s.fill.clear();
+        let mut total = [0; 3];
+        for end in &mut self.ends {
+            s.fill.push(total);
+            for (t, e) in total.iter_mut().zip(end.iter_mut()) {
+                *t += *e;
+                *e = *t;
+            }
+        }
+        let Some(first) = choices.first() else {
+            self.cells.clear();
+            self.edges.clear();
+            self.loners.clear();
+            return;
+        };
+        self.cells.resize(total[0] as usize, first.key);
+        self.edges
+            .resize(total[1] as usize, (IVec3::ZERO, IVec3::ZERO));
+        self.loners
+            .resize(total[2] as usize, (first.key, IVec3::ZERO));
+        for (n, &i) in s.order.iter().enumerate() {
+            let c = &choices[i as usize];
+            let fill = &mut s.fill[s.labels[n] as usize];
+            self.cells[fill[0] as usize] = c.key;
+            fill[0] += 1;
+            match c.target {
+                Some((_, voxel)) => {
+                    self.edges[fill[1] as usize] = (c.pivot, voxel);
+                    fill[1] += 1;
+                }
+                None => {
+                    self.loners[fill[2] as usize] = (c.key, c.pivot);
+                    fill[2] += 1;
+                }
+            }
+        }
+    }
+}
+
+impl<K> ClusterSet<K> {
+    /// The clusters in order.
+    pub fn iter(&self) -> impl ExactSizeIterator<Item = Cluster<'_, K>> + '_ {
+        (0..self.ends.len()).map(move |i| {
+            let start = if i == 0 { [0; 3] } else { self.ends[i - 1] };
+            let [c, e, l] = self.ends[i].map(|x| x as usize);
+            let [cs, es, ls] = start.map(|x| x as usize);
+            Cluster {
+                cells: &self.cells[cs..c],
+                edges: &self.edges[es..e],
+                loners: &self.loners[ls..l],
+            }
+        })
+    }
+
+    /// The number of clusters.
+    pub fn len(&self) -> usize {
+        self.ends.len()
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.ends.is_empty()
+    }
 }
 
 /// Sort key of a pivot: layer, then z, then x.
@@ -87,22 +198,39 @@ mod tests {
             pivot: IVec3::new(x, 0, 0),
             target: target.map(|t| (t, IVec3::new(t as i32, 0, 0))),
         };
-        // 0 → 1 ← 2, 3 alone, 4 → 5
-        let found = clusters(&[
+        // 0 → 1 ← 2, 3 alone, 4 → 5, listed out of pivot order.
+        let mut set = ClusterSet::default();
+        set.rebuild(&[
+            c(5, 5, Some(4)),
             c(0, 0, Some(1)),
             c(1, 1, None),
-            c(2, 2, Some(1)),
             c(3, 3, None),
+            c(2, 2, Some(1)),
             c(4, 4, Some(5)),
-            c(5, 5, Some(4)),
         ]);
+        let found: Vec<Cluster<u32>> = set.iter().collect();
         assert_eq!(found.len(), 3);
-        assert_eq!(found[0].cells, vec![0, 1, 2]);
-        assert_eq!(found[0].edges.len(), 2);
-        assert_eq!(found[1].cells, vec![3]);
+        assert_eq!(found[0].cells, [0, 1, 2]);
+        assert_eq!(
+            found[0].edges,
+            [
+                (IVec3::new(0, 0, 0), IVec3::new(1, 0, 0)),
+                (IVec3::new(2, 0, 0), IVec3::new(1, 0, 0))
+            ]
+        );
+        assert_eq!(found[0].loners, [(1, IVec3::new(1, 0, 0))]);
+        assert_eq!(found[1].cells, [3]);
         assert!(found[1].edges.is_empty());
-        assert_eq!(found[1].loners, vec![(3, IVec3::new(3, 0, 0))]);
-        assert_eq!(found[0].loners, vec![(1, IVec3::new(1, 0, 0))]);
-        assert_eq!(found[2].cells, vec![4, 5]);
+        assert_eq!(found[1].loners, [(3, IVec3::new(3, 0, 0))]);
+        assert_eq!(found[2].cells, [4, 5]);
+        assert_eq!(found[2].edges.len(), 2);
+        // A second step reuses the set: nothing of the first is left.
+        set.rebuild(&[c(7, 1, None)]);
+        let found: Vec<Cluster<u32>> = set.iter().collect();
+        assert_eq!(found.len(), 1);
+        assert_eq!(found[0].cells, [7]);
+        assert_eq!(found[0].loners, [(7, IVec3::new(1, 0, 0))]);
+        set.rebuild(&[]);
+        assert!(set.is_empty());
     }
 }

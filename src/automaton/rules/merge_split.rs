@@ -29,20 +29,40 @@ impl MergeOutcome {
     }
 }
 
+/// The lists [`merge_cluster`] works in, kept from cluster to cluster (it
+/// runs for every cluster of every time step).
+#[derive(Debug, Clone)]
+pub struct MergeScratch<K> {
+    pending: Vec<(IVec3, IVec3)>,
+    failed: Vec<K>,
+}
+
+impl<K> Default for MergeScratch<K> {
+    fn default() -> Self {
+        Self {
+            pending: Vec::new(),
+            failed: Vec::new(),
+        }
+    }
+}
+
 /// Merges one cluster. `roll(pivot)` draws the split test of the brick with
 /// that pivot, in [0, 1); a split brick's pieces take their voxels' colours.
 pub fn merge_cluster<S: BrickStore>(
     store: &mut S,
-    cluster: &Cluster<S::Key>,
+    cluster: Cluster<'_, S::Key>,
     library: &BrickLibrary,
     merge_fail_limit: u32,
     colors: &VoxelColors,
     mut roll: impl FnMut(IVec3) -> f64,
+    scratch: &mut MergeScratch<S::Key>,
 ) -> MergeOutcome {
     let mut outcome = MergeOutcome::default();
     // Edges are retried while any merge succeeds: a merge that does not fit
     // yet may fit once the brick it points at has merged with another.
-    let mut pending: Vec<(IVec3, IVec3)> = cluster.edges.clone();
+    let pending = &mut scratch.pending;
+    pending.clear();
+    pending.extend_from_slice(cluster.edges);
     loop {
         let before = pending.len();
         pending.retain(|&(source, target)| {
@@ -67,10 +87,9 @@ pub fn merge_cluster<S: BrickStore>(
     }
     // Cells whose merge failed, and cells that had no merge to try and
     // were not merged into by a neighbour (their key is unchanged).
-    let mut failed: Vec<S::Key> = pending
-        .iter()
-        .filter_map(|&(s, _)| store.key_at(s))
-        .collect();
+    let failed = &mut scratch.failed;
+    failed.clear();
+    failed.extend(pending.iter().filter_map(|&(s, _)| store.key_at(s)));
     failed.extend(
         cluster
             .loners
@@ -80,7 +99,7 @@ pub fn merge_cluster<S: BrickStore>(
     );
     failed.sort_unstable();
     failed.dedup();
-    for key in failed {
+    for &key in failed.iter() {
         let brick = store.brick(key);
         let fails = store.fails(key) + 1;
         outcome.failures += 1;

@@ -9,7 +9,7 @@
 
 use super::energy::brick_energy;
 use super::merge_rule::{MergeFailure, try_merge};
-use crate::brick::{Brick, BrickGrid};
+use crate::brick::{Brick, BrickGrid, ProbeMemo};
 use crate::config::{BrickLibrary, EnergyWeights};
 use glam::IVec3;
 use rand::{Rng, RngExt};
@@ -55,36 +55,65 @@ pub fn candidates<'a, G: BrickGrid>(
     library: &'a BrickLibrary,
     weights: &'a EnergyWeights,
 ) -> impl Iterator<Item = Candidate> + 'a {
-    let vertical = library.max_height() > 1;
-    probe_voxels(cell, vertical).map(move |probe| {
-        // Every probe lies outside the cell, so the brick there is another.
-        let merge = match grid.brick_at(probe) {
-            None => Err(NoMerge::Empty),
-            Some((_, other)) => try_merge(cell, &other, library)
-                .map(|merged| (merged, brick_energy(grid, &merged, weights)))
-                .map_err(NoMerge::Refused),
-        };
-        Candidate { probe, merge }
+    offers(grid, cell, library, move |_, merged| {
+        brick_energy(grid, merged, weights)
     })
+}
+
+/// [`candidates`] with the energy of the merge at probe `i` from
+/// `energy(i, merged)`.
+fn offers<'a, G: BrickGrid>(
+    grid: &'a G,
+    cell: &'a Brick,
+    library: &'a BrickLibrary,
+    mut energy: impl FnMut(usize, &Brick) -> f64 + 'a,
+) -> impl Iterator<Item = Candidate> + 'a {
+    let vertical = library.max_height() > 1;
+    probe_voxels(cell, vertical)
+        .enumerate()
+        .map(move |(i, probe)| {
+            // Every probe lies outside the cell, so the brick there is another.
+            let merge = match grid.brick_at(probe) {
+                None => Err(NoMerge::Empty),
+                Some((_, other)) => try_merge(cell, &other, library)
+                    .map(|merged| (merged, energy(i, &merged)))
+                    .map_err(NoMerge::Refused),
+            };
+            Candidate { probe, merge }
+        })
 }
 
 /// The probe voxel of the best merge for `cell`, or `None` when it cannot
 /// merge with anything. Equal energies are broken at random, from the
 /// stream `rng` makes: only then, since seeding one costs more than most
-/// probes.
+/// probes. With a `memo`, an energy is computed only for a merge the probe
+/// did not offer last time, and the memo is brought up to date; the caller
+/// passes one only while energies cannot change under it.
 pub fn best_merge<G: BrickGrid, R: Rng>(
     grid: &G,
     cell: &Brick,
     library: &BrickLibrary,
     weights: &EnergyWeights,
+    mut memo: Option<&mut ProbeMemo>,
     rng: impl FnOnce() -> R,
 ) -> Option<IVec3> {
+    let energy = |i: usize, merged: &Brick| match memo.as_deref_mut() {
+        Some(memo) => match memo[i] {
+            Some((known, e)) if known == *merged => e,
+            _ => {
+                let e = brick_energy(grid, merged, weights);
+                memo[i] = Some((*merged, e));
+                e
+            }
+        },
+        None => brick_energy(grid, merged, weights),
+    };
     // At most five probes tie; kept on the stack (this runs for every cell
     // of every time step).
     let mut best = [IVec3::ZERO; 5];
     let mut ties = 0;
     let mut best_energy = f64::INFINITY;
-    for c in candidates(grid, cell, library, weights) {
+    for c in offers(grid, cell, library, energy) {
         let Ok((_, e)) = c.merge else {
             continue;
         };

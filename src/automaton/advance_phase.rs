@@ -1,7 +1,7 @@
 //! The end of a time step: count it, and after `max_iterations` steps put
 //! the best layer back and move to the next layer that has voxels.
 
-use super::ecs_grid::{BrickQuery, brick_of, spawn_brick};
+use super::ecs_grid::spawn_brick;
 use super::{CaClock, CaConfig, CaPhase, CaStep, LayerBest, StepStats};
 use crate::brick::Occupancy;
 use bevy::prelude::*;
@@ -15,7 +15,6 @@ fn advance(
     mut clock: ResMut<CaClock>,
     config: Res<CaConfig>,
     best: Res<LayerBest>,
-    bricks: BrickQuery,
     mut occupancy: ResMut<Occupancy>,
     mut stats: ResMut<StepStats>,
 ) {
@@ -31,10 +30,8 @@ fn advance(
     // goes, cell by cell (a tall one may reach past the window), and the
     // snapshot's bricks, which cover the same voxels, come back.
     for e in best.window_bricks(&occupancy) {
-        let (p, d, c) = bricks
-            .get(e)
-            .expect("the pointer matrix points at live bricks");
-        occupancy.fill(brick_of(p, d, c).cells(), None);
+        let brick = occupancy.brick(e);
+        occupancy.remove(&brick);
         commands.entity(e).despawn();
     }
     for &brick in &best.bricks {

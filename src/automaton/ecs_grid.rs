@@ -1,17 +1,14 @@
-//! The world seen through the rules' traits: the pointer matrix gives the
-//! entity at a voxel, the query gives its brick.
+//! Phase 3's changes to the world through the rules' [`BrickStore`] trait.
+//! (The other phases read the world through the pointer matrix, which is a
+//! [`BrickGrid`] itself.)
 
 use crate::brick::{
-    ActiveLayer, Brick, BrickBundle, BrickColor, BrickDims, BrickGrid, BrickStore, GridPos,
-    MergeFails, Occupancy, VoxelColors,
+    ActiveLayer, BestMerge, Brick, BrickBundle, BrickColor, BrickDims, BrickEnergy, BrickGrid,
+    BrickStore, GridPos, MergeFails, Occupancy, ProbeEnergies, VoxelColors,
 };
 use bevy::ecs::system::SystemParam;
 use bevy::platform::collections::HashMap;
 use bevy::prelude::*;
-
-/// The read-only view of every brick that the probe and score phases use.
-pub type BrickQuery<'w, 's> =
-    Query<'w, 's, (&'static GridPos, &'static BrickDims, &'static BrickColor)>;
 
 /// The plain brick of a brick entity's components, for the rules.
 pub fn brick_of(pos: &GridPos, dims: &BrickDims, color: &BrickColor) -> Brick {
@@ -22,30 +19,6 @@ pub fn brick_of(pos: &GridPos, dims: &BrickDims, color: &BrickColor) -> Brick {
     }
 }
 
-/// Read access for the rules.
-pub struct EcsGrid<'a, 'w, 's> {
-    /// Which brick entity covers each voxel.
-    pub occupancy: &'a Occupancy,
-    /// The bricks' positions, sizes and colours.
-    pub bricks: &'a BrickQuery<'w, 's>,
-}
-
-impl BrickGrid for EcsGrid<'_, '_, '_> {
-    type Key = Entity;
-
-    fn key_at(&self, c: IVec3) -> Option<Entity> {
-        self.occupancy.get(c)
-    }
-
-    fn brick(&self, key: Entity) -> Brick {
-        let (p, d, c) = self
-            .bricks
-            .get(key)
-            .expect("the pointer matrix points at live bricks");
-        brick_of(p, d, c)
-    }
-}
-
 /// What phase 3 needs to change the world.
 #[derive(SystemParam)]
 pub struct BrickEdits<'w, 's> {
@@ -53,26 +26,32 @@ pub struct BrickEdits<'w, 's> {
     pub commands: Commands<'w, 's>,
     /// Which brick entity covers each voxel, kept in step with the spawns.
     pub occupancy: ResMut<'w, Occupancy>,
-    /// The bricks, with the counters merge/split reads and writes.
+    /// The bricks, with every component a merge rewrites in place.
     pub bricks: Query<
         'w,
         's,
         (
-            &'static GridPos,
-            &'static BrickDims,
-            &'static BrickColor,
+            &'static mut GridPos,
+            &'static mut BrickDims,
+            &'static mut BrickColor,
             &'static mut MergeFails,
+            &'static mut BestMerge,
+            &'static mut BrickEnergy,
+            &'static mut ProbeEnergies,
         ),
     >,
 }
 
-/// Write access for the rules. Spawns and despawns are deferred commands,
-/// so bricks made during this phase live in `fresh` until the commands
-/// apply; the pointer matrix and the failure counts of existing bricks are
-/// updated at once, so later merges of the same phase see them.
+/// Write access for the rules. A merge rewrites the first brick's entity in
+/// place as the merged brick and despawns the second. Spawns and despawns
+/// are deferred commands, so bricks made during this phase (a split's
+/// pieces) live in `fresh` until the commands apply; the pointer matrix and
+/// the components of existing bricks are updated at once, so later merges
+/// of the same phase see them.
 pub struct EcsStore<'a, 'w, 's> {
     edits: &'a mut BrickEdits<'w, 's>,
-    fresh: HashMap<Entity, (Brick, u32)>,
+    /// The bricks spawned in this phase, with their failure counts.
+    fresh: HashMap<Entity, u32>,
     /// The layer being optimized: new bricks reaching into it are active.
     layer: i32,
 }
@@ -90,7 +69,7 @@ impl<'a, 'w, 's> EcsStore<'a, 'w, 's> {
     /// Writes the failure counts of the bricks made in this phase as
     /// components.
     pub fn finish(self) {
-        for (entity, (_, fails)) in self.fresh {
+        for (entity, fails) in self.fresh {
             if fails > 0 {
                 self.edits.commands.entity(entity).insert(MergeFails(fails));
             }
@@ -109,14 +88,33 @@ impl<'a, 'w, 's> EcsStore<'a, 'w, 's> {
         } else {
             self.edits.commands.spawn(bundle).id()
         };
-        self.edits.occupancy.fill(brick.cells(), Some(entity));
-        self.fresh.insert(entity, (brick, 0));
+        self.edits.occupancy.place(&brick, entity);
+        self.fresh.insert(entity, 0);
         entity
+    }
+
+    /// Makes the existing brick `entity` into `brick` with fresh counters,
+    /// keeping its entity and its row in its table: a merge costs no spawn,
+    /// and an active brick stays active.
+    fn reshape(&mut self, entity: Entity, brick: Brick) {
+        let BrickBundle {
+            pos,
+            dims,
+            color,
+            fails,
+            best,
+            energy,
+            probed,
+        } = BrickBundle::new(brick);
+        let mut c = self.edits.bricks.get_mut(entity).expect("live brick");
+        (*c.0, *c.1, *c.2, *c.3, *c.4, *c.5, *c.6) =
+            (pos, dims, color, fails, best, energy, probed);
+        self.edits.occupancy.place(&brick, entity);
     }
 
     fn despawn(&mut self, entity: Entity) {
         let brick = self.brick(entity);
-        self.edits.occupancy.fill(brick.cells(), None);
+        self.edits.occupancy.remove(&brick);
         self.fresh.remove(&entity);
         self.edits.commands.entity(entity).despawn();
     }
@@ -130,34 +128,35 @@ impl BrickGrid for EcsStore<'_, '_, '_> {
     }
 
     fn brick(&self, key: Entity) -> Brick {
-        if let Some((b, _)) = self.fresh.get(&key) {
-            return *b;
-        }
-        let (p, d, c, _) = self.edits.bricks.get(key).expect("live brick");
-        brick_of(p, d, c)
+        self.edits.occupancy.brick(key)
     }
 }
 
 impl BrickStore for EcsStore<'_, '_, '_> {
     fn fails(&self, key: Entity) -> u32 {
-        if let Some((_, f)) = self.fresh.get(&key) {
+        if let Some(f) = self.fresh.get(&key) {
             return *f;
         }
-        self.edits.bricks.get(key).map_or(0, |(_, _, _, f)| f.0)
+        self.edits.bricks.get(key).map_or(0, |(_, _, _, f, ..)| f.0)
     }
 
     fn set_fails(&mut self, key: Entity, fails: u32) {
-        if let Some((_, f)) = self.fresh.get_mut(&key) {
+        if let Some(f) = self.fresh.get_mut(&key) {
             *f = fails;
-        } else if let Ok((_, _, _, mut f)) = self.edits.bricks.get_mut(key) {
+        } else if let Ok((_, _, _, mut f, ..)) = self.edits.bricks.get_mut(key) {
             f.0 = fails;
         }
     }
 
     fn merge(&mut self, a: Entity, b: Entity, merged: Brick) -> Entity {
-        self.despawn(a);
         self.despawn(b);
-        self.spawn(merged)
+        if self.fresh.contains_key(&a) {
+            // Not spawned yet, so not rewritable in place.
+            self.despawn(a);
+            return self.spawn(merged);
+        }
+        self.reshape(a, merged);
+        a
     }
 
     fn split(&mut self, key: Entity, colors: &VoxelColors) {
@@ -172,6 +171,6 @@ impl BrickStore for EcsStore<'_, '_, '_> {
 /// Spawns a brick outside phase 3 (initial layout, restoring a snapshot).
 pub fn spawn_brick(commands: &mut Commands, occupancy: &mut Occupancy, brick: Brick) -> Entity {
     let entity = commands.spawn(BrickBundle::new(brick)).id();
-    occupancy.fill(brick.cells(), Some(entity));
+    occupancy.place(&brick, entity);
     entity
 }

@@ -1,7 +1,6 @@
 //! The first step of a layer marks its bricks active and records the layer
 //! as it starts as the best one so far (the seed's initial bestLayerCost).
 
-use super::ecs_grid::{BrickQuery, EcsGrid, brick_of};
 use super::rules::energy::brick_energy;
 use super::{CaClock, CaConfig, CaPhase, CaStep, LayerBest, StepStats};
 use crate::brick::{ActiveLayer, BrickEnergy, Occupancy, ProbeEnergies};
@@ -23,19 +22,14 @@ fn start_layer(
     clock: Res<CaClock>,
     config: Res<CaConfig>,
     occupancy: Res<Occupancy>,
-    bricks: BrickQuery,
     mut best: ResMut<LayerBest>,
     mut stats: ResMut<StepStats>,
 ) {
-    let grid = EcsGrid {
-        occupancy: &occupancy,
-        bricks: &bricks,
-    };
     let layer = occupancy.bricks_in_layer(clock.layer);
     let weights = &config.optimizer.weights;
     let energies: Vec<f64> = layer
         .iter()
-        .map(|&e| brick_energy(&grid, &grid_brick(&bricks, e), weights))
+        .map(|&e| brick_energy(&*occupancy, &occupancy.brick(e), weights))
         .collect();
     let cost = energies.iter().sum();
     // The energies are fresh, and the probes remember none: the layers
@@ -57,12 +51,7 @@ fn start_layer(
     snapshot.bricks = snapshot
         .window_bricks(&occupancy)
         .iter()
-        .map(|&e| grid_brick(&bricks, e))
+        .map(|&e| occupancy.brick(e))
         .collect();
     *best = snapshot;
-}
-
-fn grid_brick(bricks: &BrickQuery, e: Entity) -> crate::brick::Brick {
-    let (p, d, c) = bricks.get(e).expect("live brick");
-    brick_of(p, d, c)
 }

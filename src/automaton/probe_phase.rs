@@ -3,7 +3,7 @@
 //! each cell draws its tie-breaks from its own random stream, so the result
 //! is the same either way.
 
-use super::ecs_grid::{BrickQuery, EcsGrid, brick_of};
+use super::ecs_grid::brick_of;
 use super::rules::cell_rng::{Purpose, cell_rng};
 use super::rules::probe::best_merge;
 use super::{CaClock, CaConfig, CaPhase, CaStep, StepStats};
@@ -31,16 +31,12 @@ type Cells<'w, 's> = Query<
 
 fn probe(
     mut cells: Cells,
-    bricks: BrickQuery,
     occupancy: Res<Occupancy>,
     config: Res<CaConfig>,
     clock: Res<CaClock>,
     mut stats: ResMut<StepStats>,
 ) {
-    let grid = EcsGrid {
-        occupancy: &occupancy,
-        bricks: &bricks,
-    };
+    let grid: &Occupancy = &occupancy;
     let opt = &config.optimizer;
     // With a tall brick in the library a merge may change the bricks above
     // or below, so no energy is remembered.
@@ -63,7 +59,7 @@ fn probe(
                 Purpose::TieBreak,
             )
         };
-        best.0 = best_merge(&grid, &cell, &config.library, &opt.weights, memo, rng);
+        best.0 = best_merge(grid, &cell, &config.library, &opt.weights, memo, rng);
     };
     if opt.parallel_probe {
         cells.par_iter_mut().for_each(choose);

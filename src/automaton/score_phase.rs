@@ -1,6 +1,6 @@
 //! The layer's cost after the step; a lower one becomes the best layer.
 
-use super::ecs_grid::{BrickQuery, EcsGrid, brick_of};
+use super::ecs_grid::brick_of;
 use super::rules::energy::brick_energy;
 use super::{CaClock, CaConfig, CaPhase, CaStep, LayerBest, LayerTrace, StepStats};
 use crate::brick::{ActiveLayer, BrickColor, BrickDims, BrickEnergy, GridPos, Occupancy};
@@ -25,7 +25,6 @@ type ActiveEnergies<'w, 's> = Query<
 
 fn score(
     mut active: ActiveEnergies,
-    bricks: BrickQuery,
     occupancy: Res<Occupancy>,
     config: Res<CaConfig>,
     mut clock: ResMut<CaClock>,
@@ -33,15 +32,7 @@ fn score(
     mut stats: ResMut<StepStats>,
     mut trace: ResMut<LayerTrace>,
 ) {
-    let grid = EcsGrid {
-        occupancy: &occupancy,
-        bricks: &bricks,
-    };
     let weights = &config.optimizer.weights;
-    let brick = |e: Entity| {
-        let (p, d, c) = bricks.get(e).expect("live brick");
-        brick_of(p, d, c)
-    };
     // With a tall brick in the library a merge may change the bricks above
     // or below an active brick, so every energy is computed afresh.
     let reuse = config.library.max_height() == 1;
@@ -50,7 +41,7 @@ fn score(
         .map(|(pos, dims, color, mut energy)| match energy.0 {
             Some(e) if reuse => e,
             _ => {
-                let e = brick_energy(&grid, &brick_of(pos, dims, color), weights);
+                let e = brick_energy(&*occupancy, &brick_of(pos, dims, color), weights);
                 energy.0 = Some(e);
                 e
             }
@@ -64,7 +55,7 @@ fn score(
         best.bricks = best
             .window_bricks(&occupancy)
             .into_iter()
-            .map(brick)
+            .map(|e| occupancy.brick(e))
             .collect();
     }
     stats.best_cost = best.cost;

@@ -11,6 +11,11 @@ pub struct GridPos(pub IVec3);
 #[derive(Component, Debug, Clone, Copy, PartialEq, Eq)]
 pub struct BrickDims(pub UVec3);
 
+/// The filter for bricks placed since a system last looked: spawned, or
+/// reshaped in place by a merge (which keeps the first brick's entity), so
+/// `Added` alone would miss most new bricks of the automaton.
+pub type Placed = Changed<BrickDims>;
+
 /// How often this brick's merges have failed (the seed's mergeFailCount).
 #[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct MergeFails(pub u32);

@@ -14,7 +14,7 @@ mod world_sync;
 
 pub use color::BrickColor;
 pub use components::{
-    ActiveLayer, BestMerge, BrickBundle, BrickDims, BrickEnergy, GridPos, MergeFails,
+    ActiveLayer, BestMerge, BrickBundle, BrickDims, BrickEnergy, GridPos, MergeFails, Placed,
     ProbeEnergies, ProbeMemo,
 };
 pub use cuboid::{Axis, Brick};

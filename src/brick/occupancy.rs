@@ -1,13 +1,21 @@
 //! The seed's pointer matrix Pm: for every voxel, the brick covering it.
 
+use super::{Brick, BrickColor, BrickGrid};
 use bevy::prelude::*;
 
 /// The pointer matrix of the seed (Figure 3.17): which brick entity
-/// covers each voxel of the grid.
+/// covers each voxel of the grid, and beside it each placed entity's brick.
+///
+/// The brick table is a copy of the entities' position, size and colour
+/// components, kept by [`place`](Self::place): the automaton looks up a
+/// neighbour's brick several times per cell per time step, and an index
+/// into a list costs a fraction of a query's lookup.
 #[derive(Resource, Debug, Clone, Default)]
 pub struct Occupancy {
     dims: UVec3,
     cells: Vec<Option<Entity>>,
+    /// The brick last placed for each entity, by entity index.
+    bricks: Vec<Brick>,
 }
 
 impl Occupancy {
@@ -16,6 +24,7 @@ impl Occupancy {
         Self {
             dims,
             cells: vec![None; (dims.x * dims.y * dims.z) as usize],
+            bricks: Vec::new(),
         }
     }
 
@@ -39,12 +48,34 @@ impl Occupancy {
         self.index(c).and_then(|i| self.cells[i])
     }
 
-    /// Points every voxel of `cells` at `entity` (or clears them).
-    pub fn fill(&mut self, cells: impl Iterator<Item = IVec3>, entity: Option<Entity>) {
-        for c in cells {
+    /// Points every voxel of `brick` at `entity`, whose brick it now is.
+    pub fn place(&mut self, brick: &Brick, entity: Entity) {
+        self.fill(brick, Some(entity));
+        let i = entity.index_u32() as usize;
+        if self.bricks.len() <= i {
+            self.bricks
+                .resize(i + 1, Brick::unit(IVec3::ZERO, BrickColor::Wildcard));
+        }
+        self.bricks[i] = *brick;
+    }
+
+    /// Clears every voxel of `brick`.
+    pub fn remove(&mut self, brick: &Brick) {
+        self.fill(brick, None);
+    }
+
+    fn fill(&mut self, brick: &Brick, entity: Option<Entity>) {
+        for c in brick.cells() {
             let i = self.index(c).expect("brick inside the grid");
             self.cells[i] = entity;
         }
+    }
+
+    /// The brick of an entity the matrix points at (any other entity's
+    /// answer is meaningless).
+    #[inline]
+    pub fn brick(&self, entity: Entity) -> Brick {
+        self.bricks[entity.index_u32() as usize]
     }
 
     /// Every (voxel, brick) pair, in index order.
@@ -71,5 +102,21 @@ impl Occupancy {
         found.sort_unstable();
         found.dedup();
         found
+    }
+}
+
+/// The world as the automaton's rules see it: the matrix for which brick
+/// covers a voxel, its table for the brick itself.
+impl BrickGrid for Occupancy {
+    type Key = Entity;
+
+    #[inline]
+    fn key_at(&self, c: IVec3) -> Option<Entity> {
+        self.get(c)
+    }
+
+    #[inline]
+    fn brick(&self, key: Entity) -> Brick {
+        Occupancy::brick(self, key)
     }
 }

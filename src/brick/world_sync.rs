@@ -56,17 +56,17 @@ pub fn sync_world(world: &mut World, layout: &Layout) -> usize {
         _ => {
             let mut o = Occupancy::new(layout.dims);
             for (brick, entity) in &kept {
-                o.fill(brick.cells(), Some(*entity));
+                o.place(brick, *entity);
             }
             o
         }
     };
     for (brick, entity) in existing {
-        occupancy.fill(brick.cells(), None);
+        occupancy.remove(&brick);
         world.despawn(entity);
     }
     for (brick, entity) in spawned {
-        occupancy.fill(brick.cells(), Some(entity));
+        occupancy.place(&brick, entity);
     }
     world.insert_resource(occupancy);
     changed

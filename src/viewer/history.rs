@@ -47,7 +47,7 @@ fn record(world: &mut World) {
 
 fn bricks_changed(world: &mut World) -> bool {
     world
-        .query_filtered::<(), Added<crate::brick::GridPos>>()
+        .query_filtered::<(), crate::brick::Placed>()
         .iter(world)
         .next()
         .is_some()

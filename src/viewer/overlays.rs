@@ -6,7 +6,7 @@
 use super::render::{aspect, brick_center};
 use super::view::{Selected, ShownSlice, ViewSettings};
 use crate::automaton::CaClock;
-use crate::brick::{ActiveLayer, BestMerge, BrickDims, GridPos, Occupancy};
+use crate::brick::{ActiveLayer, BestMerge, BrickDims, GridPos, Occupancy, Placed};
 use crate::connect::ConnectReport;
 use crate::instruct::BuildPlan;
 use crate::pipeline::PipelineRequest;
@@ -31,12 +31,12 @@ struct LastChanges {
 }
 
 fn track_changes(
-    added: Query<Entity, Added<GridPos>>,
+    placed: Query<Entity, Placed>,
     clock: Option<Res<CaClock>>,
     mut last: ResMut<LastChanges>,
 ) {
     let step = clock.map_or(0, |c| c.total_steps);
-    let new: Vec<Entity> = added.iter().collect();
+    let new: Vec<Entity> = placed.iter().collect();
     if !new.is_empty() {
         last.bricks = new;
         last.step = step;

@@ -8,7 +8,7 @@ use super::hot_reload::WatchedConfig;
 use super::playback::{PlayCommand, Playback, SHORTCUTS};
 use super::run_summary::RunSummaries;
 use super::view::{Selected, Slice, ViewSettings, VoxelStageView};
-use crate::automaton::ecs_grid::{EcsGrid, brick_of};
+use crate::automaton::ecs_grid::brick_of;
 use crate::automaton::rules::energy::{EnergyTerms, brick_terms};
 use crate::automaton::rules::merge_rule::MergeFailure;
 use crate::automaton::rules::probe::{NoMerge, candidates};
@@ -405,18 +405,10 @@ fn inspector_panel(world: &mut World, ui: &mut egui::Ui) {
         brick.pos.x, brick.pos.y, brick.pos.z, brick.color
     ));
     ui.label(format!("failed merges: {fails}"));
-    let mut state = bevy::ecs::system::SystemState::<(
-        Res<Occupancy>,
-        crate::automaton::ecs_grid::BrickQuery,
-    )>::new(world);
-    let Ok((occupancy, bricks)) = state.get(world) else {
+    let Some(grid) = world.get_resource::<Occupancy>() else {
         return;
     };
-    let grid = EcsGrid {
-        occupancy: &occupancy,
-        bricks: &bricks,
-    };
-    let t = brick_terms(&grid, &brick);
+    let t = brick_terms(grid, &brick);
     let w = settings.config.optimizer.weights;
     ui.label("its energy (the seed's Definition 6): count × weight, summed; the probe picks the merge whose brick has the lowest");
     egui::Grid::new("energy").striped(true).show(ui, |ui| {
@@ -449,7 +441,7 @@ fn inspector_panel(world: &mut World, ui: &mut egui::Ui) {
         }
         ui.end_row();
         let library = &settings.library;
-        for c in candidates(&grid, &brick, library, &w) {
+        for c in candidates(grid, &brick, library, &w) {
             let d = c.probe - brick.pos;
             ui.label(format!("({}, {}, {})", d.x, d.y, d.z));
             match c.merge {

@@ -112,14 +112,16 @@ fn pick(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::brick::{Brick, BrickColor};
 
     #[test]
     fn the_ray_stops_at_the_first_occupied_cell() {
         let mut world = World::new();
         let (near, far) = (world.spawn_empty().id(), world.spawn_empty().id());
         let mut occ = Occupancy::new(UVec3::new(8, 2, 3));
-        occ.fill([IVec3::new(5, 1, 1)].into_iter(), Some(far));
-        occ.fill([IVec3::new(3, 1, 1)].into_iter(), Some(near));
+        let unit = |x| Brick::unit(IVec3::new(x, 1, 1), BrickColor::Wildcard);
+        occ.place(&unit(5), far);
+        occ.place(&unit(3), near);
         let all = |_| true;
         // From the left, along +x through the middle of row (y 1, z 1).
         assert_eq!(

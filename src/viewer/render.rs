@@ -7,8 +7,8 @@ use super::color_mode::{ColorMode, brick_rgb, component_rgb, index_rgb, jet};
 use super::view::{ShownSlice, ViewSettings};
 use crate::automaton::{CaConfig, Clusters};
 use crate::brick::{
-    ActiveLayer, BrickColor, BrickDims, BrickGrid, GridPos, MergeFails, Occupancy, VoxelColors,
-    world_layout,
+    ActiveLayer, BrickColor, BrickDims, BrickGrid, GridPos, MergeFails, Occupancy, Placed,
+    VoxelColors, world_layout,
 };
 use crate::color::{delta_e, to_lab};
 use crate::pipeline::PipelineRequest;
@@ -73,7 +73,7 @@ pub(super) fn plugin(app: &mut App) {
 
 fn attach_meshes(
     mut commands: Commands,
-    added: Query<(Entity, &GridPos, &BrickDims), Added<GridPos>>,
+    placed: Query<(Entity, &GridPos, &BrickDims), Placed>,
     request: Res<PipelineRequest>,
     mut assets: ResMut<BrickAssets>,
     mut meshes: ResMut<Assets<Mesh>>,
@@ -83,7 +83,7 @@ fn attach_meshes(
     let grey = assets.material([160, 165, 169], &mut materials);
     // `try_insert`: a connect round later this frame may already have
     // replaced the brick.
-    for (e, pos, dims) in &added {
+    for (e, pos, dims) in &placed {
         commands.entity(e).try_insert((
             Mesh3d(assets.mesh(dims.0, a, &mut meshes)),
             MeshMaterial3d(grey.clone()),
@@ -106,7 +106,7 @@ struct ColorCache {
 fn recolor(world: &mut World) {
     let mode = world.resource::<ViewSettings>().color_mode;
     let changed = world
-        .query_filtered::<(), Added<GridPos>>()
+        .query_filtered::<(), Placed>()
         .iter(world)
         .next()
         .is_some();

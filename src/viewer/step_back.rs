@@ -88,7 +88,7 @@ pub fn restore(world: &mut World, s: Snapshot) {
     // the same voxels.
     for e in bricks_in_window(s.window, world.resource::<Occupancy>()) {
         if let Some(b) = brick(world, e) {
-            world.resource_mut::<Occupancy>().fill(b.cells(), None);
+            world.resource_mut::<Occupancy>().remove(&b);
         }
         world.despawn(e);
     }
@@ -101,9 +101,7 @@ pub fn restore(world: &mut World, s: Snapshot) {
             entity.insert(ActiveLayer);
         }
         let id = entity.id();
-        world
-            .resource_mut::<Occupancy>()
-            .fill(k.brick.cells(), Some(id));
+        world.resource_mut::<Occupancy>().place(&k.brick, id);
     }
     world.insert_resource(s.clock);
     world.insert_resource(s.best);

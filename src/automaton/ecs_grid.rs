@@ -94,8 +94,11 @@ impl<'a, 'w, 's> EcsStore<'a, 'w, 's> {
     }
 
     /// Makes the existing brick `entity` into `brick` with fresh counters,
-    /// keeping its entity and its row in its table: a merge costs no spawn,
-    /// and an active brick stays active.
+    /// keeping its entity and its row in its table: a merge or a split
+    /// costs one spawn fewer, and an active brick stays active.
+    ///
+    /// When the probe remembered `brick`'s energy (it offered this merge),
+    /// the brick keeps it for the score phase.
     fn reshape(&mut self, entity: Entity, brick: Brick) {
         let BrickBundle {
             pos,
@@ -103,10 +106,12 @@ impl<'a, 'w, 's> EcsStore<'a, 'w, 's> {
             color,
             fails,
             best,
-            energy,
             probed,
+            ..
         } = BrickBundle::new(brick);
         let mut c = self.edits.bricks.get_mut(entity).expect("live brick");
+        let known = c.6.0.iter().flatten().find(|(m, _)| *m == brick);
+        let energy = BrickEnergy(known.map(|&(_, e)| e));
         (*c.0, *c.1, *c.2, *c.3, *c.4, *c.5, *c.6) =
             (pos, dims, color, fails, best, energy, probed);
         self.edits.occupancy.place(&brick, entity);
@@ -161,9 +166,21 @@ impl BrickStore for EcsStore<'_, '_, '_> {
 
     fn split(&mut self, key: Entity, colors: &VoxelColors) {
         let brick = self.brick(key);
-        self.despawn(key);
-        for c in brick.cells() {
-            self.spawn(Brick::unit(c, colors.color_at(c)));
+        let unit = |c: IVec3| Brick::unit(c, colors.color_at(c));
+        // The brick's entity becomes its first piece in the active layer
+        // (a tall brick's pieces above and below are not active).
+        let reshaped = match brick.cells().find(|c| c.y == self.layer) {
+            Some(k) if !self.fresh.contains_key(&key) => {
+                self.reshape(key, unit(k));
+                Some(k)
+            }
+            _ => {
+                self.despawn(key);
+                None
+            }
+        };
+        for c in brick.cells().filter(|&c| Some(c) != reshaped) {
+            self.spawn(unit(c));
         }
     }
 }

@@ -192,7 +192,9 @@ impl BrickLibrary {
 
     /// The tallest brick, which bounds how far a vertical merge can reach.
     pub fn max_height(&self) -> u32 {
-        self.types.iter().map(|t| t.height).max().unwrap_or(1)
+        // The lookup table reaches one past the tallest (the probe asks for
+        // every cell of every time step).
+        self.extent.y.saturating_sub(1).max(1)
     }
 
     /// The largest footprint area in the library.

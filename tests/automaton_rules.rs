@@ -269,13 +269,13 @@ fn probe_picks_the_lowest_energy_merge() {
 #[test]
 fn the_probe_memo_reuses_an_energy_only_for_the_same_merged_brick() {
     use legolizer::automaton::rules::probe::candidates;
-    use legolizer::brick::ProbeMemo;
+    use legolizer::brick::{ProbeMemo, RememberedMerge};
     let lib = library();
     let w = Settings::embedded_default().config.optimizer.weights;
     let g = probe_layout(&[]);
     let cell = g.brick(g.key_at(IVec3::new(1, 1, 0)).unwrap());
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(1);
-    let mut memo: ProbeMemo = [None; 5];
+    let mut memo: ProbeMemo = Default::default();
     // With an empty memo the answer is the one without (the left merge),
     // and the memo now holds every merge the four probes offered with its
     // energy.
@@ -286,12 +286,19 @@ fn the_probe_memo_reuses_an_energy_only_for_the_same_merged_brick() {
     let offered: Vec<_> = candidates(&g, &cell, &lib, &w)
         .map(|c| c.merge.ok())
         .collect();
-    assert_eq!(memo[..4], offered[..]);
-    assert!(offered[0].is_some() && offered[2].is_some());
+    let remembered = |memo: &ProbeMemo| -> Vec<_> {
+        memo.iter()
+            .zip(&offered)
+            .map(|(m, o)| o.and_then(|(b, _)| m.energy_of(&b).map(|e| (b, e))))
+            .collect()
+    };
+    assert_eq!(remembered(&memo), offered);
+    assert!(offered[0].is_some() && offered[1].is_none() && offered[2].is_some());
+    assert_eq!(memo[1], RememberedMerge::default());
     // A remembered energy for the same merged brick is believed: the right
     // merge (probe 2), remembered as very low, wins.
-    let right = memo[2].unwrap().0;
-    memo[2] = Some((right, -1000.0));
+    let right = offered[2].unwrap().0;
+    memo[2] = RememberedMerge::new(&right, -1000.0);
     assert_eq!(
         best_merge(&g, &cell, &lib, &w, Some(&mut memo), || &mut rng),
         Some(IVec3::new(2, 1, 0))
@@ -300,12 +307,12 @@ fn the_probe_memo_reuses_an_energy_only_for_the_same_merged_brick() {
     // again and the memo corrected.
     let mut elsewhere = right;
     elsewhere.pos.z += 5;
-    memo[2] = Some((elsewhere, -1000.0));
+    memo[2] = RememberedMerge::new(&elsewhere, -1000.0);
     assert_eq!(
         best_merge(&g, &cell, &lib, &w, Some(&mut memo), || &mut rng),
         Some(IVec3::new(0, 1, 0))
     );
-    assert_eq!(memo[..4], offered[..]);
+    assert_eq!(remembered(&memo), offered);
 }
 
 #[test]

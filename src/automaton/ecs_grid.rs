@@ -110,8 +110,7 @@ impl<'a, 'w, 's> EcsStore<'a, 'w, 's> {
             ..
         } = BrickBundle::new(brick);
         let mut c = self.edits.bricks.get_mut(entity).expect("live brick");
-        let known = c.6.0.iter().flatten().find(|(m, _)| *m == brick);
-        let energy = BrickEnergy(known.map(|&(_, e)| e));
+        let energy = BrickEnergy(c.6.0.iter().find_map(|m| m.energy_of(&brick)));
         (*c.0, *c.1, *c.2, *c.3, *c.4, *c.5, *c.6) =
             (pos, dims, color, fails, best, energy, probed);
         self.edits.occupancy.place(&brick, entity);

@@ -33,12 +33,39 @@ pub struct BestMerge(pub Option<IVec3>);
 #[derive(Component, Debug, Clone, Copy, Default, PartialEq)]
 pub struct BrickEnergy(pub Option<f64>);
 
-/// The merge each of a cell's five probes offered when it last probed,
-/// with its energy: while the bricks above and below stay as they are (a
-/// library of one-layer bricks, within one layer), the same merged brick
-/// has the same energy, and most probes offer the same merge step after
-/// step.
-pub type ProbeMemo = [Option<(Brick, f64)>; 5];
+/// The merge each of a cell's four horizontal probes offered when it last
+/// probed, with its energy: while the bricks above and below stay as they
+/// are (a library of one-layer bricks, within one layer), the same merged
+/// brick has the same energy, and most probes offer the same merge step
+/// after step. (With a tall brick, whose fifth probe looks down, nothing
+/// is remembered.)
+pub type ProbeMemo = [RememberedMerge; 4];
+
+/// One probe's remembered merge: where the merged brick lies and its size
+/// (its energy does not depend on its colour), and its energy. Size zero,
+/// the default, is no merge; kept small, as every brick carries four.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RememberedMerge {
+    pos: IVec3,
+    dims: UVec3,
+    energy: f64,
+}
+
+impl RememberedMerge {
+    /// Remembers `energy` for `merged`.
+    pub fn new(merged: &Brick, energy: f64) -> Self {
+        Self {
+            pos: merged.pos,
+            dims: merged.dims,
+            energy,
+        }
+    }
+
+    /// The energy remembered, if it is `merged`'s.
+    pub fn energy_of(&self, merged: &Brick) -> Option<f64> {
+        (self.pos == merged.pos && self.dims == merged.dims).then_some(self.energy)
+    }
+}
 
 /// The probe phase's [`ProbeMemo`] of this cell; empty for a new brick and
 /// at the start of its layer.

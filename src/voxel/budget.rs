@@ -6,10 +6,11 @@
 use super::grid::GridError;
 
 /// What a run allocates per grid cell at its peak, measured: the heart at
-/// resolution 256 (8.5 million cells) peaks at 376 MB, 39 bytes a cell
-/// over the process's own 40 MB — the voxel stages' grids, the pointer
-/// matrix, the layout indices of refinement and connect.
-pub const BYTES_PER_CELL: u64 = 40;
+/// resolution 256 (8.2 million cells, 215,000 bricks) peaks at 477 MB, 53
+/// bytes a cell over the process's own 40 MB — the voxel stages' grids,
+/// the pointer matrix and its brick table, the automaton's per-brick
+/// caches, the layout indices of refinement and connect. Rounded up.
+pub const BYTES_PER_CELL: u64 = 56;
 /// The process itself before any grid.
 const BASE_BYTES: u64 = 64 << 20;
 

@@ -9,7 +9,7 @@
 
 use super::energy::brick_energy;
 use super::merge_rule::{MergeFailure, try_merge};
-use crate::brick::{Brick, BrickGrid, ProbeMemo};
+use crate::brick::{Brick, BrickGrid, ProbeMemo, RememberedMerge};
 use crate::config::{BrickLibrary, EnergyWeights};
 use glam::IVec3;
 use rand::{Rng, RngExt};
@@ -97,15 +97,12 @@ pub fn best_merge<G: BrickGrid, R: Rng>(
     mut memo: Option<&mut ProbeMemo>,
     rng: impl FnOnce() -> R,
 ) -> Option<IVec3> {
-    let energy = |i: usize, merged: &Brick| match memo.as_deref_mut() {
-        Some(memo) => match memo[i] {
-            Some((known, e)) if known == *merged => e,
-            _ => {
-                let e = brick_energy(grid, merged, weights);
-                memo[i] = Some((*merged, e));
-                e
-            }
-        },
+    let energy = |i: usize, merged: &Brick| match memo.as_deref_mut().and_then(|m| m.get_mut(i)) {
+        Some(slot) => slot.energy_of(merged).unwrap_or_else(|| {
+            let e = brick_energy(grid, merged, weights);
+            *slot = RememberedMerge::new(merged, e);
+            e
+        }),
         None => brick_energy(grid, merged, weights),
     };
     // At most five probes tie; kept on the stack (this runs for every cell

@@ -55,6 +55,16 @@ pub struct CaConfig {
     pub optimizer: OptimizerConfig,
 }
 
+impl CaConfig {
+    /// Whether a brick's energy stays as it is through its layer's time
+    /// steps: only while every brick is one layer tall, since a tall
+    /// brick's merge may change the bricks above or below another. The
+    /// probe and score phases keep energies only then.
+    pub fn energies_stay(&self) -> bool {
+        self.library.max_height() == 1
+    }
+}
+
 /// Where the automaton is: the active layer, the time step within it.
 #[derive(Resource, Debug, Clone, Default)]
 pub struct CaClock {

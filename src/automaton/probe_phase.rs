@@ -38,9 +38,7 @@ fn probe(
 ) {
     let grid: &Occupancy = &occupancy;
     let opt = &config.optimizer;
-    // With a tall brick in the library a merge may change the bricks above
-    // or below, so no energy is remembered.
-    let remember = config.library.max_height() == 1;
+    let remember = config.energies_stay();
     let choose = |(pos, dims, color, mut best, mut memo): (
         &GridPos,
         &BrickDims,

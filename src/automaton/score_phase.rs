@@ -33,9 +33,7 @@ fn score(
     mut trace: ResMut<LayerTrace>,
 ) {
     let weights = &config.optimizer.weights;
-    // With a tall brick in the library a merge may change the bricks above
-    // or below an active brick, so every energy is computed afresh.
-    let reuse = config.library.max_height() == 1;
+    let reuse = config.energies_stay();
     let cost: f64 = active
         .iter_mut()
         .map(|(pos, dims, color, mut energy)| match energy.0 {

@@ -264,11 +264,12 @@ impl Built<'_> {
         for step in &steps {
             let mut picked = Vec::with_capacity(step.len());
             for _ in 0..step.len() {
-                let at = (0..left.len())
-                    .find(|&k| with(&balance, &members, left[k]).stands())
-                    .unwrap_or(0);
+                let (at, next) = (0..left.len())
+                    .map(|k| (k, with(&balance, &members, left[k])))
+                    .find(|(_, next)| next.stands())
+                    .unwrap_or_else(|| (0, with(&balance, &members, left[0])));
                 let b = left.remove(at);
-                balance = with(&balance, &members, b);
+                balance = next;
                 members.push(b);
                 picked.push(b);
             }

@@ -83,6 +83,13 @@ impl<K> Default for ClusterSet<K> {
 impl<K: Copy + Eq + Hash> ClusterSet<K> {
     /// The clusters of `choices`, replacing those of the last step.
     pub fn rebuild(&mut self, choices: &[CellChoice<K>]) {
+        let Some(first) = choices.first() else {
+            self.cells.clear();
+            self.edges.clear();
+            self.loners.clear();
+            self.ends.clear();
+            return;
+        };
         let s = &mut self.scratch;
         // Pivots are distinct, so an unstable sort gives the one order.
         s.order.clear();
@@ -126,12 +133,7 @@ impl<K: Copy + Eq + Hash> ClusterSet<K> {
                 *e = *t;
             }
         }
-        let Some(first) = choices.first() else {
-            self.cells.clear();
-            self.edges.clear();
-            self.loners.clear();
-            return;
-        };
+        // Every slot is written below; the fillers only size the lists.
         self.cells.resize(total[0] as usize, first.key);
         self.edges
             .resize(total[1] as usize, (IVec3::ZERO, IVec3::ZERO));

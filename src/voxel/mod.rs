@@ -6,6 +6,7 @@
 
 pub mod box_sat;
 pub mod budget;
+mod collar;
 pub mod components;
 pub mod fidelity;
 pub mod grid;

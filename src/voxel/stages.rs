@@ -1,5 +1,6 @@
 //! The voxel stages chained as the pipeline runs them.
 
+use super::collar::add_collars;
 use super::components::components;
 use super::grid::{GridSpec, VoxelGrid};
 use super::isolated::{self, Cleaning};
@@ -124,6 +125,9 @@ pub struct Preprocessed {
     pub component_sizes: Vec<usize>,
     /// Parts joined to the body, removed, and their voxels.
     pub cleaning: Cleaning,
+    /// Interior voxels put back so an overhang's floor runs on over the
+    /// walls it meets (`collar`).
+    pub hollow_collars: usize,
     /// Interior voxels put back to join shell parts that hollowing cut off.
     pub hollow_rejoined: usize,
     /// Voxels of cut-off parts dropped: shards, and parts no brick holds.
@@ -137,18 +141,20 @@ pub fn preprocess(solid: &VoxelGrid, config: &PreprocessConfig) -> Preprocessed 
     let (clean, cleaning) = isolated::clean(solid, mode);
     // Hollowing can cut parts off the shell (a stem under a cap); interior
     // voxels put back join them again.
-    let (hollow, (rejoined, cut_off)) = if config.hollow {
+    let (hollow, (collars, (rejoined, cut_off))) = if config.hollow {
         let mut shell = hollow::hollow(&clean, &config.shell);
+        let collars = add_collars(&mut shell, &clean, &config.shell);
         let counts = hollow::reconnect(&mut shell, &clean, mode != Isolated::Keep);
-        (shell, counts)
+        (shell, (collars, counts))
     } else {
-        (clean.clone(), (0, 0))
+        (clean.clone(), (0, (0, 0)))
     };
     Preprocessed {
         clean,
         hollow,
         component_sizes,
         cleaning,
+        hollow_collars: collars,
         hollow_rejoined: rejoined,
         hollow_cut_off: cut_off,
     }

@@ -7,7 +7,9 @@ use glam::IVec3;
 /// it: a visible voxel's matched LEGO colour, and for every other voxel
 /// (hidden inside, or the whole model when it has no colour) the wildcard,
 /// which merges with anything. Every stage after painting reads it when it
-/// re-tiles or splits bricks, so none changes a visible voxel's colour.
+/// re-tiles or splits bricks, so none changes a visible voxel's colour,
+/// except where the connect stage lets a loose part's colour yield so a
+/// brick can join it (`recolor`).
 #[derive(Resource, Debug, Clone, Default, PartialEq)]
 pub struct VoxelColors {
     codes: HashMap<IVec3, u16>,
@@ -20,6 +22,16 @@ impl VoxelColors {
     pub fn paint(&mut self, cell: IVec3, code: u16, source: [u8; 3]) {
         self.codes.insert(cell, code);
         self.source.insert(cell, source);
+    }
+
+    /// Gives the painted `cell` colour `code` instead, keeping the model's
+    /// own colour there: where a loose part can join the rest only
+    /// through a brick across a colour boundary, the connect stage lets
+    /// the part's side yield.
+    pub(crate) fn recolor(&mut self, cell: IVec3, code: u16) {
+        if let Some(c) = self.codes.get_mut(&cell) {
+            *c = code;
+        }
     }
 
     /// The colour a brick covering `cell` must have.

@@ -331,11 +331,17 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, CliError> {
         );
     }
     say!(
-        "components: {} after the automaton, {} after refinement, {} after connecting ({} rounds); {} weak points",
+        "components: {} after the automaton, {} after refinement, {} after connecting ({} rounds{}); {} weak points",
         refine.components_before,
         connect.components_before,
         stats.components.count(),
         connect.rounds,
+        match connect.recolored.len() {
+            0 => String::new(),
+            n => format!(
+                ", {n} voxels of loose parts in the colour of the piece they join, since no brick of their own colour joins them"
+            ),
+        },
         plan.diagnosis.weak_points.len()
     );
     if let Some(n) = stability.skipped {

@@ -4,11 +4,14 @@
 //! the sculpture hangs by. One round runs per frame, so a viewer can watch
 //! the pieces join.
 
+mod bridge_brick;
+mod color_yield;
 mod feasibility;
 mod reinforce;
 mod relayout;
 mod weak_points;
 
+use color_yield::{unused, yielding_voxels};
 pub use feasibility::{Obstacle, ObstacleKind, Proof, Prover, obstacles};
 use relayout::largest_piece;
 pub use relayout::{RelayoutOutcome, labels, relayout_round};
@@ -46,6 +49,9 @@ pub struct ConnectReport {
     pub obstacles: Vec<Obstacle>,
     /// Hidden voxels added to hold up parts that could not join otherwise.
     pub bridging_voxels: Vec<IVec3>,
+    /// Visible voxels of loose parts that took the colour of the main
+    /// piece beside them, since no brick in their own colour joins them.
+    pub recolored: Vec<IVec3>,
 }
 
 /// What the connect stage keeps between rounds: its proofs over the
@@ -138,11 +144,53 @@ fn bridge(
     true
 }
 
+/// One more joining round once joining in the model's colours is
+/// exhausted, with the loose parts' voxels beside the main piece in its
+/// colours (`color_yield`), one voxel deep, then deeper while nothing
+/// joins; a yield no join used is taken back, the rest are added to
+/// `recolored`.
+fn join_with_yields(
+    index: &mut LayoutIndex,
+    library: &BrickLibrary,
+    colors: &mut VoxelColors,
+    outcome: &mut RelayoutOutcome,
+    searches: usize,
+    prover: &Prover,
+    recolored: &mut Vec<IVec3>,
+) -> bool {
+    for depth in 1..=MAX_YIELD_DEPTH {
+        let yields = yielding_voxels(index, colors, depth);
+        if yields.is_empty() {
+            return false;
+        }
+        for y in &yields {
+            colors.recolor(y.cell, y.to);
+        }
+        let joined = relayout_round(index, library, colors, outcome, searches, prover);
+        for y in &yields {
+            if unused(index, y) {
+                colors.recolor(y.cell, y.from);
+            } else {
+                recolored.push(y.cell);
+            }
+        }
+        if joined {
+            return true;
+        }
+    }
+    false
+}
+
+/// How far into a loose part its colour yields at most: three voxels let
+/// a brick across the boundary reach the part's bricks above or below
+/// where those start a step or two in.
+const MAX_YIELD_DEPTH: usize = 3;
+
 /// One round per frame; the last one records the weak points and moves on.
 fn connect_round(world: &mut World) {
     let start = Instant::now();
     let settings = world.resource::<PipelineRequest>().settings.clone();
-    let colors = world.resource::<VoxelColors>().clone();
+    let mut colors = world.resource::<VoxelColors>().clone();
     let mut index = world_layout(world);
     let mut report = world.resource::<ConnectReport>().clone();
     let mut outcome = report.outcome;
@@ -190,6 +238,21 @@ fn connect_round(world: &mut World) {
             searches,
             &work.prover,
         );
+        if !progressed {
+            let recolored = report.recolored.len();
+            progressed = join_with_yields(
+                &mut index,
+                &settings.library,
+                &mut colors,
+                &mut outcome,
+                searches,
+                &work.prover,
+                &mut report.recolored,
+            );
+            if report.recolored.len() > recolored {
+                world.insert_resource(colors.clone());
+            }
+        }
         work.joins_exhausted = !progressed;
     }
     if working && !progressed {

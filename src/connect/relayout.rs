@@ -8,6 +8,7 @@
 //! without deepening a shortfall, so the stage never makes a layout worse
 //! (a layout already short of bricks may go shorter to become one piece).
 
+use super::bridge_brick::{BridgeAttempt, try_bridge};
 use super::feasibility::Prover;
 use crate::automaton::rules::merge_rule::try_merge;
 use crate::brick::{BrickGrid, BrickStore, LayoutIndex, TypeCounts, VoxelColors};
@@ -123,12 +124,13 @@ pub fn relayout_round(
         .collect();
     // Every pair with small exact windows first, then every pair with
     // greedy windows that grow bigger, then every pair with a longer exact
-    // search: the exact search's best tiling leaves later rounds the most
-    // room, and most joins need only a quick one.
-    for (search, &(pa, pb)) in [
-        Search::Exact(QUICK_BUDGET),
-        Search::Greedy,
-        Search::Exact(SEARCH_BUDGET),
+    // search, then bridge bricks: the exact search's best tiling leaves
+    // later rounds the most room, and most joins need only a quick one.
+    for (step, &(pa, pb)) in [
+        Step::Window(Search::Exact(QUICK_BUDGET)),
+        Step::Window(Search::Greedy),
+        Step::Window(Search::Exact(SEARCH_BUDGET)),
+        Step::Bridge,
     ]
     .into_iter()
     .flat_map(|s| pairs.iter().map(move |p| (s, p)))
@@ -146,7 +148,7 @@ pub fn relayout_round(
         if stuck(&ba) != stuck(&bb) {
             continue;
         }
-        if search == Search::Exact(QUICK_BUDGET)
+        if step == Step::Window(Search::Exact(QUICK_BUDGET))
             && let Ok(merged) = try_merge(&ba, &bb, library)
         {
             let mut after = counts.clone();
@@ -158,14 +160,27 @@ pub fn relayout_round(
             }
         }
         out.relayouts_tried += 1;
-        let start = Attempt {
-            count,
-            counts: &counts,
-            search,
-            greedy_cells,
-            colors,
+        let joined = match step {
+            Step::Window(search) => {
+                let start = Attempt {
+                    count,
+                    counts: &counts,
+                    search,
+                    greedy_cells,
+                    colors,
+                };
+                try_relayout(index, library, a, b, &start)
+            }
+            Step::Bridge => {
+                let at = BridgeAttempt {
+                    count,
+                    counts: &counts,
+                    colors,
+                };
+                try_bridge(index, library, a, b, &at)
+            }
         };
-        if try_relayout(index, library, a, b, &start) {
+        if joined {
             out.relayouts_kept += 1;
             return true;
         }
@@ -191,6 +206,16 @@ enum Search {
     Exact(usize),
     /// Greedy restarts, on windows of up to `Attempt::greedy_cells`.
     Greedy,
+}
+
+/// What a round tries on each boundary pair, in turn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Step {
+    /// A window around the pair, re-tiled.
+    Window(Search),
+    /// One brick across the boundary, the rest of the bricks it cuts
+    /// re-tiled (`bridge_brick`): where every window search failed.
+    Bridge,
 }
 
 /// Re-tiles the neighbourhood of the boundary between `a` and `b` the way

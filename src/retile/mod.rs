@@ -12,7 +12,7 @@ mod window;
 pub(crate) use around::{AroundSearch, contact_pairs, retile_around, shared_studs};
 pub(crate) use exact_tiling::best_tilings;
 pub(crate) use greedy_tiling::greedy_tiling;
-pub(crate) use window::{Tiling, Window, outside_labels};
+pub(crate) use window::{Tiling, Window, flat_footprints, outside_labels, painted};
 
 /// The largest window the exact search takes on.
 pub(crate) const MAX_EXACT_CELLS: usize = 48;

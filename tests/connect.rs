@@ -4,10 +4,11 @@ mod common;
 
 use bevy::prelude::*;
 use common::*;
-use legolizer::brick::TypeCounts;
+use legolizer::brick::{BrickColor, TypeCounts, VoxelColors};
 use legolizer::connect::ConnectReport;
 use legolizer::connectivity::brick_components;
 use legolizer::pipeline::{PipelineRequest, PipelineState, headless_app};
+use std::collections::HashMap;
 use std::process::Command;
 
 #[test]
@@ -187,5 +188,49 @@ fn hidden_bridging_voxels_hold_up_a_lid_that_cannot_join_otherwise() {
                 .shortfalls()
                 .is_empty()
         );
+    }
+}
+
+#[test]
+fn a_coloured_figures_arms_join_where_their_colour_yields_at_the_shoulder() {
+    // The figure at 24: yellow arms one layer thick where they meet the
+    // red shirt, and no brick of one colour joins them. Each seed joins
+    // them by letting a few arm voxels beside the shirt turn red.
+    for seed in 1..=3 {
+        let s = settings(24, seed, &[]);
+        let library = s.library.clone();
+        let mut app = run(asset("figure.obj"), s);
+        let voxels = final_voxels(app.world());
+        let recolored = app.world().resource::<ConnectReport>().recolored.clone();
+        let colors = app.world().resource::<VoxelColors>().clone();
+        let layout = layout(&mut app);
+        assert_exact_cover(&layout, &voxels, &library);
+        assert_eq!(brick_components(&layout).count(), 1, "seed {seed}");
+        assert!(
+            (1..=12).contains(&recolored.len()),
+            "seed {seed}: {} voxels recoloured",
+            recolored.len()
+        );
+        // Every brick has the colour its voxels keep, the yielded ones
+        // included, and each yielded voxel has a shirt voxel beside it.
+        let at: HashMap<IVec3, BrickColor> = layout
+            .bricks
+            .iter()
+            .flat_map(|b| b.cells().map(move |c| (c, b.color)))
+            .collect();
+        for (c, color) in &at {
+            if let BrickColor::Ldraw(code) = colors.color_at(*c) {
+                assert_eq!(*color, BrickColor::Ldraw(code), "seed {seed} at {c}");
+            }
+        }
+        for c in &recolored {
+            let beside = [IVec3::X, IVec3::NEG_X, IVec3::Z, IVec3::NEG_Z]
+                .iter()
+                .any(|&d| at.get(&(*c + d)) == Some(&colors.color_at(*c)));
+            assert!(
+                beside,
+                "seed {seed}: {c} took a colour nothing beside it has"
+            );
+        }
     }
 }

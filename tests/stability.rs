@@ -503,3 +503,27 @@ fn repairs_keep_the_cover_library_sizes_and_lower_the_largest_share() {
         assert!(now.missing <= then, "{now:?} short, {then} before");
     }
 }
+
+#[test]
+fn the_stick_figures_head_stands_on_its_neck_once_its_floor_runs_over_the_neck() {
+    // Hollowing kept the head's floor only around the neck: at 40 the
+    // head hung by a knob or two (100% to 133% of a knob's clutch after
+    // repair for seeds 1 to 3). With the floor continued over the neck's
+    // walls the neck holds it by all of its top, well within the clutch.
+    for seed in 1..=3 {
+        let mut app = common::run(
+            common::asset("stick-figure.obj"),
+            common::settings(40, seed, &[]),
+        );
+        let voxels = common::final_voxels(app.world());
+        let report = app.world().resource::<StabilityReport>().clone();
+        let before = report.before.expect("analysed");
+        assert!(before.stands, "seed {seed}: {before:?}");
+        assert!(
+            before.max_utilisation.is_some_and(|u| u < 0.5),
+            "seed {seed}: {before:?}"
+        );
+        let s = common::settings(40, seed, &[]);
+        common::assert_exact_cover(&common::layout(&mut app), &voxels, &s.library);
+    }
+}

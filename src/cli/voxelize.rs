@@ -94,7 +94,7 @@ pub fn summary(input: &Path, p: &Prepared) -> String {
         )
     };
     format!(
-        "{}: {source}; grid {}x{}x{}; voxels raw {}, solid {} (+{} connectivity, +{} holes), clean {} ({} components; {} joined with +{} voxels; {} removed with {} voxels), hollow {} (+{} over walls under overhangs, +{} joining parts hollowing cut off, {} of cut-off shards dropped); {colour}; {}",
+        "{}: {source}; grid {}x{}x{}; voxels raw {}, solid {} (+{} connectivity, +{} holes), clean {} ({} components; {} joined with +{} voxels; {} removed with {} voxels; +{} in enclosed cavities), hollow {} (+{} over walls under overhangs, +{} joining parts hollowing cut off, {} of cut-off shards dropped); {colour}; {}",
         input.display(),
         d.x,
         d.y,
@@ -109,6 +109,7 @@ pub fn summary(input: &Path, p: &Prepared) -> String {
         pre.cleaning.voxels_added,
         pre.cleaning.parts_removed,
         pre.cleaning.voxels_removed,
+        pre.cavities_filled,
         pre.hollow.count(),
         pre.hollow_collars,
         pre.hollow_rejoined,

@@ -44,42 +44,78 @@ pub(super) fn try_bridge(
     if ba.dims.y != 1 || bb.dims.y != 1 || ba.pos.y != bb.pos.y {
         return false;
     }
-    let (label, count) = labels(index);
-    let mut bricks_of = vec![0usize; count];
-    for k in index.keys() {
-        bricks_of[label[k as usize] as usize] += 1;
-    }
-    let sides = [label[a as usize], label[b as usize]];
     let excess = at.counts.excess();
     let lo = ba.pos.min(bb.pos);
     let hi = ba.end().max(bb.end());
+    let mut pieces = Pieces::of(index, ba.pos, bb.pos);
     for (dims, _) in flat_footprints(library) {
         for z in lo.z - dims.z as i32 + 1..hi.z {
             for x in lo.x - dims.x as i32 + 1..hi.x {
                 let Some(bridge) = painted(IVec3::new(x, lo.y, z), dims, at.colors) else {
                     continue;
                 };
-                let Some(cut) = cut_bricks(index, &bridge, a, b) else {
+                let Some(cut) = cut_bricks(index, &bridge, pieces.a, pieces.b) else {
                     continue;
                 };
-                let reaches = |side: u32| {
-                    let absorbed = cut.iter().filter(|&&k| label[k as usize] == side).count();
-                    absorbed == bricks_of[side as usize]
-                        || index
-                            .vertical_neighbours(&bridge)
-                            .iter()
-                            .any(|&n| label[n as usize] == side && !cut.contains(&n))
-                };
-                if !sides.iter().all(|&s| reaches(s)) {
+                if !pieces.bridged_by(index, &bridge, &cut) {
                     continue;
                 }
                 if lay(index, library, &bridge, &cut, at, excess) {
                     return true;
                 }
+                // The layout is as it was, under new keys.
+                pieces = Pieces::of(index, ba.pos, bb.pos);
             }
         }
     }
     false
+}
+
+/// The pieces of the layout (by brick key) and the keys of the pair's
+/// bricks, found by place.
+struct Pieces {
+    label: Vec<u32>,
+    bricks_of: Vec<usize>,
+    a: u32,
+    b: u32,
+}
+
+impl Pieces {
+    fn of(index: &LayoutIndex, a: IVec3, b: IVec3) -> Self {
+        let (label, count) = labels(index);
+        let mut bricks_of = vec![0usize; count];
+        for k in index.keys() {
+            bricks_of[label[k as usize] as usize] += 1;
+        }
+        let key = |p: IVec3| {
+            index
+                .key_at(p)
+                .expect("the pair's bricks are in the layout")
+        };
+        Self {
+            label,
+            bricks_of,
+            a: key(a),
+            b: key(b),
+        }
+    }
+
+    /// Whether `bridge`, laid over the bricks `cut`, reaches the pieces of
+    /// both: a brick of each above or below it, or all of a piece under it.
+    fn bridged_by(&self, index: &LayoutIndex, bridge: &Brick, cut: &[u32]) -> bool {
+        let touching = index.vertical_neighbours(bridge);
+        [self.a, self.b].iter().all(|&k| {
+            let side = self.label[k as usize];
+            let absorbed = cut
+                .iter()
+                .filter(|&&c| self.label[c as usize] == side)
+                .count();
+            absorbed == self.bricks_of[side as usize]
+                || touching
+                    .iter()
+                    .any(|&n| self.label[n as usize] == side && !cut.contains(&n))
+        })
+    }
 }
 
 /// The bricks `bridge` cuts into, when it covers cells of both `a` and

@@ -6,6 +6,7 @@
 
 pub mod box_sat;
 pub mod budget;
+mod cavities;
 mod collar;
 pub mod components;
 pub mod fidelity;

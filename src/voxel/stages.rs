@@ -1,5 +1,6 @@
 //! The voxel stages chained as the pipeline runs them.
 
+use super::cavities::fill_cavities;
 use super::collar::add_collars;
 use super::components::components;
 use super::grid::{GridSpec, VoxelGrid};
@@ -125,6 +126,8 @@ pub struct Preprocessed {
     pub component_sizes: Vec<usize>,
     /// Parts joined to the body, removed, and their voxels.
     pub cleaning: Cleaning,
+    /// Voxels of cavities enclosed in the solid, filled (`cavities`).
+    pub cavities_filled: usize,
     /// Interior voxels put back so an overhang's floor runs on over the
     /// walls it meets (`collar`).
     pub hollow_collars: usize,
@@ -138,7 +141,8 @@ pub struct Preprocessed {
 pub fn preprocess(solid: &VoxelGrid, config: &PreprocessConfig) -> Preprocessed {
     let component_sizes = components(solid).sizes;
     let mode = config.isolated();
-    let (clean, cleaning) = isolated::clean(solid, mode);
+    let (mut clean, cleaning) = isolated::clean(solid, mode);
+    let cavities_filled = fill_cavities(&mut clean);
     // Hollowing can cut parts off the shell (a stem under a cap); interior
     // voxels put back join them again.
     let (hollow, (collars, (rejoined, cut_off))) = if config.hollow {
@@ -154,6 +158,7 @@ pub fn preprocess(solid: &VoxelGrid, config: &PreprocessConfig) -> Preprocessed 
         hollow,
         component_sizes,
         cleaning,
+        cavities_filled,
         hollow_collars: collars,
         hollow_rejoined: rejoined,
         hollow_cut_off: cut_off,

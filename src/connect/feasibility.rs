@@ -21,8 +21,13 @@
 //! voxels reached, not the chains: a thin leg under a one-layer seat is
 //! proven where the chains gave up.
 //!
-//! When either fails, every layout falls apart there.
+//! A part that no chain closes may still sit in a hook of voxels with
+//! nothing above or below them, which no set of disjoint bricks can all
+//! tie to a contact (`bare_cover`).
+//!
+//! When any of these fails, every layout falls apart there.
 
+use super::bare_cover::uncoverable;
 use super::relayout::{labels, largest_piece};
 use crate::brick::{BrickGrid, LayoutIndex};
 use crate::config::BrickLibrary;
@@ -147,6 +152,8 @@ pub struct Prover {
     space: BrickSpace,
     stuck: HashSet<IVec3>,
     open: HashSet<IVec3>,
+    /// Parts the hook proof was tried on.
+    hooks_tried: HashSet<Vec<IVec3>>,
 }
 
 /// A chain search gives up (and the breadth-first reach takes over) past
@@ -224,6 +231,7 @@ impl Prover {
             },
             stuck: HashSet::new(),
             open: HashSet::new(),
+            hooks_tried: HashSet::new(),
         }
     }
 
@@ -309,7 +317,22 @@ impl Prover {
                 }
             }
         }
-        None
+        // A part no chain closes may still be caught in a hook of bare
+        // voxels (`bare_cover`), tried once per part; the hook's argument
+        // needs more than one brick.
+        if self.is_one_brick() || !self.hooks_tried.insert(cells.to_vec()) {
+            return None;
+        }
+        let region = uncoverable(cells, &self.space.set, &self.space.boxes)?;
+        self.stuck.extend(cells.iter().copied());
+        Some(Proof {
+            obstacle: Obstacle {
+                at: cells.first()?.to_array(),
+                kind: ObstacleKind::SideBySide,
+                voxels: region.len(),
+            },
+            part: region,
+        })
     }
 
     /// Every voxel some chain of disjoint bricks from `c`'s brick reaches,

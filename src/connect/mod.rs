@@ -4,6 +4,7 @@
 //! the sculpture hangs by. One round runs per frame, so a viewer can watch
 //! the pieces join.
 
+mod bare_cover;
 mod bridge_brick;
 mod color_yield;
 mod feasibility;

@@ -41,6 +41,7 @@ pub(super) fn yielding_voxels(
     }
     let main = largest_piece(index, &labels, count);
     let loose = |v: IVec3| index.key_at(v).is_some_and(|k| labels[k as usize] != main);
+    let in_main = |v: IVec3| index.key_at(v).is_some_and(|k| labels[k as usize] == main);
     let painted = |v: IVec3| match colors.color_at(v) {
         BrickColor::Ldraw(code) => Some(code),
         BrickColor::Wildcard => None,
@@ -57,8 +58,8 @@ pub(super) fn yielding_voxels(
         .filter_map(|&c| {
             let from = painted(c)?;
             SIDEWAYS.iter().find_map(|&d| {
-                let to = painted(c + d).filter(|&to| to != from && !loose(c + d))?;
-                index.key_at(c + d).map(|_| Yield { cell: c, from, to })
+                let to = painted(c + d).filter(|&to| to != from && in_main(c + d))?;
+                Some(Yield { cell: c, from, to })
             })
         })
         .collect();

@@ -143,7 +143,8 @@ pub fn preprocess(solid: &VoxelGrid, config: &PreprocessConfig) -> Preprocessed 
     let mode = config.isolated();
     let (mut clean, cleaning) = isolated::clean(solid, mode);
     let cavities_filled = fill_cavities(&mut clean);
-    // Hollowing can cut parts off the shell (a stem under a cap); interior
+    // Collars keep an overhang's floor over the walls it meets; hollowing
+    // can still cut parts off the shell (a stem under a cap), and interior
     // voxels put back join them again.
     let (hollow, (collars, (rejoined, cut_off))) = if config.hollow {
         let mut shell = hollow::hollow(&clean, &config.shell);

@@ -486,11 +486,7 @@ fn repairs_keep_the_cover_library_sizes_and_lower_the_largest_share() {
         .iter()
         .flat_map(|b| b.cells().collect::<Vec<_>>())
         .collect();
-    for r in &report.repairs {
-        if let Repair::Hidden(v) | Repair::Ground(v) = r {
-            voxels.extend(v);
-        }
-    }
+    voxels.extend(report.added_cells());
     common::assert_exact_cover(&fixed, &voxels, &s.library);
     // No type short by more than it was before the repairs.
     let short = |l: &Layout| TypeCounts::of(&l.index(), &s.library).shortfalls();

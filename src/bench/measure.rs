@@ -101,23 +101,10 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, BenchError> {
         .filter_map(|(c, _)| colors.source_at(c))
         .map(|rgb| settings.palette.nearest(to_lab(rgb)).1 as f64)
         .collect();
-    let hollow = data
-        .preprocessed
-        .as_ref()
-        .ok_or_else(|| BenchError::Cover {
-            model: input.to_path_buf(),
-            problem: "the run finished without voxels".into(),
-        })?
-        .hollow
-        .clone();
-    let mut expected: Vec<glam::IVec3> = hollow.occupied().map(|c| c.as_ivec3()).collect();
-    expected.extend(refine.voxels_added.iter().copied());
-    expected.extend(connect.bridging_voxels.iter().copied());
-    for r in &stability.repairs {
-        if let crate::stability::Repair::Hidden(v) | crate::stability::Repair::Ground(v) = r {
-            expected.extend(v.iter().copied());
-        }
-    }
+    let expected = crate::pipeline::covered_voxels(world).ok_or_else(|| BenchError::Cover {
+        model: input.to_path_buf(),
+        problem: "the run finished without voxels".into(),
+    })?;
     check_cover(&layout, &expected, settings).map_err(|problem| BenchError::Cover {
         model: input.to_path_buf(),
         problem,
@@ -127,7 +114,10 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, BenchError> {
         &settings.library,
         &settings.config.optimizer.weights,
     );
-    let d: UVec3 = hollow.dims();
+    let d: UVec3 = data
+        .preprocessed
+        .as_ref()
+        .map_or(UVec3::ZERO, |p| p.hollow.dims());
     Ok(Run {
         model: input
             .file_stem()

@@ -3,7 +3,10 @@
 
 use super::{LegolizerPlugin, PipelineFailure, PipelineRequest, PipelineState};
 use crate::brick::{BrickColor, BrickDims, GridPos, Layout, Occupancy};
-use crate::run_state::StageError;
+use crate::connect::ConnectReport;
+use crate::refine::RefineReport;
+use crate::run_state::{StageError, VoxelData};
+use crate::stability::StabilityReport;
 use bevy::prelude::*;
 use bevy::state::app::StatesPlugin;
 
@@ -33,6 +36,30 @@ pub fn run_to_end(app: &mut App, mut progress: impl FnMut(&World)) -> Result<(),
             _ => {}
         }
     }
+}
+
+/// Every voxel the finished layout must cover: the shell the optimizer
+/// tiled and what refinement, bridging and the stability repairs added;
+/// `None` before preprocessing has run.
+pub fn covered_voxels(world: &World) -> Option<Vec<IVec3>> {
+    let hollow = &world.resource::<VoxelData>().preprocessed.as_ref()?.hollow;
+    let mut voxels: Vec<IVec3> = hollow.occupied().map(|c| c.as_ivec3()).collect();
+    voxels.extend(
+        world
+            .resource::<RefineReport>()
+            .voxels_added
+            .iter()
+            .copied(),
+    );
+    voxels.extend(
+        world
+            .resource::<ConnectReport>()
+            .bridging_voxels
+            .iter()
+            .copied(),
+    );
+    voxels.extend(world.resource::<StabilityReport>().added_cells());
+    Some(voxels)
 }
 
 /// The current brick layout of the world as plain data.

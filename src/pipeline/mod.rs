@@ -6,7 +6,7 @@ mod optimize_stage;
 mod prepare_stages;
 mod restart;
 
-pub use headless::{headless_app, layout_of, run_to_end};
+pub use headless::{covered_voxels, headless_app, layout_of, run_to_end};
 pub use restart::restart;
 
 pub use crate::run_state::{

@@ -60,6 +60,18 @@ impl StabilityReport {
         })
     }
 
+    /// The voxels the repairs added, hidden ones and support columns
+    /// alike: with the shell's, what the final layout covers.
+    pub fn added_cells(&self) -> impl Iterator<Item = IVec3> + '_ {
+        self.repairs
+            .iter()
+            .flat_map(|r| match r {
+                Repair::Hidden(v) | Repair::Ground(v) => v.as_slice(),
+                Repair::Retiled(_) => &[],
+            })
+            .copied()
+    }
+
     /// Voxels the repairs added: hidden ones inside, and support columns
     /// down to the table.
     pub fn added_voxels(&self) -> (usize, usize) {

@@ -6,10 +6,9 @@ pub mod mesh_files;
 use bevy::prelude::*;
 use legolizer::brick::{BrickColor, BrickDims, GridPos, Layout, Occupancy};
 use legolizer::config::{BrickLibrary, Settings};
-use legolizer::connect::ConnectReport;
-use legolizer::pipeline::{PipelineRequest, VoxelData, headless_app, layout_of, run_to_end};
-use legolizer::refine::RefineReport;
-use legolizer::stability::{Repair, StabilityReport};
+use legolizer::pipeline::{
+    PipelineRequest, VoxelData, covered_voxels, headless_app, layout_of, run_to_end,
+};
 use std::collections::HashMap;
 use std::path::PathBuf;
 
@@ -50,30 +49,9 @@ pub fn target_voxels(world: &World) -> Vec<IVec3> {
         .collect()
 }
 
-/// Every voxel the final layout covers: the shell the optimizer tiled and
-/// what refinement, bridging and the stability repairs added to it.
+/// Every voxel the final layout covers (`pipeline::covered_voxels`).
 pub fn final_voxels(world: &World) -> Vec<IVec3> {
-    let mut voxels = target_voxels(world);
-    voxels.extend(
-        world
-            .resource::<RefineReport>()
-            .voxels_added
-            .iter()
-            .copied(),
-    );
-    voxels.extend(
-        world
-            .resource::<ConnectReport>()
-            .bridging_voxels
-            .iter()
-            .copied(),
-    );
-    for r in &world.resource::<StabilityReport>().repairs {
-        if let Repair::Hidden(v) | Repair::Ground(v) = r {
-            voxels.extend(v.iter().copied());
-        }
-    }
-    voxels
+    covered_voxels(world).expect("the run made voxels")
 }
 
 /// The layout covers `voxels` exactly, without overlaps, with library sizes.

@@ -50,14 +50,28 @@ pub(super) fn uncoverable(
         return None;
     }
     let flat: Vec<UVec3> = boxes.iter().copied().filter(|d| d.y == 1).collect();
+    // Each voxel's bricks, found once for every region and search.
+    let mut bricks: HashMap<IVec3, Vec<Vec<IVec3>>> = HashMap::new();
+    let mut search = |cells: &[IVec3]| {
+        let options = cells
+            .iter()
+            .map(|&c| {
+                bricks
+                    .entry(c)
+                    .or_insert_with(|| bricks_with_contact(c, voxels, &flat, &bare))
+                    .clone()
+            })
+            .collect();
+        Search {
+            options,
+            cells: cells.to_vec(),
+            nodes: 0,
+        }
+        .cover(&mut HashSet::new())
+    };
     for reach in REACH {
         let region = bare_around(part, voxels, reach, &bare);
-        let mut search = Search::new(&region, voxels, &flat, &bare);
-        if search.cover(&mut HashSet::new()) != Cover::Impossible {
-            continue;
-        }
-        let mut rest = Search::new(&region[part.len()..], voxels, &flat, &bare);
-        if rest.cover(&mut HashSet::new()) == Cover::Exists {
+        if search(&region) == Cover::Impossible && search(&region[part.len()..]) == Cover::Exists {
             return Some(region);
         }
     }
@@ -99,28 +113,6 @@ struct Search {
 }
 
 impl Search {
-    fn new(
-        region: &[IVec3],
-        voxels: &HashSet<IVec3>,
-        flat: &[UVec3],
-        bare: &impl Fn(IVec3) -> bool,
-    ) -> Self {
-        let mut memo: HashMap<IVec3, Vec<Vec<IVec3>>> = HashMap::new();
-        let options = region
-            .iter()
-            .map(|&c| {
-                memo.entry(c)
-                    .or_insert_with(|| bricks_with_contact(c, voxels, flat, bare))
-                    .clone()
-            })
-            .collect();
-        Self {
-            options,
-            cells: region.to_vec(),
-            nodes: 0,
-        }
-    }
-
     /// Covers the bare voxels not in `used`, the one with the fewest
     /// bricks left first.
     fn cover(&mut self, used: &mut HashSet<IVec3>) -> Cover {

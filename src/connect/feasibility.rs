@@ -320,7 +320,7 @@ impl Prover {
         // A part no chain closes may still be caught in a hook of bare
         // voxels (`bare_cover`), tried once per part; the hook's argument
         // needs more than one brick.
-        if self.is_one_brick() || !self.hooks_tried.insert(cells.to_vec()) {
+        if !self.hooks_tried.insert(cells.to_vec()) || self.is_one_brick() {
             return None;
         }
         let region = uncoverable(cells, &self.space.set, &self.space.boxes)?;

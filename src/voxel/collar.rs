@@ -29,10 +29,10 @@ pub(crate) fn add_collars(
     solid: &VoxelGrid,
     thickness: &ShellThickness,
 ) -> usize {
+    let removed = |v: IVec3| solid.get_signed(v) && !shell.get_signed(v);
     let mut back = Vec::new();
     for u in shell.occupied().map(|c| c.as_ivec3()) {
         for (up, layers) in [(IVec3::Y, thickness.bottom), (IVec3::NEG_Y, thickness.top)] {
-            let removed = |v: IVec3| solid.get_signed(v) && !shell.get_signed(v);
             let meets = SIDEWAYS
                 .iter()
                 .any(|&d| !solid.get_signed(u + d) && solid.get_signed(u + d + up));

@@ -44,12 +44,37 @@ pub(super) fn uncoverable(
     voxels: &HashSet<IVec3>,
     boxes: &[UVec3],
 ) -> Option<Vec<IVec3>> {
-    let bare = |c: IVec3| !voxels.contains(&(c + IVec3::Y)) && !voxels.contains(&(c - IVec3::Y));
+    let y = part.first()?.y;
+    let flat: Vec<UVec3> = boxes.iter().copied().filter(|d| d.y == 1).collect();
+    if let Some(region) = hook(part, voxels, &flat, &HashSet::new()) {
+        return Some(region);
+    }
+    // Again with the contacts of hanging columns not counted. A brick
+    // whose only contacts they are is a piece with them, less than the
+    // model only while some voxel off the part's layer holds on.
+    let hanging = hanging_columns(voxels);
+    let beside = hanging.iter().any(|c| (c.y - y).abs() == 1);
+    let held_off_layer = voxels.iter().any(|&c| c.y != y && !hanging.contains(&c));
+    if !beside || !held_off_layer {
+        return None;
+    }
+    hook(part, voxels, &flat, &hanging)
+}
+
+/// The hook proof for `part`, with the voxels `hanging` counted as no
+/// contact.
+fn hook(
+    part: &[IVec3],
+    voxels: &HashSet<IVec3>,
+    flat: &[UVec3],
+    hanging: &HashSet<IVec3>,
+) -> Option<Vec<IVec3>> {
+    let held = |c: IVec3| voxels.contains(&c) && !hanging.contains(&c);
+    let bare = |c: IVec3| !held(c + IVec3::Y) && !held(c - IVec3::Y);
     let y = part.first()?.y;
     if part.iter().any(|&c| c.y != y || !bare(c)) {
         return None;
     }
-    let flat: Vec<UVec3> = boxes.iter().copied().filter(|d| d.y == 1).collect();
     // Each voxel's bricks, found once for every region and search.
     let mut bricks: HashMap<IVec3, Vec<Vec<IVec3>>> = HashMap::new();
     let mut search = |cells: &[IVec3]| {
@@ -58,7 +83,7 @@ pub(super) fn uncoverable(
             .map(|&c| {
                 bricks
                     .entry(c)
-                    .or_insert_with(|| bricks_with_contact(c, voxels, &flat, &bare))
+                    .or_insert_with(|| bricks_with_contact(c, voxels, flat, &bare))
                     .clone()
             })
             .collect();
@@ -76,6 +101,36 @@ pub(super) fn uncoverable(
         }
     }
     None
+}
+
+/// The voxels of hanging columns: a voxel with no neighbour in its layer
+/// is a 1x1 in every one-layer layout, and when it touches one voxel
+/// above or below, it joins nothing to that voxel's brick but itself.
+/// Its contact does not count, and the voxel it touches may hang in
+/// turn. The bunny at 16 has a 1x1 standing on its base alone: the base
+/// voxel under it is bare for a join.
+fn hanging_columns(voxels: &HashSet<IVec3>) -> HashSet<IVec3> {
+    let alone = |c: IVec3| {
+        [IVec3::X, -IVec3::X, IVec3::Z, -IVec3::Z]
+            .iter()
+            .all(|&d| !voxels.contains(&(c + d)))
+    };
+    let mut hanging = HashSet::new();
+    let mut stack: Vec<IVec3> = voxels.iter().copied().filter(|&c| alone(c)).collect();
+    while let Some(c) = stack.pop() {
+        if hanging.contains(&c) || !alone(c) {
+            continue;
+        }
+        let touching: Vec<IVec3> = [c + IVec3::Y, c - IVec3::Y]
+            .into_iter()
+            .filter(|v| voxels.contains(v) && !hanging.contains(v))
+            .collect();
+        if let [next] = touching[..] {
+            hanging.insert(c);
+            stack.push(next);
+        }
+    }
+    hanging
 }
 
 /// The bare voxels of the part's layer within `reach` (Chebyshev, in the
@@ -203,8 +258,10 @@ mod tests {
         out
     }
 
-    /// Layer 0 from rows of `#` (z down, x across), and layer 1 over the
-    /// voxels marked `^`.
+    /// Layer 0 from rows (z down, x across): `#` a voxel, `^` one with a
+    /// voxel above that holds on (layer 2 covers the rows over it), `h`
+    /// one with a 1x1 above that hangs (nothing beside it, nothing over
+    /// it).
     fn layers(rows: &[&str]) -> HashSet<IVec3> {
         let mut out = HashSet::new();
         for (z, row) in rows.iter().enumerate() {
@@ -213,8 +270,11 @@ mod tests {
                 if ch != '.' {
                     out.insert(v);
                 }
-                if ch == '^' {
+                if ch == '^' || ch == 'h' {
                     out.insert(v + IVec3::Y);
+                }
+                if ch != 'h' {
+                    out.insert(v + 2 * IVec3::Y);
                 }
             }
         }
@@ -248,6 +308,29 @@ mod tests {
         let mut open = hook.to_vec();
         open.push("^...");
         assert_eq!(uncoverable(&part, &layers(&open), &boxes()), None);
+    }
+
+    #[test]
+    fn a_contact_to_a_hanging_1x1_does_not_count() {
+        // The bunny's base at 16, seed 10 (x across, z down): the part is
+        // the bare 1x2 at z 2. Only a 1x4 along x joins it, to (5, 2).
+        // That leaves (4, 1) the 1x3 along x through (5, 1) to (6, 1) —
+        // and (5, 0), under a 1x1 with nothing beside it or over it, joins
+        // through that 1x1 only itself: it too needs (5, 1).
+        let base = [
+            ".....h#", //
+            "....##^", //
+            "..###^^", //
+            "...^^^.",
+        ];
+        let part = [IVec3::new(2, 0, 2), IVec3::new(3, 0, 2)];
+        let region = uncoverable(&part, &layers(&base), &boxes()).expect("proven");
+        assert!(region.contains(&IVec3::new(5, 0, 0)));
+        // Where the voxel over (5, 0) holds on, a 1x2 from (6, 0) to it
+        // frees (5, 1): a cover exists, so nothing is proven.
+        let mut held = base.to_vec();
+        held[0] = ".....^#";
+        assert_eq!(uncoverable(&part, &layers(&held), &boxes()), None);
     }
 
     #[test]
@@ -315,11 +398,12 @@ mod tests {
 
     #[test]
     fn no_proof_is_given_where_some_tiling_is_one_piece() {
-        // Random layers of up to 5 x 3 voxels with a few above: wherever a
-        // bare voxel's region is proven, every tiling falls apart.
+        // Random layers of up to 5 x 3 voxels with a few above (some of
+        // them hanging): wherever a bare voxel's region is proven, every
+        // tiling falls apart.
         use rand::{RngExt, SeedableRng, rngs::Xoshiro256PlusPlus};
         let mut rng = Xoshiro256PlusPlus::seed_from_u64(7);
-        let (mut proven, mut tried) = (0, 0);
+        let (mut proven, mut tried, mut through_hanging) = (0, 0, 0);
         for _ in 0..1000 {
             let mut voxels = HashSet::new();
             for z in 0..3 {
@@ -357,6 +441,9 @@ mod tests {
             tried += 1;
             if uncoverable(&[first], &voxels, &boxes()).is_some() {
                 proven += 1;
+                if hook(&[first], &voxels, &flat, &HashSet::new()).is_none() {
+                    through_hanging += 1;
+                }
                 assert!(
                     !some_tiling_is_one_piece(&voxels, &boxes()),
                     "proven, yet a tiling is one piece: {voxels:?}"
@@ -365,5 +452,6 @@ mod tests {
         }
         // The check means something: some cases are proven, not all.
         assert!(proven > 5 && proven < tried, "{proven} of {tried} proven");
+        assert!(through_hanging > 0, "no proof needed a hanging column");
     }
 }

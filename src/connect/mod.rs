@@ -110,6 +110,20 @@ fn voxels_of(index: &LayoutIndex) -> Vec<IVec3> {
         .collect()
 }
 
+/// Leaves out the side-by-side obstacles named by a part that has joined
+/// the main piece since: a hook's proof is about its region, which a later
+/// part caught in it names again.
+fn drop_joined_parts(index: &LayoutIndex, obstacles: &mut Vec<Obstacle>) {
+    let (labels, count) = labels(index);
+    let main = largest_piece(index, &labels, count);
+    obstacles.retain(|o| {
+        o.kind != ObstacleKind::SideBySide
+            || index
+                .key_at(IVec3::from_array(o.at))
+                .is_none_or(|k| labels[k as usize] != main)
+    });
+}
+
 /// Adds the first bridge column that one of the proven parts has, as 1x1
 /// bricks, when the library has enough of them to spare.
 fn bridge(
@@ -279,6 +293,7 @@ fn connect_round(world: &mut World) {
         report.rounds += 1;
     } else {
         report.weak_points = weak_points(&layout);
+        drop_joined_parts(&index, &mut report.obstacles);
         world
             .resource_mut::<NextState<PipelineState>>()
             .set(PipelineState::Stability);

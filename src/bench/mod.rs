@@ -148,7 +148,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, BenchError> {
     );
     let _ = writeln!(
         md,
-        "- release build; times are wall clock for one run; peak memory is the process's high-water mark for that run.\n"
+        "- release build; times are wall clock for one run (the fastest of three for the scaling curve up to 64); peak memory is the process's high-water mark for that run.\n"
     );
 
     // The suite: every model at every resolution.
@@ -800,6 +800,11 @@ fn seed_tables(md: &mut String, dirs: &[PathBuf]) -> Result<(), BenchError> {
 }
 
 /// Time against voxel count on the bunny.
+/// Runs of the scaling curve's small sizes, the fastest kept...
+const FASTEST_OF: usize = 3;
+/// ...up to this resolution (larger runs take seconds, and vary less).
+const FASTEST_OF_UP_TO: u32 = 64;
+
 fn scaling_section(
     md: &mut String,
     dirs: &[PathBuf],
@@ -817,7 +822,7 @@ fn scaling_section(
     };
     let _ = writeln!(
         md,
-        "\n## Scaling: the Stanford bunny, full pipeline without the stability stage\n"
+        "\n## Scaling: the Stanford bunny, full pipeline without the stability stage\n\nUp to resolution {FASTEST_OF_UP_TO}, the fastest of {FASTEST_OF} runs: a run of a third of a second moves by a fifth from run to run on a shared machine, and the fastest is the one least disturbed.\n"
     );
     let _ = writeln!(
         md,
@@ -826,7 +831,15 @@ fn scaling_section(
     let _ = writeln!(md, "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     let mut runs = Vec::new();
     for &r in resolutions {
-        let run = measure(&bunny, &settings(r, 1))?;
+        let mut run = measure(&bunny, &settings(r, 1))?;
+        if r <= FASTEST_OF_UP_TO {
+            for _ in 1..FASTEST_OF {
+                let again = measure(&bunny, &settings(r, 1))?;
+                if again.total_seconds < run.total_seconds {
+                    run = again;
+                }
+            }
+        }
         let _ = writeln!(
             md,
             "| {r} | {} | {} | {} | {:.2e} | {} | {} | {} | {:.1} | {} |",

@@ -4,7 +4,6 @@
 //! stack).
 
 use crate::brick::{Brick, BrickGrid, Layout, LayoutIndex};
-use bevy::platform::collections::HashMap;
 
 /// The articulation bricks of `layout`, in layout order.
 pub fn weak_points(layout: &Layout) -> Vec<Brick> {
@@ -13,28 +12,62 @@ pub fn weak_points(layout: &Layout) -> Vec<Brick> {
 }
 
 /// The articulation bricks of an index, in key order.
+///
+/// The reinforcing pass counts them after every tiling it weighs, so the
+/// graph is built without hashing or a list per brick: keys map to dense
+/// numbers through a table, and the neighbours lie in one flat list.
 pub fn weak_points_in(index: &LayoutIndex) -> Vec<Brick> {
     let keys: Vec<u32> = index.keys().collect();
-    let dense: HashMap<u32, usize> = keys.iter().enumerate().map(|(i, &k)| (k, i)).collect();
-    let adjacency: Vec<Vec<usize>> = keys
-        .iter()
-        .map(|&k| {
-            index
-                .vertical_neighbours(&index.brick(k))
-                .into_iter()
-                .map(|n| dense[&n])
-                .collect()
-        })
-        .collect();
-    cut_vertices(&adjacency)
+    let mut dense = vec![u32::MAX; index.key_bound()];
+    for (i, &k) in keys.iter().enumerate() {
+        dense[k as usize] = i as u32;
+    }
+    let mut graph = Graph {
+        starts: Vec::with_capacity(keys.len() + 1),
+        neighbours: Vec::with_capacity(keys.len() * 4),
+    };
+    for &k in &keys {
+        graph.starts.push(graph.neighbours.len());
+        let first = graph.neighbours.len();
+        let brick = index.brick(k);
+        for y in [brick.pos.y - 1, brick.end().y] {
+            for c in brick.footprint_at(y) {
+                if let Some(n) = index.key_at(c) {
+                    let n = dense[n as usize];
+                    if !graph.neighbours[first..].contains(&n) {
+                        graph.neighbours.push(n);
+                    }
+                }
+            }
+        }
+    }
+    graph.starts.push(graph.neighbours.len());
+    cut_vertices(&graph)
         .into_iter()
         .map(|i| index.brick(keys[i]))
         .collect()
 }
 
+/// An undirected graph as one list of neighbours, node by node.
+struct Graph {
+    /// Where each node's neighbours start in `neighbours`, and the end.
+    starts: Vec<usize>,
+    neighbours: Vec<u32>,
+}
+
+impl Graph {
+    fn len(&self) -> usize {
+        self.starts.len() - 1
+    }
+
+    fn neighbours(&self, v: usize) -> &[u32] {
+        &self.neighbours[self.starts[v]..self.starts[v + 1]]
+    }
+}
+
 /// The cut vertices of a graph, in order.
-fn cut_vertices(adjacency: &[Vec<usize>]) -> Vec<usize> {
-    let n = adjacency.len();
+fn cut_vertices(graph: &Graph) -> Vec<usize> {
+    let n = graph.len();
     let mut order = vec![usize::MAX; n];
     let mut low = vec![0usize; n];
     let mut is_cut = vec![false; n];
@@ -50,7 +83,8 @@ fn cut_vertices(adjacency: &[Vec<usize>]) -> Vec<usize> {
         // (node, parent, next neighbour index)
         let mut stack = vec![(root, usize::MAX, 0usize)];
         while let Some(&mut (v, parent, ref mut next)) = stack.last_mut() {
-            if let Some(&w) = adjacency[v].get(*next) {
+            if let Some(&w) = graph.neighbours(v).get(*next) {
+                let w = w as usize;
                 *next += 1;
                 if order[w] == usize::MAX {
                     order[w] = time;

@@ -1,5 +1,6 @@
 //! The optimize stage: one 1x1 brick per voxel, then the automaton's time
-//! step schedule, run as far as the step budget allows each frame.
+//! step schedule, run as far as the step budget (or, headless, a slice of
+//! time) allows each frame.
 
 use super::{PipelineRequest, PipelineState, RunTimes, StepBudget, VoxelData};
 use crate::automaton::ecs_grid::spawn_brick;
@@ -7,7 +8,7 @@ use crate::automaton::{CaClock, CaConfig, CaStep, LayerTrace, PhaseGate, StepSta
 use crate::brick::{Brick, GridPos, Occupancy, VoxelColors};
 use crate::run_state::reset;
 use bevy::prelude::*;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(
@@ -66,17 +67,30 @@ fn spawn_unit_bricks(
     });
 }
 
-/// Runs time steps: to the end of the active layer headless, or the
-/// budget's number of steps.
+/// How long a headless frame of this stage runs whole layers before it
+/// lets the frame end: a frame costs most of a millisecond of its own, as
+/// much as a small layer's steps, and a progress message a tenth of a
+/// second old is still current.
+const HEADLESS_SLICE: Duration = Duration::from_millis(100);
+
+/// Runs time steps: headless, whole layers until the slice is spent; in a
+/// viewer, the budget's number of steps. Only this system runs in the
+/// stage, so where frames end never changes the layout.
 fn drive(world: &mut World) {
     let start = Instant::now();
     let budget = world.resource::<StepBudget>().0;
-    let layer = world.resource::<CaClock>().layer;
+    let mut layer = world.resource::<CaClock>().layer;
     let mut steps = 0;
     loop {
         let clock = world.resource::<CaClock>();
-        if clock.finished || clock.layer != layer || budget.is_some_and(|b| steps >= b) {
+        if clock.finished || budget.is_some_and(|b| steps >= b) {
             break;
+        }
+        if clock.layer != layer {
+            if budget.is_some() || start.elapsed() >= HEADLESS_SLICE {
+                break;
+            }
+            layer = clock.layer;
         }
         world.run_schedule(CaStep);
         steps += 1;

@@ -799,12 +799,12 @@ fn seed_tables(md: &mut String, dirs: &[PathBuf]) -> Result<(), BenchError> {
     Ok(())
 }
 
-/// Time against voxel count on the bunny.
 /// Runs of the scaling curve's small sizes, the fastest kept...
 const FASTEST_OF: usize = 3;
 /// ...up to this resolution (larger runs take seconds, and vary less).
 const FASTEST_OF_UP_TO: u32 = 64;
 
+/// Time against voxel count on the bunny.
 fn scaling_section(
     md: &mut String,
     dirs: &[PathBuf],

@@ -314,9 +314,10 @@ mod tests {
     fn a_contact_to_a_hanging_1x1_does_not_count() {
         // The bunny's base at 16, seed 10 (x across, z down): the part is
         // the bare 1x2 at z 2. Only a 1x4 along x joins it, to (5, 2).
-        // That leaves (4, 1) the 1x3 along x through (5, 1) to (6, 1) —
-        // and (5, 0), under a 1x1 with nothing beside it or over it, joins
-        // through that 1x1 only itself: it too needs (5, 1).
+        // Then (4, 1) reaches a contact only by the 1x3 along x through
+        // (5, 1) to (6, 1), and (5, 0), under a 1x1 with nothing beside it
+        // or over it, joins through that 1x1 only itself: it too needs
+        // (5, 1), by a 2x2.
         let base = [
             ".....h#", //
             "....##^", //

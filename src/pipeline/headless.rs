@@ -7,14 +7,23 @@ use crate::connect::ConnectReport;
 use crate::refine::RefineReport;
 use crate::run_state::{StageError, VoxelData};
 use crate::stability::StabilityReport;
+use bevy::ecs::schedule::SingleThreadedExecutor;
 use bevy::prelude::*;
 use bevy::state::app::StatesPlugin;
 
 /// An app with every headless plugin, ready to run `request`.
+///
+/// Every schedule runs on the single-threaded executor: a frame runs one
+/// stage's system, so the multi-threaded one only adds hand-offs to pool
+/// threads (the bunny at 64: 15-20 ms of its 0.4 s). The probe's parallel
+/// iteration still uses the task pools.
 pub fn headless_app(request: PipelineRequest) -> App {
     let mut app = App::new();
     app.add_plugins((MinimalPlugins, StatesPlugin, LegolizerPlugin));
     app.insert_resource(request);
+    for (_, schedule) in app.world_mut().resource_mut::<Schedules>().iter_mut() {
+        schedule.set_executor(SingleThreadedExecutor::new());
+    }
     app
 }
 

@@ -48,16 +48,23 @@ pub trait BrickGrid {
     /// The distinct bricks directly above and below `brick` (Definition 2).
     fn vertical_neighbours(&self, brick: &Brick) -> Vec<Self::Key> {
         let mut out: Vec<Self::Key> = Vec::new();
+        self.vertical_neighbours_into(brick, &mut out);
+        out
+    }
+
+    /// [`Self::vertical_neighbours`] appended to `out`, for a caller that
+    /// builds one list for many bricks.
+    fn vertical_neighbours_into(&self, brick: &Brick, out: &mut Vec<Self::Key>) {
+        let first = out.len();
         for y in [brick.pos.y - 1, brick.end().y] {
             for c in brick.footprint_at(y) {
                 if let Some(k) = self.key_at(c)
-                    && !out.contains(&k)
+                    && !out[first..].contains(&k)
                 {
                     out.push(k);
                 }
             }
         }
-        out
     }
 }
 

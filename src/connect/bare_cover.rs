@@ -9,8 +9,10 @@
 //! three bare voxels on the table, each of which can reach a contact only
 //! through a voxel one of the others needs.
 
+use crate::voxel::components::NEIGHBOURS_IN_LAYER;
 use bevy::platform::collections::{HashMap, HashSet};
 use glam::{IVec3, UVec3};
+use std::sync::OnceLock;
 
 /// Search nodes one region may take.
 const BUDGET: usize = 20_000;
@@ -39,10 +41,14 @@ enum Cover {
 /// part (a row too long for any brick strands its far end whatever the
 /// part does), or when the search gives up. Everything else in the
 /// part's layer of `voxels` may be covered by anything.
+///
+/// `hanging` holds the hanging columns of `voxels` once a proof needed
+/// them, so a prover finds them once for all its parts.
 pub(super) fn uncoverable(
     part: &[IVec3],
     voxels: &HashSet<IVec3>,
     boxes: &[UVec3],
+    hanging: &OnceLock<HashSet<IVec3>>,
 ) -> Option<Vec<IVec3>> {
     let y = part.first()?.y;
     let flat: Vec<UVec3> = boxes.iter().copied().filter(|d| d.y == 1).collect();
@@ -52,13 +58,13 @@ pub(super) fn uncoverable(
     // Again with the contacts of hanging columns not counted. A brick
     // whose only contacts they are is a piece with them, less than the
     // model only while some voxel off the part's layer holds on.
-    let hanging = hanging_columns(voxels);
+    let hanging = hanging.get_or_init(|| hanging_columns(voxels));
     let beside = hanging.iter().any(|c| (c.y - y).abs() == 1);
     let held_off_layer = voxels.iter().any(|&c| c.y != y && !hanging.contains(&c));
     if !beside || !held_off_layer {
         return None;
     }
-    hook(part, voxels, &flat, &hanging)
+    hook(part, voxels, &flat, hanging)
 }
 
 /// The hook proof for `part`, with the voxels `hanging` counted as no
@@ -111,7 +117,7 @@ fn hook(
 /// voxel under it is bare for a join.
 fn hanging_columns(voxels: &HashSet<IVec3>) -> HashSet<IVec3> {
     let alone = |c: IVec3| {
-        [IVec3::X, -IVec3::X, IVec3::Z, -IVec3::Z]
+        NEIGHBOURS_IN_LAYER
             .iter()
             .all(|&d| !voxels.contains(&(c + d)))
     };
@@ -301,13 +307,17 @@ mod tests {
             IVec3::new(1, 0, 2),
             IVec3::new(1, 0, 3),
         ];
-        let region = uncoverable(&part, &layers(&hook), &boxes()).expect("proven");
+        let region =
+            uncoverable(&part, &layers(&hook), &boxes(), &OnceLock::new()).expect("proven");
         assert!(region.contains(&IVec3::new(2, 0, 0)) && region.contains(&IVec3::new(0, 0, 4)));
         // A contact under (0, 4)'s other side frees (1, 4) for the part's
         // column: a cover exists, so nothing is proven.
         let mut open = hook.to_vec();
         open.push("^...");
-        assert_eq!(uncoverable(&part, &layers(&open), &boxes()), None);
+        assert_eq!(
+            uncoverable(&part, &layers(&open), &boxes(), &OnceLock::new()),
+            None
+        );
     }
 
     #[test]
@@ -325,19 +335,26 @@ mod tests {
             "...^^^.",
         ];
         let part = [IVec3::new(2, 0, 2), IVec3::new(3, 0, 2)];
-        let region = uncoverable(&part, &layers(&base), &boxes()).expect("proven");
+        let region =
+            uncoverable(&part, &layers(&base), &boxes(), &OnceLock::new()).expect("proven");
         assert!(region.contains(&IVec3::new(5, 0, 0)));
         // Where the voxel over (5, 0) holds on, a 1x2 from (6, 0) to it
         // frees (5, 1): a cover exists, so nothing is proven.
         let mut held = base.to_vec();
         held[0] = ".....^#";
-        assert_eq!(uncoverable(&part, &layers(&held), &boxes()), None);
+        assert_eq!(
+            uncoverable(&part, &layers(&held), &boxes(), &OnceLock::new()),
+            None
+        );
     }
 
     #[test]
     fn a_part_with_a_contact_of_its_own_is_not_tried() {
         let voxels = layers(&["^#"]);
-        assert_eq!(uncoverable(&[IVec3::ZERO], &voxels, &boxes()), None);
+        assert_eq!(
+            uncoverable(&[IVec3::ZERO], &voxels, &boxes(), &OnceLock::new()),
+            None
+        );
     }
 
     /// Whether some tiling of `voxels` by one-layer bricks of `boxes` is
@@ -440,7 +457,7 @@ mod tests {
                 continue;
             }
             tried += 1;
-            if uncoverable(&[first], &voxels, &boxes()).is_some() {
+            if uncoverable(&[first], &voxels, &boxes(), &OnceLock::new()).is_some() {
                 proven += 1;
                 if hook(&[first], &voxels, &flat, &HashSet::new()).is_none() {
                     through_hanging += 1;

@@ -9,11 +9,9 @@
 
 use super::relayout::{labels, largest_piece};
 use crate::brick::{BrickColor, BrickGrid, LayoutIndex, VoxelColors};
+use crate::voxel::components::NEIGHBOURS_IN_LAYER;
 use bevy::platform::collections::HashMap;
 use glam::IVec3;
-
-/// The four horizontal directions.
-const SIDEWAYS: [IVec3; 4] = [IVec3::X, IVec3::NEG_X, IVec3::Z, IVec3::NEG_Z];
 
 /// A voxel's colour giving way: the voxel, its own colour and the one it
 /// takes.
@@ -26,7 +24,7 @@ pub(super) struct Yield {
 
 /// The painted voxels of loose parts that lie side by side with a painted
 /// voxel of the main piece in another colour, each yielding to that
-/// colour (the first neighbour's, in the order of `SIDEWAYS`), and with
+/// colour (the first neighbour's, in the order of `NEIGHBOURS_IN_LAYER`), and with
 /// them the part's voxels of the same colour up to `depth` − 1 steps
 /// farther in within the layer (a brick across the boundary must reach
 /// the part's bricks above or below it), in layout order.
@@ -57,7 +55,7 @@ pub(super) fn yielding_voxels(
         .iter()
         .filter_map(|&c| {
             let from = painted(c)?;
-            SIDEWAYS.iter().find_map(|&d| {
+            NEIGHBOURS_IN_LAYER.iter().find_map(|&d| {
                 let to = painted(c + d).filter(|&to| to != from && in_main(c + d))?;
                 Some(Yield { cell: c, from, to })
             })
@@ -70,7 +68,7 @@ pub(super) fn yielding_voxels(
                 continue;
             }
             yields.insert(y.cell, y);
-            for d in SIDEWAYS {
+            for d in NEIGHBOURS_IN_LAYER {
                 let cell = y.cell + d;
                 if loose(cell) && painted(cell) == Some(y.from) && !yields.contains_key(&cell) {
                     next.push(Yield { cell, ..y });

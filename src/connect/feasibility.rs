@@ -36,6 +36,7 @@ use bevy::platform::collections::{HashMap, HashSet};
 use glam::{IVec3, UVec3};
 use serde::Serialize;
 use std::collections::VecDeque;
+use std::sync::OnceLock;
 
 /// Where part of the model can never join the rest.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -154,6 +155,9 @@ pub struct Prover {
     open: HashSet<IVec3>,
     /// Parts the hook proof was tried on.
     hooks_tried: HashSet<Vec<IVec3>>,
+    /// The model's hanging columns (`bare_cover`), found when a hook
+    /// proof first needs them.
+    hanging: OnceLock<HashSet<IVec3>>,
 }
 
 /// A chain search gives up (and the breadth-first reach takes over) past
@@ -232,6 +236,7 @@ impl Prover {
             stuck: HashSet::new(),
             open: HashSet::new(),
             hooks_tried: HashSet::new(),
+            hanging: OnceLock::new(),
         }
     }
 
@@ -323,7 +328,7 @@ impl Prover {
         if !self.hooks_tried.insert(cells.to_vec()) || self.is_one_brick() {
             return None;
         }
-        let region = uncoverable(cells, &self.space.set, &self.space.boxes)?;
+        let region = uncoverable(cells, &self.space.set, &self.space.boxes, &self.hanging)?;
         self.stuck.extend(cells.iter().copied());
         Some(Proof {
             obstacle: Obstacle {

@@ -113,9 +113,13 @@ fn voxels_of(index: &LayoutIndex) -> Vec<IVec3> {
 /// Leaves out the side-by-side obstacles named by a part that has joined
 /// the main piece since: a hook's proof is about its region, which a later
 /// part caught in it names again.
-fn drop_joined_parts(index: &LayoutIndex, obstacles: &mut Vec<Obstacle>) {
-    let (labels, count) = labels(index);
-    let main = largest_piece(index, &labels, count);
+fn drop_joined_parts(
+    index: &LayoutIndex,
+    labels: &[u32],
+    count: usize,
+    obstacles: &mut Vec<Obstacle>,
+) {
+    let main = largest_piece(index, labels, count);
     obstacles.retain(|o| {
         o.kind != ObstacleKind::SideBySide
             || index
@@ -286,14 +290,14 @@ fn connect_round(world: &mut World) {
     if progressed {
         sync_world(world, &layout);
     }
-    let (_, components) = labels(&index);
+    let (label, components) = labels(&index);
     report.outcome = outcome;
     report.components_after = components;
     if progressed {
         report.rounds += 1;
     } else {
         report.weak_points = weak_points(&layout);
-        drop_joined_parts(&index, &mut report.obstacles);
+        drop_joined_parts(&index, &label, components, &mut report.obstacles);
         world
             .resource_mut::<NextState<PipelineState>>()
             .set(PipelineState::Stability);

@@ -27,18 +27,11 @@ pub fn weak_points_in(index: &LayoutIndex) -> Vec<Brick> {
         neighbours: Vec::with_capacity(keys.len() * 4),
     };
     for &k in &keys {
-        graph.starts.push(graph.neighbours.len());
         let first = graph.neighbours.len();
-        let brick = index.brick(k);
-        for y in [brick.pos.y - 1, brick.end().y] {
-            for c in brick.footprint_at(y) {
-                if let Some(n) = index.key_at(c) {
-                    let n = dense[n as usize];
-                    if !graph.neighbours[first..].contains(&n) {
-                        graph.neighbours.push(n);
-                    }
-                }
-            }
+        graph.starts.push(first);
+        index.vertical_neighbours_into(&index.brick(k), &mut graph.neighbours);
+        for n in &mut graph.neighbours[first..] {
+            *n = dense[*n as usize];
         }
     }
     graph.starts.push(graph.neighbours.len());

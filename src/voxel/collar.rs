@@ -13,12 +13,10 @@
 //! on the wall. The voxels come from the solid's inside, so the surface
 //! never changes.
 
+use super::components::NEIGHBOURS_IN_LAYER;
 use super::grid::VoxelGrid;
 use crate::config::ShellThickness;
 use glam::IVec3;
-
-/// The four horizontal directions.
-const SIDEWAYS: [IVec3; 4] = [IVec3::X, IVec3::NEG_X, IVec3::Z, IVec3::NEG_Z];
 
 /// Puts the collars into `shell` (the hollowed `solid`): over (and under)
 /// every shell voxel with air beside it and the overhang (or ledge)
@@ -33,7 +31,7 @@ pub(crate) fn add_collars(
     let mut back = Vec::new();
     for u in shell.occupied().map(|c| c.as_ivec3()) {
         for (up, layers) in [(IVec3::Y, thickness.bottom), (IVec3::NEG_Y, thickness.top)] {
-            let meets = SIDEWAYS
+            let meets = NEIGHBOURS_IN_LAYER
                 .iter()
                 .any(|&d| !solid.get_signed(u + d) && solid.get_signed(u + d + up));
             if !meets {

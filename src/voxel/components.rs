@@ -14,6 +14,9 @@ pub const NEIGHBOURS_6: [IVec3; 6] = [
     IVec3::new(0, 0, 1),
 ];
 
+/// The four face neighbours of a voxel within its layer.
+pub const NEIGHBOURS_IN_LAYER: [IVec3; 4] = [IVec3::X, IVec3::NEG_X, IVec3::Z, IVec3::NEG_Z];
+
 /// Component labels of a grid: rank 0 is the largest component.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct VoxelComponents {

@@ -2,6 +2,7 @@
 //! surface kept, the voxels standing outside it, the intersection over
 //! union with a finer reference, and the feet the model stands on.
 
+use super::components::NEIGHBOURS_IN_LAYER;
 use super::grid::{GridSpec, VoxelGrid};
 use super::ray_parity;
 use crate::automaton::rules::cell_rng::splitmix;
@@ -154,7 +155,7 @@ pub fn feet(grid: &VoxelGrid) -> (usize, Option<u32>) {
         let mut stack = vec![c];
         seen[start as usize] = true;
         while let Some(c) = stack.pop() {
-            for dd in [IVec3::X, IVec3::NEG_X, IVec3::Z, IVec3::NEG_Z] {
+            for dd in NEIGHBOURS_IN_LAYER {
                 let n = c.as_ivec3() + dd;
                 if grid.get_signed(n) {
                     let i = (n.z as u32 * d.x + n.x as u32) as usize;

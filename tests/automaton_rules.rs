@@ -267,52 +267,50 @@ fn probe_picks_the_lowest_energy_merge() {
 }
 
 #[test]
-fn the_probe_memo_reuses_an_energy_only_for_the_same_merged_brick() {
+fn known_energies_are_weighed_once_per_brick_until_cleared() {
+    use legolizer::automaton::rules::energy::brick_energy;
+    use legolizer::automaton::rules::energy_cache::LayerEnergies;
     use legolizer::automaton::rules::probe::candidates;
-    use legolizer::brick::{ProbeMemo, RememberedMerge};
     let lib = library();
     let w = Settings::embedded_default().config.optimizer.weights;
-    let g = probe_layout(&[]);
+    let mut g = probe_layout(&[]);
     let cell = g.brick(g.key_at(IVec3::new(1, 1, 0)).unwrap());
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(1);
-    let mut memo: ProbeMemo = Default::default();
-    // With an empty memo the answer is the one without (the left merge),
-    // and the memo now holds every merge the four probes offered with its
-    // energy.
+    let mut known = LayerEnergies::default();
+    // With the table the answer is the one without (the left merge), and
+    // the table now holds the two merges the probes offered, each with the
+    // energy weighed afresh.
     assert_eq!(
-        best_merge(&g, &cell, &lib, &w, Some(&mut memo), || &mut rng),
+        best_merge(&g, &cell, &lib, &w, Some(&mut known), || &mut rng),
         Some(IVec3::new(0, 1, 0))
     );
-    let offered: Vec<_> = candidates(&g, &cell, &lib, &w)
-        .map(|c| c.merge.ok())
+    let offered: Vec<(Brick, f64)> = candidates(&g, &cell, &lib, &w)
+        .filter_map(|c| c.merge.ok())
         .collect();
-    let remembered = |memo: &ProbeMemo| -> Vec<_> {
-        memo.iter()
-            .zip(&offered)
-            .map(|(m, o)| o.and_then(|(b, _)| m.energy_of(&b).map(|e| (b, e))))
-            .collect()
-    };
-    assert_eq!(remembered(&memo), offered);
-    assert!(offered[0].is_some() && offered[1].is_none() && offered[2].is_some());
-    assert_eq!(memo[1], RememberedMerge::default());
-    // A remembered energy for the same merged brick is believed: the right
-    // merge (probe 2), remembered as very low, wins.
-    let right = offered[2].unwrap().0;
-    memo[2] = RememberedMerge::new(&right, -1000.0);
-    assert_eq!(
-        best_merge(&g, &cell, &lib, &w, Some(&mut memo), || &mut rng),
-        Some(IVec3::new(2, 1, 0))
-    );
-    // One remembered for another brick is not: the energy is computed
-    // again and the memo corrected.
-    let mut elsewhere = right;
-    elsewhere.pos.z += 5;
-    memo[2] = RememberedMerge::new(&elsewhere, -1000.0);
-    assert_eq!(
-        best_merge(&g, &cell, &lib, &w, Some(&mut memo), || &mut rng),
-        Some(IVec3::new(0, 1, 0))
-    );
-    assert_eq!(remembered(&memo), offered);
+    assert_eq!(offered.len(), 2);
+    assert_eq!(known.len(), 2);
+    for (brick, e) in &offered {
+        assert_eq!(known.energy(&g, brick, &w), *e);
+    }
+    assert_eq!(known.len(), 2, "nothing weighed twice");
+    // A brick's own colour is not part of its energy, so the same place and
+    // size in red is the same entry.
+    let (left, left_energy) = offered[0];
+    assert_eq!(left.pos, IVec3::new(0, 1, 0));
+    let red = Brick { color: RED, ..left };
+    assert_eq!(brick_energy(&g, &red, &w), left_energy);
+    assert_eq!(known.energy(&g, &red, &w), left_energy);
+    assert_eq!(known.len(), 2);
+    // The table holds only while the layers beside stay: with the 1x1 under
+    // the left merge gone, that merge touches one brick below, not two, and
+    // the table answers the old energy until it is cleared.
+    g.remove(g.key_at(IVec3::new(0, 0, 0)).unwrap());
+    let fresh = brick_energy(&g, &left, &w);
+    assert_ne!(fresh, left_energy);
+    assert_eq!(known.energy(&g, &left, &w), left_energy);
+    known.clear();
+    assert!(known.is_empty());
+    assert_eq!(known.energy(&g, &left, &w), fresh);
 }
 
 #[test]

@@ -240,7 +240,7 @@ fn the_phase_summaries_of_a_step_are_what_the_rules_give() {
             CellChoice {
                 key,
                 pivot: cell.pos,
-                target: best.and_then(|v| index.key_at(v).map(|t| (t, v))),
+                target: best.and_then(|v| index.brick_at(v).map(|(_, t)| (t.pos, v))),
             }
         })
         .collect();

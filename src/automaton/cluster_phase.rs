@@ -17,10 +17,14 @@ fn cluster(
     mut choices: Local<Vec<CellChoice<Entity>>>,
 ) {
     choices.clear();
-    choices.extend(cells.iter().map(|(key, pos, best)| CellChoice {
-        key,
-        pivot: pos.0,
-        target: best.0.and_then(|v| occupancy.get(v).map(|t| (t, v))),
+    choices.extend(cells.iter().map(|(key, pos, best)| {
+        CellChoice {
+            key,
+            pivot: pos.0,
+            target: best
+                .0
+                .and_then(|v| occupancy.get(v).map(|t| (occupancy.brick(t).pos, v))),
+        }
     }));
     out.0.rebuild(&choices);
     stats.clusters = out.0.len();

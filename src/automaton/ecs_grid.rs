@@ -4,7 +4,7 @@
 
 use crate::brick::{
     ActiveLayer, BestMerge, Brick, BrickBundle, BrickColor, BrickDims, BrickEnergy, BrickGrid,
-    BrickStore, GridPos, MergeFails, Occupancy, ProbeEnergies, VoxelColors,
+    BrickStore, GridPos, MergeFails, Occupancy, VoxelColors,
 };
 use bevy::ecs::system::SystemParam;
 use bevy::platform::collections::HashMap;
@@ -37,7 +37,6 @@ pub struct BrickEdits<'w, 's> {
             &'static mut MergeFails,
             &'static mut BestMerge,
             &'static mut BrickEnergy,
-            &'static mut ProbeEnergies,
         ),
     >,
 }
@@ -96,9 +95,6 @@ impl<'a, 'w, 's> EcsStore<'a, 'w, 's> {
     /// Makes the existing brick `entity` into `brick` with fresh counters,
     /// keeping its entity and its row in its table: a merge or a split
     /// costs one spawn fewer, and an active brick stays active.
-    ///
-    /// When the probe remembered `brick`'s energy (it offered this merge),
-    /// the brick keeps it for the score phase.
     fn reshape(&mut self, entity: Entity, brick: Brick) {
         let BrickBundle {
             pos,
@@ -106,13 +102,10 @@ impl<'a, 'w, 's> EcsStore<'a, 'w, 's> {
             color,
             fails,
             best,
-            probed,
-            ..
+            energy,
         } = BrickBundle::new(brick);
         let mut c = self.edits.bricks.get_mut(entity).expect("live brick");
-        let energy = BrickEnergy(c.6.0.iter().find_map(|m| m.energy_of(&brick)));
-        (*c.0, *c.1, *c.2, *c.3, *c.4, *c.5, *c.6) =
-            (pos, dims, color, fails, best, energy, probed);
+        (*c.0, *c.1, *c.2, *c.3, *c.4, *c.5) = (pos, dims, color, fails, best, energy);
         self.edits.occupancy.place(&brick, entity);
     }
 
@@ -137,19 +130,14 @@ impl BrickGrid for EcsStore<'_, '_, '_> {
 }
 
 impl BrickStore for EcsStore<'_, '_, '_> {
-    fn fails(&self, key: Entity) -> u32 {
-        if let Some(f) = self.fresh.get(&key) {
-            return *f;
-        }
-        self.edits.bricks.get(key).map_or(0, |(_, _, _, f, ..)| f.0)
-    }
-
-    fn set_fails(&mut self, key: Entity, fails: u32) {
-        if let Some(f) = self.fresh.get_mut(&key) {
-            *f = fails;
-        } else if let Ok((_, _, _, mut f, ..)) = self.edits.bricks.get_mut(key) {
-            f.0 = fails;
-        }
+    fn count_failure(&mut self, key: Entity) -> u32 {
+        // A brick of this phase is not in the query until its spawn applies.
+        let fails = match self.edits.bricks.get_mut(key) {
+            Ok((_, _, _, f, ..)) => &mut f.into_inner().0,
+            Err(_) => self.fresh.get_mut(&key).expect("a brick of this phase"),
+        };
+        *fails += 1;
+        *fails
     }
 
     fn merge(&mut self, a: Entity, b: Entity, merged: Brick) -> Entity {

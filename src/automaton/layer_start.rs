@@ -2,8 +2,8 @@
 //! as it starts as the best one so far (the seed's initial bestLayerCost).
 
 use super::rules::energy::brick_energy;
-use super::{CaClock, CaConfig, CaPhase, CaStep, LayerBest, StepStats};
-use crate::brick::{ActiveLayer, BrickEnergy, Occupancy, ProbeEnergies};
+use super::{CaClock, CaConfig, CaPhase, CaStep, EnergyCache, LayerBest, StepStats};
+use crate::brick::{ActiveLayer, BrickEnergy, Occupancy};
 use bevy::prelude::*;
 
 pub(super) fn plugin(app: &mut App) {
@@ -24,6 +24,7 @@ fn start_layer(
     occupancy: Res<Occupancy>,
     mut best: ResMut<LayerBest>,
     mut stats: ResMut<StepStats>,
+    mut known: ResMut<EnergyCache>,
 ) {
     let layer = occupancy.bricks_in_layer(clock.layer);
     let weights = &config.optimizer.weights;
@@ -32,15 +33,14 @@ fn start_layer(
         .map(|&e| brick_energy(&*occupancy, &occupancy.brick(e), weights))
         .collect();
     let cost = energies.iter().sum();
-    // The energies are fresh, and the probes remember none: the layers
-    // below were optimized since the layer's bricks were made.
+    // The energies are fresh, and none weighed before holds: the layer
+    // below was optimized since.
     for (&e, &energy) in layer.iter().zip(&energies) {
-        commands.entity(e).insert((
-            ActiveLayer,
-            BrickEnergy(Some(energy)),
-            ProbeEnergies::default(),
-        ));
+        commands
+            .entity(e)
+            .insert((ActiveLayer, BrickEnergy(Some(energy))));
     }
+    known.0.iter_mut().for_each(|k| k.clear());
     stats.start_bricks = layer.len();
     stats.start_cost = cost;
     let mut snapshot = LayerBest {

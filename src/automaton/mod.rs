@@ -23,7 +23,9 @@ use crate::brick::{Brick, Occupancy};
 use crate::config::{BrickLibrary, OptimizerConfig};
 use bevy::ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
 use bevy::prelude::*;
+use bevy::utils::Parallel;
 use rules::cluster::ClusterSet;
+use rules::energy_cache::LayerEnergies;
 
 /// One time step of the automaton on the active layer.
 #[derive(ScheduleLabel, Debug, Clone, PartialEq, Eq, Hash)]
@@ -124,6 +126,13 @@ pub fn bricks_in_window((lo, hi): (i32, i32), occupancy: &Occupancy) -> Vec<Enti
     found
 }
 
+/// The energies the active layer's steps have weighed (valid while
+/// [`CaConfig::energies_stay`]), one table per thread: the probe weighs its
+/// cells in parallel, and a table of its own needs no lock. The layer
+/// start clears them.
+#[derive(Resource, Default)]
+pub struct EnergyCache(pub Parallel<LayerEnergies>);
+
 /// Phase 2's result, consumed by phase 3.
 #[derive(Resource, Debug, Clone, Default)]
 pub struct Clusters(pub ClusterSet<Entity>);
@@ -162,6 +171,7 @@ pub(crate) fn plugin(app: &mut App) {
         .init_resource::<PhaseGate>()
         .init_resource::<LayerBest>()
         .init_resource::<Clusters>()
+        .init_resource::<EnergyCache>()
         .init_resource::<StepStats>()
         .init_resource::<LayerTrace>();
     for pair in CaPhase::ORDER.windows(2) {

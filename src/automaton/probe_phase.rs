@@ -6,10 +6,8 @@
 use super::ecs_grid::brick_of;
 use super::rules::cell_rng::{Purpose, cell_rng};
 use super::rules::probe::best_merge;
-use super::{CaClock, CaConfig, CaPhase, CaStep, StepStats};
-use crate::brick::{
-    ActiveLayer, BestMerge, BrickColor, BrickDims, GridPos, Occupancy, ProbeEnergies,
-};
+use super::{CaClock, CaConfig, CaPhase, CaStep, EnergyCache, StepStats};
+use crate::brick::{ActiveLayer, BestMerge, BrickColor, BrickDims, GridPos, Occupancy};
 use bevy::prelude::*;
 
 pub(super) fn plugin(app: &mut App) {
@@ -24,7 +22,6 @@ type Cells<'w, 's> = Query<
         &'static BrickDims,
         &'static BrickColor,
         &'static mut BestMerge,
-        &'static mut ProbeEnergies,
     ),
     With<ActiveLayer>,
 >;
@@ -34,38 +31,41 @@ fn probe(
     occupancy: Res<Occupancy>,
     config: Res<CaConfig>,
     clock: Res<CaClock>,
+    energies: Res<EnergyCache>,
     mut stats: ResMut<StepStats>,
 ) {
     let grid: &Occupancy = &occupancy;
     let opt = &config.optimizer;
     let remember = config.energies_stay();
-    let choose = |(pos, dims, color, mut best, mut memo): (
-        &GridPos,
-        &BrickDims,
-        &BrickColor,
-        Mut<BestMerge>,
-        Mut<ProbeEnergies>,
-    )| {
-        let cell = brick_of(pos, dims, color);
-        let memo = remember.then_some(&mut memo.0);
-        let rng = || {
-            cell_rng(
-                opt.seed,
-                clock.layer,
-                clock.step,
-                cell.pos,
-                Purpose::TieBreak,
-            )
+    let choose =
+        |(pos, dims, color, mut best): (&GridPos, &BrickDims, &BrickColor, Mut<BestMerge>)| {
+            let cell = brick_of(pos, dims, color);
+            let mut known = remember.then(|| energies.0.borrow_local_mut());
+            let rng = || {
+                cell_rng(
+                    opt.seed,
+                    clock.layer,
+                    clock.step,
+                    cell.pos,
+                    Purpose::TieBreak,
+                )
+            };
+            best.0 = best_merge(
+                grid,
+                &cell,
+                &config.library,
+                &opt.weights,
+                known.as_deref_mut(),
+                rng,
+            );
         };
-        best.0 = best_merge(grid, &cell, &config.library, &opt.weights, memo, rng);
-    };
     if opt.parallel_probe {
         cells.par_iter_mut().for_each(choose);
     } else {
         cells.iter_mut().for_each(choose);
     }
     let (mut picked, mut found_none) = (0, 0);
-    for (_, _, _, best, _) in &cells {
+    for (_, _, _, best) in &cells {
         if best.0.is_some() {
             picked += 1;
         } else {

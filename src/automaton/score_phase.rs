@@ -2,7 +2,7 @@
 
 use super::ecs_grid::brick_of;
 use super::rules::energy::brick_energy;
-use super::{CaClock, CaConfig, CaPhase, CaStep, LayerBest, LayerTrace, StepStats};
+use super::{CaClock, CaConfig, CaPhase, CaStep, EnergyCache, LayerBest, LayerTrace, StepStats};
 use crate::brick::{ActiveLayer, BrickColor, BrickDims, BrickEnergy, GridPos, Occupancy};
 use bevy::prelude::*;
 
@@ -31,18 +31,26 @@ fn score(
     mut best: ResMut<LayerBest>,
     mut stats: ResMut<StepStats>,
     mut trace: ResMut<LayerTrace>,
+    energies: Res<EnergyCache>,
 ) {
     let weights = &config.optimizer.weights;
-    let reuse = config.energies_stay();
+    let grid = &*occupancy;
+    // While energies stay, a brick keeps its energy from step to step, and
+    // a new one (a merge, a split's piece) was most likely weighed already.
+    let mut known = config
+        .energies_stay()
+        .then(|| energies.0.borrow_local_mut());
     let cost: f64 = active
         .iter_mut()
-        .map(|(pos, dims, color, mut energy)| match energy.0 {
-            Some(e) if reuse => e,
-            _ => {
-                let e = brick_energy(&*occupancy, &brick_of(pos, dims, color), weights);
-                energy.0 = Some(e);
-                e
-            }
+        .map(|(pos, dims, color, mut energy)| {
+            let brick = brick_of(pos, dims, color);
+            let e = match (energy.0, known.as_deref_mut()) {
+                (Some(e), Some(_)) => e,
+                (_, Some(known)) => known.energy(grid, &brick, weights),
+                (_, None) => brick_energy(grid, &brick, weights),
+            };
+            energy.0 = Some(e);
+            e
         })
         .sum();
     stats.layer_cost = cost;

@@ -33,45 +33,6 @@ pub struct BestMerge(pub Option<IVec3>);
 #[derive(Component, Debug, Clone, Copy, Default, PartialEq)]
 pub struct BrickEnergy(pub Option<f64>);
 
-/// The merge each of a cell's four horizontal probes offered when it last
-/// probed, with its energy: while the bricks above and below stay as they
-/// are (a library of one-layer bricks, within one layer), the same merged
-/// brick has the same energy, and most probes offer the same merge step
-/// after step. (With a tall brick, whose fifth probe looks down, nothing
-/// is remembered.)
-pub type ProbeMemo = [RememberedMerge; 4];
-
-/// One probe's remembered merge: where the merged brick lies and its size
-/// (its energy does not depend on its colour), and its energy. Size zero,
-/// the default, is no merge; kept small, as every brick carries four.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct RememberedMerge {
-    pos: IVec3,
-    dims: UVec3,
-    energy: f64,
-}
-
-impl RememberedMerge {
-    /// Remembers `energy` for `merged`.
-    pub fn new(merged: &Brick, energy: f64) -> Self {
-        Self {
-            pos: merged.pos,
-            dims: merged.dims,
-            energy,
-        }
-    }
-
-    /// The energy remembered, if it is `merged`'s.
-    pub fn energy_of(&self, merged: &Brick) -> Option<f64> {
-        (self.pos == merged.pos && self.dims == merged.dims).then_some(self.energy)
-    }
-}
-
-/// The probe phase's [`ProbeMemo`] of this cell; empty for a new brick and
-/// at the start of its layer.
-#[derive(Component, Debug, Clone, Copy, Default, PartialEq)]
-pub struct ProbeEnergies(pub ProbeMemo);
-
 /// Marks the bricks of the layer the automaton is working on.
 #[derive(Component, Debug, Clone, Copy, Default)]
 pub struct ActiveLayer;
@@ -91,8 +52,6 @@ pub struct BrickBundle {
     pub best: BestMerge,
     /// A new brick's energy is not known yet.
     pub energy: BrickEnergy,
-    /// Nor those of its merges.
-    pub probed: ProbeEnergies,
 }
 
 impl BrickBundle {
@@ -105,7 +64,6 @@ impl BrickBundle {
             fails: MergeFails(0),
             best: BestMerge(None),
             energy: BrickEnergy(None),
-            probed: ProbeEnergies::default(),
         }
     }
 }

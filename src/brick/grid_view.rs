@@ -70,10 +70,10 @@ pub trait BrickGrid {
 
 /// Write access for the merge/split phase.
 pub trait BrickStore: BrickGrid {
-    /// How often the brick's merges have failed (the seed's mergeFailCount).
-    fn fails(&self, key: Self::Key) -> u32;
-    /// Sets that count.
-    fn set_fails(&mut self, key: Self::Key, fails: u32);
+    /// Counts one more failed merge of the brick and returns how many have
+    /// failed (the seed's mergeFailCount): one look-up, not a read and a
+    /// write, as it runs for most cells of every time step.
+    fn count_failure(&mut self, key: Self::Key) -> u32;
     /// Replaces `a` and `b` by `merged`, which covers exactly their voxels.
     fn merge(&mut self, a: Self::Key, b: Self::Key, merged: Brick) -> Self::Key;
     /// Replaces a brick by 1x1x1 bricks (Definition 5), each in the colour

@@ -147,14 +147,10 @@ impl BrickGrid for LayoutIndex {
 }
 
 impl BrickStore for LayoutIndex {
-    fn fails(&self, key: u32) -> u32 {
-        self.slots[key as usize].expect("live brick").1
-    }
-
-    fn set_fails(&mut self, key: u32, fails: u32) {
-        if let Some((_, f)) = &mut self.slots[key as usize] {
-            *f = fails;
-        }
+    fn count_failure(&mut self, key: u32) -> u32 {
+        let (_, fails) = self.slots[key as usize].as_mut().expect("live brick");
+        *fails += 1;
+        *fails
     }
 
     fn merge(&mut self, a: u32, b: u32, merged: Brick) -> u32 {

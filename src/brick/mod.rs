@@ -15,7 +15,6 @@ mod world_sync;
 pub use color::BrickColor;
 pub use components::{
     ActiveLayer, BestMerge, BrickBundle, BrickDims, BrickEnergy, GridPos, MergeFails, Placed,
-    ProbeEnergies, ProbeMemo, RememberedMerge,
 };
 pub use cuboid::{Axis, Brick};
 pub use grid_view::{BrickGrid, BrickStore};

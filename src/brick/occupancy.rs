@@ -64,10 +64,19 @@ impl Occupancy {
         self.fill(brick, None);
     }
 
+    /// Row by row: a merge places a brick, so this runs several times per
+    /// cell per time step.
     fn fill(&mut self, brick: &Brick, entity: Option<Entity>) {
-        for c in brick.cells() {
-            let i = self.index(c).expect("brick inside the grid");
-            self.cells[i] = entity;
+        let (p, e, d) = (brick.pos, brick.end(), self.dims.as_ivec3());
+        assert!(
+            p.cmpge(IVec3::ZERO).all() && e.cmple(d).all(),
+            "brick inside the grid"
+        );
+        for y in p.y..e.y {
+            for z in p.z..e.z {
+                let row = ((y * d.z + z) * d.x) as usize;
+                self.cells[row + p.x as usize..row + e.x as usize].fill(entity);
+            }
         }
     }
 

@@ -2,21 +2,20 @@
 //! components of the graph whose edges are the cells' best merges.
 
 use crate::union_find::UnionFind;
-use bevy::platform::collections::HashMap;
 use glam::IVec3;
-use std::hash::Hash;
 
-/// One cell as phase 2 sees it: its key, pivot and best merge (the probed
-/// voxel and the key of the brick there).
+/// One cell as phase 2 sees it: its key, pivot and best merge (the pivot
+/// of the brick it wants and the voxel it probed there).
 #[derive(Debug, Clone, Copy)]
 pub struct CellChoice<K> {
     /// The brick the cell belongs to.
     pub key: K,
     /// The brick's pivot voxel, which names it in the seed's Algorithm 7.
     pub pivot: IVec3,
-    /// The neighbour brick it wants to merge with and that brick's pivot;
-    /// `None` when no merge is possible.
-    pub target: Option<(K, IVec3)>,
+    /// The neighbour brick it wants to merge with, as (that brick's pivot,
+    /// the voxel probed in it); `None` when no merge is possible. A pivot
+    /// names one brick, since the brick covering a voxel is one.
+    pub target: Option<(IVec3, IVec3)>,
 }
 
 /// A potential mergeable cluster: its cells in pivot order and the best-
@@ -46,14 +45,15 @@ pub struct ClusterSet<K> {
     loners: Vec<(K, IVec3)>,
     /// Where each cluster's cells, edges and loners end in the lists.
     ends: Vec<[u32; 3]>,
-    scratch: Scratch<K>,
+    scratch: Scratch,
 }
 
 /// The buffers [`ClusterSet::rebuild`] works in.
 #[derive(Debug, Clone)]
-struct Scratch<K> {
-    order: Vec<u32>,
-    index: HashMap<K, u32>,
+struct Scratch {
+    /// Each cell's pivot order and place in the choices, sorted: the
+    /// clusters' order, and where a target's pivot is found by bisection.
+    order: Vec<(u64, u32)>,
     sets: UnionFind,
     labels: Vec<u32>,
     root_ids: Vec<u32>,
@@ -70,7 +70,6 @@ impl<K> Default for ClusterSet<K> {
             ends: Vec::new(),
             scratch: Scratch {
                 order: Vec::new(),
-                index: HashMap::default(),
                 sets: UnionFind::default(),
                 labels: Vec::new(),
                 root_ids: Vec::new(),
@@ -80,7 +79,7 @@ impl<K> Default for ClusterSet<K> {
     }
 }
 
-impl<K: Copy + Eq + Hash> ClusterSet<K> {
+impl<K: Copy> ClusterSet<K> {
     /// The clusters of `choices`, replacing those of the last step.
     pub fn rebuild(&mut self, choices: &[CellChoice<K>]) {
         let Some(first) = choices.first() else {
@@ -93,20 +92,21 @@ impl<K: Copy + Eq + Hash> ClusterSet<K> {
         let s = &mut self.scratch;
         // Pivots are distinct, so an unstable sort gives the one order.
         s.order.clear();
-        s.order.extend(0..choices.len() as u32);
-        s.order
-            .sort_unstable_by_key(|&i| pivot_order(choices[i as usize].pivot));
-        s.index.clear();
-        for (n, &i) in s.order.iter().enumerate() {
-            s.index.insert(choices[i as usize].key, n as u32);
-        }
+        s.order.extend(
+            choices
+                .iter()
+                .enumerate()
+                .map(|(i, c)| (pivot_order(c.pivot), i as u32)),
+        );
+        s.order.sort_unstable();
         s.sets.reset(choices.len());
-        for (n, &i) in s.order.iter().enumerate() {
+        for (n, &(_, i)) in s.order.iter().enumerate() {
             if let Some((target, _)) = choices[i as usize].target {
                 // A target outside the listed cells (a brick below, for a
                 // vertical merge) joins nothing else this step.
-                if let Some(&t) = s.index.get(&target) {
-                    s.sets.union(n as u32, t);
+                let rank = pivot_order(target);
+                if let Ok(t) = s.order.binary_search_by_key(&rank, |&(r, _)| r) {
+                    s.sets.union(n as u32, t as u32);
                 }
             }
         }
@@ -115,7 +115,7 @@ impl<K: Copy + Eq + Hash> ClusterSet<K> {
         // pivot order at their cluster's place in the flat lists.
         self.ends.clear();
         self.ends.resize(count, [0; 3]);
-        for (n, &i) in s.order.iter().enumerate() {
+        for (n, &(_, i)) in s.order.iter().enumerate() {
             let end = &mut self.ends[s.labels[n] as usize];
             end[0] += 1;
             end[if choices[i as usize].target.is_some() {
@@ -139,7 +139,7 @@ impl<K: Copy + Eq + Hash> ClusterSet<K> {
             .resize(total[1] as usize, (IVec3::ZERO, IVec3::ZERO));
         self.loners
             .resize(total[2] as usize, (first.key, IVec3::ZERO));
-        for (n, &i) in s.order.iter().enumerate() {
+        for (n, &(_, i)) in s.order.iter().enumerate() {
             let c = &choices[i as usize];
             let fill = &mut s.fill[s.labels[n] as usize];
             self.cells[fill[0] as usize] = c.key;
@@ -184,9 +184,16 @@ impl<K> ClusterSet<K> {
     }
 }
 
-/// Sort key of a pivot: layer, then z, then x.
-pub fn pivot_order(p: IVec3) -> (i32, i32, i32) {
-    (p.y, p.z, p.x)
+/// Sort key of a pivot: layer, then z, then x, as one number, for a sort
+/// that runs every time step: 21 bits a coordinate, each offset to be
+/// non-negative, which holds any grid (at most 2048 voxels a side).
+pub fn pivot_order(p: IVec3) -> u64 {
+    const OFFSET: i32 = 1 << 20;
+    let bits = |v: i32| {
+        debug_assert!((-OFFSET..OFFSET).contains(&v), "coordinate {v} within the rank");
+        (v + OFFSET) as u64
+    };
+    (bits(p.y) << 42) | (bits(p.z) << 21) | bits(p.x)
 }
 
 #[cfg(test)]
@@ -194,11 +201,35 @@ mod tests {
     use super::*;
 
     #[test]
+    fn pivot_order_is_layer_then_z_then_x() {
+        // Every pair of a few coordinates each way, negative ones too: the
+        // number sorts as the (y, z, x) tuple does.
+        let values = [-(1 << 20), -3, -1, 0, 1, 2, 63, 2047, (1 << 20) - 1];
+        let mut pivots = Vec::new();
+        for &y in &values[..4] {
+            for &z in &values {
+                for &x in &values {
+                    pivots.push(IVec3::new(x, y, z));
+                }
+            }
+        }
+        for &a in &pivots {
+            for &b in &pivots {
+                assert_eq!(
+                    pivot_order(a).cmp(&pivot_order(b)),
+                    (a.y, a.z, a.x).cmp(&(b.y, b.z, b.x)),
+                    "{a} against {b}"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn chains_and_loners_form_clusters() {
         let c = |key: u32, x: i32, target: Option<u32>| CellChoice {
             key,
             pivot: IVec3::new(x, 0, 0),
-            target: target.map(|t| (t, IVec3::new(t as i32, 0, 0))),
+            target: target.map(|t| (IVec3::new(t as i32, 0, 0), IVec3::new(t as i32, 0, 0))),
         };
         // 0 → 1 ← 2, 3 alone, 4 → 5, listed out of pivot order.
         let mut set = ClusterSet::default();

@@ -19,9 +19,16 @@ pub enum MergeFailure {
 /// (or one be the wildcard, which the other colour overrides).
 pub fn try_merge(a: &Brick, b: &Brick, library: &BrickLibrary) -> Result<Brick, MergeFailure> {
     let (ae, be) = (a.end(), b.end());
-    let same = |axis: usize| a.pos[axis] == b.pos[axis] && a.dims[axis] == b.dims[axis];
-    let touch = |axis: usize| ae[axis] == b.pos[axis] || be[axis] == a.pos[axis];
-    let face = (0..3).any(|axis| touch(axis) && (0..3).filter(|&o| o != axis).all(same));
+    // A whole face: touching along one axis, the same span along the other
+    // two. Spelled out per axis, as the probe asks four times per cell.
+    let (same_x, same_y, same_z) = (
+        a.pos.x == b.pos.x && a.dims.x == b.dims.x,
+        a.pos.y == b.pos.y && a.dims.y == b.dims.y,
+        a.pos.z == b.pos.z && a.dims.z == b.dims.z,
+    );
+    let face = (same_y && same_z && (ae.x == b.pos.x || be.x == a.pos.x))
+        || (same_x && same_z && (ae.y == b.pos.y || be.y == a.pos.y))
+        || (same_x && same_y && (ae.z == b.pos.z || be.z == a.pos.z));
     if !face {
         return Err(MergeFailure::PositionMismatch);
     }

@@ -101,14 +101,12 @@ pub fn merge_cluster<S: BrickStore>(
     failed.dedup();
     for &key in failed.iter() {
         let brick = store.brick(key);
-        let fails = store.fails(key) + 1;
+        let fails = store.count_failure(key);
         outcome.failures += 1;
         let ty = library.find(brick.dims).expect("bricks have library sizes");
         if fails > merge_fail_limit && roll(brick.pos) < library.get(ty).split_probability {
             store.split(key, colors);
             outcome.splits += 1;
-        } else {
-            store.set_fails(key, fails);
         }
     }
     outcome

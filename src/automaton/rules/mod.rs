@@ -5,6 +5,7 @@
 pub mod cell_rng;
 pub mod cluster;
 pub mod energy;
+pub mod energy_cache;
 mod inline_set;
 pub mod merge_rule;
 pub mod merge_split;

@@ -8,8 +8,9 @@
 //! fifth probe looks straight down, for the vertical merge of Definition 4.
 
 use super::energy::brick_energy;
+use super::energy_cache::LayerEnergies;
 use super::merge_rule::{MergeFailure, try_merge};
-use crate::brick::{Brick, BrickGrid, ProbeMemo, RememberedMerge};
+use crate::brick::{Brick, BrickGrid};
 use crate::config::{BrickLibrary, EnergyWeights};
 use glam::IVec3;
 use rand::{Rng, RngExt};
@@ -55,54 +56,47 @@ pub fn candidates<'a, G: BrickGrid>(
     library: &'a BrickLibrary,
     weights: &'a EnergyWeights,
 ) -> impl Iterator<Item = Candidate> + 'a {
-    offers(grid, cell, library, move |_, merged| {
+    offers(grid, cell, library, move |merged| {
         brick_energy(grid, merged, weights)
     })
 }
 
-/// [`candidates`] with the energy of the merge at probe `i` from
-/// `energy(i, merged)`.
+/// [`candidates`] with the energy of each merged brick from `energy`.
 fn offers<'a, G: BrickGrid>(
     grid: &'a G,
     cell: &'a Brick,
     library: &'a BrickLibrary,
-    mut energy: impl FnMut(usize, &Brick) -> f64 + 'a,
+    mut energy: impl FnMut(&Brick) -> f64 + 'a,
 ) -> impl Iterator<Item = Candidate> + 'a {
     let vertical = library.max_height() > 1;
-    probe_voxels(cell, vertical)
-        .enumerate()
-        .map(move |(i, probe)| {
-            // Every probe lies outside the cell, so the brick there is another.
-            let merge = match grid.brick_at(probe) {
-                None => Err(NoMerge::Empty),
-                Some((_, other)) => try_merge(cell, &other, library)
-                    .map(|merged| (merged, energy(i, &merged)))
-                    .map_err(NoMerge::Refused),
-            };
-            Candidate { probe, merge }
-        })
+    probe_voxels(cell, vertical).map(move |probe| {
+        // Every probe lies outside the cell, so the brick there is another.
+        let merge = match grid.brick_at(probe) {
+            None => Err(NoMerge::Empty),
+            Some((_, other)) => try_merge(cell, &other, library)
+                .map(|merged| (merged, energy(&merged)))
+                .map_err(NoMerge::Refused),
+        };
+        Candidate { probe, merge }
+    })
 }
 
 /// The probe voxel of the best merge for `cell`, or `None` when it cannot
 /// merge with anything. Equal energies are broken at random, from the
 /// stream `rng` makes: only then, since seeding one costs more than most
-/// probes. With a `memo`, an energy is computed only for a merge the probe
-/// did not offer last time, and the memo is brought up to date; the caller
-/// passes one only while energies cannot change under it.
+/// probes. With `known` energies, a merged brick weighed before in the
+/// layer is not weighed again; the caller passes them only while energies
+/// cannot change under it.
 pub fn best_merge<G: BrickGrid, R: Rng>(
     grid: &G,
     cell: &Brick,
     library: &BrickLibrary,
     weights: &EnergyWeights,
-    mut memo: Option<&mut ProbeMemo>,
+    mut known: Option<&mut LayerEnergies>,
     rng: impl FnOnce() -> R,
 ) -> Option<IVec3> {
-    let energy = |i: usize, merged: &Brick| match memo.as_deref_mut().and_then(|m| m.get_mut(i)) {
-        Some(slot) => slot.energy_of(merged).unwrap_or_else(|| {
-            let e = brick_energy(grid, merged, weights);
-            *slot = RememberedMerge::new(merged, e);
-            e
-        }),
+    let energy = |merged: &Brick| match known.as_deref_mut() {
+        Some(known) => known.energy(grid, merged, weights),
         None => brick_energy(grid, merged, weights),
     };
     // At most five probes tie; kept on the stack (this runs for every cell

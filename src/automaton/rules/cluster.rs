@@ -104,8 +104,8 @@ impl<K: Copy> ClusterSet<K> {
             if let Some((target, _)) = choices[i as usize].target {
                 // A target outside the listed cells (a brick below, for a
                 // vertical merge) joins nothing else this step.
-                let rank = pivot_order(target);
-                if let Ok(t) = s.order.binary_search_by_key(&rank, |&(r, _)| r) {
+                let wanted = pivot_order(target);
+                if let Ok(t) = s.order.binary_search_by_key(&wanted, |&(o, _)| o) {
                     s.sets.union(n as u32, t as u32);
                 }
             }
@@ -190,7 +190,10 @@ impl<K> ClusterSet<K> {
 pub fn pivot_order(p: IVec3) -> u64 {
     const OFFSET: i32 = 1 << 20;
     let bits = |v: i32| {
-        debug_assert!((-OFFSET..OFFSET).contains(&v), "coordinate {v} within the rank");
+        debug_assert!(
+            (-OFFSET..OFFSET).contains(&v),
+            "coordinate {v} within 21 bits"
+        );
         (v + OFFSET) as u64
     };
     (bits(p.y) << 42) | (bits(p.z) << 21) | bits(p.x)

@@ -2,7 +2,7 @@
 
 use super::rules::cluster::CellChoice;
 use super::{CaPhase, CaStep, Clusters, StepStats};
-use crate::brick::{ActiveLayer, BestMerge, GridPos, Occupancy};
+use crate::brick::{ActiveLayer, BestMerge, BrickGrid, GridPos, Occupancy};
 use bevy::prelude::*;
 
 pub(super) fn plugin(app: &mut App) {
@@ -23,7 +23,7 @@ fn cluster(
             pivot: pos.0,
             target: best
                 .0
-                .and_then(|v| occupancy.get(v).map(|t| (occupancy.brick(t).pos, v))),
+                .and_then(|v| occupancy.brick_at(v).map(|(_, t)| (t.pos, v))),
         }
     }));
     out.0.rebuild(&choices);

@@ -2,18 +2,26 @@
 //! equilibrium of force and torque while using the least share of the
 //! clutch of a contact point, solved by Clarabel's interior-point method.
 //!
-//! Forces are in grams-force and lengths in stud pitches, so a brick's
-//! weight is its mass and a contact point holds `Physics::capacity_grams`.
+//! Forces are in units of a contact point's clutch capacity `T`
+//! (`Physics::capacity_grams`) and lengths in stud pitches, so a brick's
+//! weight is its mass over `T`.
 //!
-//! A joint's contact points each carry a vertical force `v_p` that may
-//! pull down to `−u T` (`u` the joint's share, `T` the capacity). Written
-//! as `v_p = w_p − u T` with `w_p ≥ 0`, the joint's force and moments are
-//! `−u T Σ a_p + Σ w_p a_p` with `a_p = (1, z_p, x_p)`, and the cone the
+//! Every contact point carries a vertical force `v_p` that may pull down
+//! to `−u` (in `T`), `u` the largest share the program minimizes. Written
+//! as `v_p = w_p − u` with `w_p ≥ 0`, a joint's force and moments are
+//! `−u Σ a_p + Σ w_p a_p` with `a_p = (1, z_p, x_p)`, and the cone the
 //! `w_p a_p` span is the one the corners of the points' convex hull span:
 //! so one variable per hull corner says exactly what one per point would.
 //! Horizontal knob presses of a joint all act in one plane, so one free
 //! pair per joint says what one per knob would. That keeps the program a
 //! few variables a joint, however many knobs it has.
+//!
+//! `u` enters every joint's equations itself, not through a share per
+//! joint bounded by it: the interior-point method then converges in about
+//! two thirds of the iterations, to the optimum rather than short of it.
+//! Each joint's own share is read off the solution afterwards
+//! (`JointPresses::share`): the least pull its points need to carry the
+//! force and moments the solution gives the joint.
 
 use super::body::Body;
 use super::contact::{Below, Contacts, KnobJoint, Side};
@@ -31,11 +39,6 @@ use glam::{DVec2, DVec3};
 /// four points, one of a wider brick touches the walls and a tube at three.
 const FOUR_POINTS: [(f64, f64); 4] = [(0.0, -0.25), (-0.25, 0.0), (0.0, 0.25), (0.25, 0.0)];
 const THREE_POINTS: [(f64, f64); 3] = [(0.125, -0.125), (-0.25, 0.0), (0.125, 0.125)];
-
-/// Weight of the joints' shares in the objective, beside the largest one:
-/// small, so it only picks, among the solutions of the same largest share,
-/// the one that pulls least everywhere else.
-const SHARE_WEIGHT: f64 = 1e-4;
 
 /// Rows per body: force along x, y, z and torque about x and z. Torque
 /// about the vertical axis involves only horizontal forces, which nothing
@@ -72,8 +75,6 @@ struct Program {
     vars: usize,
     /// Variables that must not be negative.
     nonneg: Vec<usize>,
-    /// `Σ coefficient · var ≤ 0` rows beside those.
-    limits: Vec<[(usize, f64); 2]>,
     objective: Vec<(usize, f64)>,
 }
 
@@ -122,9 +123,49 @@ impl Bodies<'_> {
     }
 }
 
-/// The forces of one knob joint, per the module's note; returns its share
-/// variable.
-fn joint_forces(p: &mut Program, b: &Bodies, joint: &KnobJoint, capacity: f64) -> usize {
+/// A knob joint's presses: the corners of its contact points' hull, each
+/// with its press variable, and the points' count and centre.
+struct JointPresses {
+    corners: Vec<(DVec2, usize)>,
+    points: f64,
+    centre: DVec2,
+}
+
+impl JointPresses {
+    /// The least share `t` of the joint's points' capacity that carries the
+    /// force and moments the solution `x` (largest share `largest`) gives
+    /// the joint: the largest `t ≤ largest` would do, and the presses
+    /// allow less by how far their resultant lies inside the hull. With
+    /// `P` the presses' sum and `g_e` an edge's distance function
+    /// (positive inside), the joint's resultant with pulls `t` at every
+    /// point lies in the presses' cone while `t ≥ largest − P / N` and
+    /// `t ≥ largest − Σ_c w_c g_e(c) / (N g_e(centre))` for every edge.
+    fn share(&self, x: &[f64], largest: f64) -> f64 {
+        let press = |v: usize| x[v].max(0.0);
+        let total: f64 = self.corners.iter().map(|&(_, v)| press(v)).sum();
+        let mut slack = total / self.points;
+        let k = self.corners.len();
+        for e in 0..k {
+            let (a, b) = (self.corners[e].0, self.corners[(e + 1) % k].0);
+            let inside = |q: DVec2| (b - a).perp_dot(q - a);
+            let depth = inside(self.centre);
+            if depth <= 0.0 {
+                continue;
+            }
+            let moment: f64 = self
+                .corners
+                .iter()
+                .map(|&(c, v)| press(v) * inside(c))
+                .sum();
+            slack = slack.min(moment / (self.points * depth));
+        }
+        (largest - slack).max(0.0)
+    }
+}
+
+/// The forces of one knob joint, per the module's note: every point may
+/// pull `largest`.
+fn joint_forces(p: &mut Program, b: &Bodies, joint: &KnobJoint, largest: usize) -> JointPresses {
     let offsets: &[(f64, f64)] = if b.bodies[joint.upper].one_wide() {
         &FOUR_POINTS
     } else {
@@ -141,25 +182,28 @@ fn joint_forces(p: &mut Program, b: &Bodies, joint: &KnobJoint, capacity: f64) -
         .collect();
     let y = joint.knobs[0].y as f64 * b.plate_height;
     let at = |q: DVec2| DVec3::new(q.x, y, q.y);
-    for corner in convex_hull(points.clone()) {
-        let press = p.var(true);
-        b.pair(p, joint.below, joint.upper, press, at(corner), DVec3::Y);
-    }
-    // Every point pulling `u T` at once: a force of N u T at their centre.
+    let corners = convex_hull(points.clone())
+        .into_iter()
+        .map(|corner| {
+            let press = p.var(true);
+            b.pair(p, joint.below, joint.upper, press, at(corner), DVec3::Y);
+            (corner, press)
+        })
+        .collect();
+    // Every point pulling `u` at once: a force of N u at their centre.
     let n = points.len() as f64;
     let centre = points.iter().sum::<DVec2>() / n;
-    let share = p.var(true);
     let r = at(centre);
-    let pull = -DVec3::Y * n * capacity;
-    b.push(p, joint.upper, share, r, pull);
-    if let Below::Body(j) = joint.below {
-        b.push(p, j, share, r, -pull);
-    }
+    b.pair(p, joint.below, joint.upper, largest, r, -DVec3::Y * n);
     for dir in [DVec3::X, DVec3::Z] {
         let v = p.var(false);
         b.pair(p, joint.below, joint.upper, v, r, dir);
     }
-    share
+    JointPresses {
+        corners,
+        points: n,
+        centre,
+    }
 }
 
 /// A body on a table: the table presses up anywhere under its footprint
@@ -229,8 +273,8 @@ pub fn solve(
 
 /// One program: `relaxed` lets every vertical and rotational equilibrium
 /// row miss by a slack the objective minimizes instead (and lifts the
-/// capacity), which names the bodies that cannot be held. `None`: the
-/// exact program is infeasible.
+/// capacity: `largest` costs nothing), which names the bodies that cannot
+/// be held. `None`: the exact program is infeasible.
 fn solve_with(
     bodies: &[Body],
     contacts: &Contacts,
@@ -248,7 +292,7 @@ fn solve_with(
     if !relaxed {
         p.objective.push((largest, 1.0));
     }
-    let mut shares: Vec<Option<usize>> = Vec::with_capacity(contacts.joints.len());
+    let mut presses: Vec<Option<JointPresses>> = Vec::with_capacity(contacts.joints.len());
     let mut on_table = vec![false; bodies.len()];
     for joint in &contacts.joints {
         if joint.below == Below::Ground && support == Support::Table {
@@ -256,15 +300,10 @@ fn solve_with(
                 on_table[joint.upper] = true;
                 table_forces(&mut p, &b, joint.upper);
             }
-            shares.push(None);
+            presses.push(None);
             continue;
         }
-        let share = joint_forces(&mut p, &b, joint, capacity);
-        if !relaxed {
-            p.limits.push([(share, 1.0), (largest, -1.0)]);
-            p.objective.push((share, SHARE_WEIGHT));
-        }
-        shares.push(Some(share));
+        presses.push(Some(joint_forces(&mut p, &b, joint, largest)));
     }
     side_forces(&mut p, &b, contacts);
     let eq_rows = bodies.len() * ROWS_PER_BODY;
@@ -283,20 +322,14 @@ fn solve_with(
         }
     }
     // Rows: equilibrium (= weight), then −x ≤ 0 for each non-negative
-    // variable, then the shares' limits.
+    // variable.
     let mut rhs = vec![0.0; eq_rows];
     for (i, body) in bodies.iter().enumerate() {
-        rhs[i * ROWS_PER_BODY + 1] = body.grams;
+        rhs[i * ROWS_PER_BODY + 1] = body.grams / capacity;
     }
     let mut row = eq_rows;
     for v in std::mem::take(&mut p.nonneg) {
         p.coef(row, v, -1.0);
-        row += 1;
-    }
-    for limit in std::mem::take(&mut p.limits) {
-        for (v, c) in limit {
-            p.coef(row, v, c);
-        }
         row += 1;
     }
     rhs.resize(row, 0.0);
@@ -332,19 +365,77 @@ fn solve_with(
             }
             Ok(Some(Solution::Unheld {
                 bodies: (0..bodies.len())
-                    .filter(|&i| missing[i] > 1e-3 * bodies[i].grams)
+                    .filter(|&i| missing[i] > 1e-3 * bodies[i].grams / capacity)
                     .collect(),
             }))
         }
-        SolverStatus::Solved | SolverStatus::AlmostSolved => Ok(Some(Solution::Held {
-            shares: shares
-                .iter()
-                .map(|s| s.map_or(0.0, |v| x[v].max(0.0)))
-                .collect(),
-        })),
+        SolverStatus::Solved | SolverStatus::AlmostSolved => {
+            let u = x[largest].max(0.0);
+            Ok(Some(Solution::Held {
+                shares: presses
+                    .iter()
+                    .map(|j| j.as_ref().map_or(0.0, |j| j.share(x, u)))
+                    .collect(),
+            }))
+        }
         SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible if !relaxed => {
             Ok(None)
         }
         status => Err(SolverFailed(format!("{status:?}"))),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One knob under a 1-wide brick: its four contact points, the hull's
+    /// corners in hull order, press `k` in `x[k]`.
+    fn one_knob() -> JointPresses {
+        let points: Vec<DVec2> = FOUR_POINTS
+            .iter()
+            .map(|&(dx, dz)| DVec2::new(0.5 + dx, 0.5 + dz))
+            .collect();
+        let corners = convex_hull(points).into_iter().zip(0..).collect();
+        JointPresses {
+            corners,
+            points: 4.0,
+            centre: DVec2::splat(0.5),
+        }
+    }
+
+    fn presses_at(joint: &JointPresses, at: &[(DVec2, f64)]) -> Vec<f64> {
+        let mut x = vec![0.0; joint.corners.len()];
+        for &(q, w) in at {
+            let (_, v) = joint
+                .corners
+                .iter()
+                .find(|(c, _)| *c == q)
+                .expect("a corner");
+            x[*v] = w;
+        }
+        x
+    }
+
+    #[test]
+    fn a_joints_share_is_the_least_pull_its_force_and_moment_need() {
+        let joint = one_knob();
+        let u = 0.4;
+        // Presses of u at every point balance the pulls of u: nothing is
+        // carried, no share is needed.
+        let even: Vec<(DVec2, f64)> = joint.corners.iter().map(|&(c, _)| (c, u)).collect();
+        assert!(joint.share(&presses_at(&joint, &even), u).abs() < 1e-12);
+        // No press: a pull of 4u at the centre, u at each point.
+        assert!((joint.share(&[0.0; 4], u) - u).abs() < 1e-12);
+        // Presses of 0.3 at two opposite points: the resultant is a pull of
+        // 4u − 0.6 = 1.0 at the centre, shared by four points: 0.25 each.
+        let (a, c) = (DVec2::new(0.5, 0.25), DVec2::new(0.5, 0.75));
+        let x = presses_at(&joint, &[(a, 0.3), (c, 0.3)]);
+        assert!((joint.share(&x, u) - 0.25).abs() < 1e-12);
+        // A press of 2u at one point: it presses u there and pulls u at
+        // the others, and the opposite point's pull cannot be moved onto
+        // the pressed one, so the share stays u.
+        let x = presses_at(&joint, &[(DVec2::new(0.75, 0.5), 2.0 * u)]);
+        assert!((joint.share(&x, u) - u).abs() < 1e-12);
     }
 }

@@ -134,11 +134,12 @@ struct JointPresses {
 impl JointPresses {
     /// The least share `t` of the joint's points' capacity that carries the
     /// force and moments the solution `x` (largest share `largest`) gives
-    /// the joint: the largest `t ≤ largest` would do, and the presses
-    /// allow less by how far their resultant lies inside the hull. With
-    /// `P` the presses' sum and `g_e` an edge's distance function
-    /// (positive inside), the joint's resultant with pulls `t` at every
-    /// point lies in the presses' cone while `t ≥ largest − P / N` and
+    /// the joint: `t = largest` does, as the solution's own pulls, and the
+    /// presses allow less by how far their resultant lies inside the hull.
+    /// With `P` the presses' sum, `N` the points and `g_e` an edge's
+    /// distance function (positive inside), the joint's resultant with
+    /// pulls `t` at every point lies in the presses' cone while
+    /// `t ≥ largest − P / N` and
     /// `t ≥ largest − Σ_c w_c g_e(c) / (N g_e(centre))` for every edge.
     fn share(&self, x: &[f64], largest: f64) -> f64 {
         let press = |v: usize| x[v].max(0.0);

@@ -17,8 +17,9 @@
 //! few variables a joint, however many knobs it has.
 //!
 //! `u` enters every joint's equations itself, not through a share per
-//! joint bounded by it: the interior-point method then converges in about
-//! two thirds of the iterations, to the optimum rather than short of it.
+//! joint bounded by it: the interior-point method then takes fewer
+//! iterations (19 instead of 27 on the bunny at 64, 25 instead of 27 on
+//! Spot at 64) and reaches the optimum rather than stopping short of it.
 //! Each joint's own share is read off the solution afterwards
 //! (`JointPresses::share`): the least pull its points need to carry the
 //! force and moments the solution gives the joint.

@@ -3,7 +3,7 @@
 
 use glam::{IVec3, UVec3};
 use legolizer::automaton::rules::cluster::Cluster;
-use legolizer::automaton::rules::energy::{EnergyTerms, brick_terms};
+use legolizer::automaton::rules::energy::{EnergyTerms, brick_energy, brick_terms};
 use legolizer::automaton::rules::merge_rule::{MergeFailure, try_merge};
 use legolizer::automaton::rules::merge_split::{MergeScratch, merge_cluster};
 use legolizer::automaton::rules::probe::best_merge;
@@ -101,8 +101,17 @@ fn distinct_colours_and_the_full_term_set() {
             num_distinct_color: 1,
         }
     );
-    let w = Settings::embedded_default().config.optimizer.weights;
+    let mut w = Settings::embedded_default().config.optimizer.weights;
+    assert_eq!(w.same_vedge, 0.0);
     assert_eq!(t.total(&w), 7.0 - 4.0 * 3.0 - 3.0 - 2.0);
+    // The energy, which skips the seams while their weight is 0, is the
+    // terms' total with and without that weight.
+    assert_eq!(brick_energy(&g, &cell, &w), 7.0 - 4.0 * 3.0 - 3.0 - 2.0);
+    w.same_vedge = 0.5;
+    assert_eq!(
+        brick_energy(&g, &cell, &w),
+        7.0 - 4.0 * 3.0 - 3.0 - 2.0 + 4.5
+    );
     // A blue brick above instead: two real colours.
     let g = grid(vec![
         b([0, 0, 0], [1, 1, 1], RED),

@@ -26,7 +26,8 @@ pub struct BrickEdits<'w, 's> {
     pub commands: Commands<'w, 's>,
     /// Which brick entity covers each voxel, kept in step with the spawns.
     pub occupancy: ResMut<'w, Occupancy>,
-    /// The bricks, with every component a merge rewrites in place.
+    /// The bricks, with every component but the failure count that a
+    /// merge rewrites in place.
     pub bricks: Query<
         'w,
         's,
@@ -34,23 +35,32 @@ pub struct BrickEdits<'w, 's> {
             &'static mut GridPos,
             &'static mut BrickDims,
             &'static mut BrickColor,
-            &'static mut MergeFails,
             &'static mut BestMerge,
             &'static mut BrickEnergy,
         ),
     >,
+    /// The failure counts on their own: most cells of every step count one
+    /// more, and a look-up of one component costs a fraction of six.
+    pub fails: Query<'w, 's, &'static mut MergeFails>,
 }
 
 /// Write access for the rules. A merge rewrites the first brick's entity in
-/// place as the merged brick and despawns the second. Spawns and despawns
-/// are deferred commands, so bricks made during this phase (a split's
-/// pieces) live in `fresh` until the commands apply; the pointer matrix and
-/// the components of existing bricks are updated at once, so later merges
-/// of the same phase see them.
+/// place as the merged brick; the second's entity is kept as a spare, which
+/// the next active brick the phase makes (a split's piece) takes over
+/// instead of a spawn, and the spares left when the phase finishes are
+/// despawned: a merge and a split each step would otherwise cost a despawn
+/// and a spawn, the dearest things the phase does. Spawns and despawns are
+/// deferred commands, so bricks spawned during this phase live in `fresh`
+/// until the commands apply; the pointer matrix and the components of
+/// existing bricks are updated at once, so later merges of the same phase
+/// see them.
 pub struct EcsStore<'a, 'w, 's> {
     edits: &'a mut BrickEdits<'w, 's>,
     /// The bricks spawned in this phase, with their failure counts.
     fresh: HashMap<Entity, u32>,
+    /// Live active entities whose bricks this phase merged away: no voxel
+    /// points at them.
+    spare: Vec<Entity>,
     /// The layer being optimized: new bricks reaching into it are active.
     layer: i32,
 }
@@ -62,27 +72,42 @@ impl<'a, 'w, 's> EcsStore<'a, 'w, 's> {
             edits,
             layer,
             fresh: HashMap::default(),
+            spare: Vec::new(),
         }
     }
 
-    /// Writes the failure counts of the bricks made in this phase as
-    /// components.
+    /// Writes the failure counts of the bricks spawned in this phase as
+    /// components, and despawns the spares no new brick took over.
     pub fn finish(self) {
         for (entity, fails) in self.fresh {
             if fails > 0 {
                 self.edits.commands.entity(entity).insert(MergeFails(fails));
             }
         }
+        for entity in self.spare {
+            self.edits.commands.entity(entity).despawn();
+        }
     }
 
-    /// Spawns a brick of this phase; it is active when it reaches into the
-    /// active layer (a split tall brick's pieces above and below are not,
-    /// so nothing outside the layer's snapshot window ever changes).
-    fn spawn(&mut self, brick: Brick) -> Entity {
+    /// Whether `brick` reaches into the active layer, so that its entity is
+    /// active (a split tall brick's pieces above and below are not, so
+    /// nothing outside the layer's snapshot window ever changes).
+    fn in_layer(&self, brick: &Brick) -> bool {
+        brick.pos.y <= self.layer && self.layer < brick.end().y
+    }
+
+    /// Places a brick this phase makes: on a spare entity when it is active
+    /// and one is left, else on a new entity.
+    fn make(&mut self, brick: Brick) -> Entity {
+        let active = self.in_layer(&brick);
+        if active && let Some(entity) = self.spare.pop() {
+            self.reshape(entity, brick);
+            return entity;
+        }
         // One bundle: inserting `ActiveLayer` afterwards would move the new
         // entity to a second archetype.
         let bundle = BrickBundle::new(brick);
-        let entity = if brick.pos.y <= self.layer && self.layer < brick.end().y {
+        let entity = if active {
             self.edits.commands.spawn((bundle, ActiveLayer)).id()
         } else {
             self.edits.commands.spawn(bundle).id()
@@ -92,7 +117,7 @@ impl<'a, 'w, 's> EcsStore<'a, 'w, 's> {
         entity
     }
 
-    /// Makes the existing brick `entity` into `brick` with fresh counters,
+    /// Makes the live brick `entity` into `brick` with fresh counters,
     /// keeping its entity and its row in its table: a merge or a split
     /// costs one spawn fewer, and an active brick stays active.
     fn reshape(&mut self, entity: Entity, brick: Brick) {
@@ -105,15 +130,22 @@ impl<'a, 'w, 's> EcsStore<'a, 'w, 's> {
             energy,
         } = BrickBundle::new(brick);
         let mut c = self.edits.bricks.get_mut(entity).expect("live brick");
-        (*c.0, *c.1, *c.2, *c.3, *c.4, *c.5) = (pos, dims, color, fails, best, energy);
+        (*c.0, *c.1, *c.2, *c.3, *c.4) = (pos, dims, color, best, energy);
+        *self.edits.fails.get_mut(entity).expect("live brick") = fails;
         self.edits.occupancy.place(&brick, entity);
     }
 
-    fn despawn(&mut self, entity: Entity) {
+    /// Takes a brick out of the matrix. An active brick that was there
+    /// before the phase becomes a spare; one spawned in the phase, whose
+    /// spawn is still a command, or one outside the layer is despawned.
+    fn retire(&mut self, entity: Entity) {
         let brick = self.brick(entity);
         self.edits.occupancy.remove(&brick);
-        self.fresh.remove(&entity);
-        self.edits.commands.entity(entity).despawn();
+        if self.fresh.remove(&entity).is_none() && self.in_layer(&brick) {
+            self.spare.push(entity);
+        } else {
+            self.edits.commands.entity(entity).despawn();
+        }
     }
 }
 
@@ -131,9 +163,10 @@ impl BrickGrid for EcsStore<'_, '_, '_> {
 
 impl BrickStore for EcsStore<'_, '_, '_> {
     fn count_failure(&mut self, key: Entity) -> u32 {
-        // A brick of this phase is not in the query until its spawn applies.
-        let fails = match self.edits.bricks.get_mut(key) {
-            Ok((_, _, _, f, ..)) => &mut f.into_inner().0,
+        // A brick spawned in this phase is not in the query until its spawn
+        // applies.
+        let fails = match self.edits.fails.get_mut(key) {
+            Ok(f) => &mut f.into_inner().0,
             Err(_) => self.fresh.get_mut(&key).expect("a brick of this phase"),
         };
         *fails += 1;
@@ -141,11 +174,11 @@ impl BrickStore for EcsStore<'_, '_, '_> {
     }
 
     fn merge(&mut self, a: Entity, b: Entity, merged: Brick) -> Entity {
-        self.despawn(b);
+        self.retire(b);
         if self.fresh.contains_key(&a) {
             // Not spawned yet, so not rewritable in place.
-            self.despawn(a);
-            return self.spawn(merged);
+            self.retire(a);
+            return self.make(merged);
         }
         self.reshape(a, merged);
         a
@@ -162,12 +195,12 @@ impl BrickStore for EcsStore<'_, '_, '_> {
                 Some(k)
             }
             _ => {
-                self.despawn(key);
+                self.retire(key);
                 None
             }
         };
         for c in brick.cells().filter(|&c| Some(c) != reshaped) {
-            self.spawn(unit(c));
+            self.make(unit(c));
         }
     }
 }

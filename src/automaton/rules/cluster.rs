@@ -49,16 +49,64 @@ pub struct ClusterSet<K> {
 }
 
 /// The buffers [`ClusterSet::rebuild`] works in.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 struct Scratch {
-    /// Each cell's pivot order and place in the choices, sorted: the
-    /// clusters' order, and where a target's pivot is found by bisection.
-    order: Vec<(u64, u32)>,
+    /// The cells' places in the choices, in pivot order: the clusters'
+    /// order.
+    order: Vec<u32>,
+    /// Where each cell's pivot lies in `order`, by place in the choices.
+    rank: Vec<u32>,
+    /// The pivots' box, one bit per voxel in (layer, z, x) order: reading
+    /// the set bits gives the pivot order without a sort.
+    marks: Vec<u64>,
+    /// The place in the choices of the cell whose pivot each voxel of the
+    /// box is, [`NO_CELL`] elsewhere: a target's pivot is found in one
+    /// look-up.
+    cell_at: Vec<u32>,
     sets: UnionFind,
     labels: Vec<u32>,
     root_ids: Vec<u32>,
     /// The next free slot of each cluster in cells, edges and loners.
     fill: Vec<[u32; 3]>,
+}
+
+/// [`Scratch::cell_at`] where no cell's pivot is.
+const NO_CELL: u32 = u32::MAX;
+
+/// The smallest box around a step's pivots, numbering its voxels in
+/// (layer, z, x) order.
+#[derive(Debug, Clone, Copy)]
+struct PivotBox {
+    lo: IVec3,
+    size: IVec3,
+}
+
+impl PivotBox {
+    fn around(pivots: impl Iterator<Item = IVec3>) -> Self {
+        let (lo, hi) = pivots.fold((IVec3::MAX, IVec3::MIN), |(lo, hi), p| {
+            (lo.min(p), hi.max(p))
+        });
+        Self {
+            lo,
+            size: hi - lo + IVec3::ONE,
+        }
+    }
+
+    fn volume(&self) -> usize {
+        (self.size.x as usize) * (self.size.y as usize) * (self.size.z as usize)
+    }
+
+    /// The voxel's number, or `None` outside the box.
+    fn index(&self, p: IVec3) -> Option<usize> {
+        let d = p - self.lo;
+        if d.cmplt(IVec3::ZERO).any() || d.cmpge(self.size).any() {
+            return None;
+        }
+        Some(
+            ((d.y as usize * self.size.z as usize) + d.z as usize) * self.size.x as usize
+                + d.x as usize,
+        )
+    }
 }
 
 impl<K> Default for ClusterSet<K> {
@@ -68,13 +116,7 @@ impl<K> Default for ClusterSet<K> {
             edges: Vec::new(),
             loners: Vec::new(),
             ends: Vec::new(),
-            scratch: Scratch {
-                order: Vec::new(),
-                sets: UnionFind::default(),
-                labels: Vec::new(),
-                root_ids: Vec::new(),
-                fill: Vec::new(),
-            },
+            scratch: Scratch::default(),
         }
     }
 }
@@ -90,32 +132,56 @@ impl<K: Copy> ClusterSet<K> {
             return;
         };
         let s = &mut self.scratch;
-        // Pivots are distinct, so an unstable sort gives the one order.
+        // Pivots are distinct, so each marks one voxel of their box, and the
+        // marks read in order are the pivot order.
+        let bounds = PivotBox::around(choices.iter().map(|c| c.pivot));
+        let volume = bounds.volume();
+        s.marks.clear();
+        s.marks.resize(volume.div_ceil(64), 0);
+        if s.cell_at.len() < volume {
+            s.cell_at.resize(volume, NO_CELL);
+        }
+        for (i, c) in choices.iter().enumerate() {
+            let v = bounds.index(c.pivot).expect("a pivot lies in their box");
+            s.marks[v / 64] |= 1 << (v % 64);
+            s.cell_at[v] = i as u32;
+        }
         s.order.clear();
-        s.order.extend(
-            choices
-                .iter()
-                .enumerate()
-                .map(|(i, c)| (pivot_order(c.pivot), i as u32)),
-        );
-        s.order.sort_unstable();
+        for (w, &word) in s.marks.iter().enumerate() {
+            let mut bits = word;
+            while bits != 0 {
+                s.order
+                    .push(s.cell_at[w * 64 + bits.trailing_zeros() as usize]);
+                bits &= bits - 1;
+            }
+        }
+        s.rank.clear();
+        s.rank.resize(choices.len(), 0);
+        for (n, &i) in s.order.iter().enumerate() {
+            s.rank[i as usize] = n as u32;
+        }
         s.sets.reset(choices.len());
-        for (n, &(_, i)) in s.order.iter().enumerate() {
+        for (n, &i) in s.order.iter().enumerate() {
             if let Some((target, _)) = choices[i as usize].target {
                 // A target outside the listed cells (a brick below, for a
                 // vertical merge) joins nothing else this step.
-                let wanted = pivot_order(target);
-                if let Ok(t) = s.order.binary_search_by_key(&wanted, |&(o, _)| o) {
-                    s.sets.union(n as u32, t as u32);
+                if let Some(v) = bounds.index(target)
+                    && s.cell_at[v] != NO_CELL
+                {
+                    s.sets.union(n as u32, s.rank[s.cell_at[v] as usize]);
                 }
             }
+        }
+        // Unmarked for the next step, which may box its pivots otherwise.
+        for c in choices {
+            s.cell_at[bounds.index(c.pivot).expect("in the box")] = NO_CELL;
         }
         let count = s.sets.labels_into(&mut s.labels, &mut s.root_ids);
         // Count each cluster's cells, edges and loners, then place them in
         // pivot order at their cluster's place in the flat lists.
         self.ends.clear();
         self.ends.resize(count, [0; 3]);
-        for (n, &(_, i)) in s.order.iter().enumerate() {
+        for (n, &i) in s.order.iter().enumerate() {
             let end = &mut self.ends[s.labels[n] as usize];
             end[0] += 1;
             end[if choices[i as usize].target.is_some() {
@@ -139,7 +205,7 @@ impl<K: Copy> ClusterSet<K> {
             .resize(total[1] as usize, (IVec3::ZERO, IVec3::ZERO));
         self.loners
             .resize(total[2] as usize, (first.key, IVec3::ZERO));
-        for (n, &(_, i)) in s.order.iter().enumerate() {
+        for (n, &i) in s.order.iter().enumerate() {
             let c = &choices[i as usize];
             let fill = &mut s.fill[s.labels[n] as usize];
             self.cells[fill[0] as usize] = c.key;
@@ -184,47 +250,57 @@ impl<K> ClusterSet<K> {
     }
 }
 
-/// Sort key of a pivot: layer, then z, then x, as one number, for a sort
-/// that runs every time step: 21 bits a coordinate, each offset to be
-/// non-negative, which holds any grid (at most 2048 voxels a side).
-pub fn pivot_order(p: IVec3) -> u64 {
-    const OFFSET: i32 = 1 << 20;
-    let bits = |v: i32| {
-        debug_assert!(
-            (-OFFSET..OFFSET).contains(&v),
-            "coordinate {v} within 21 bits"
-        );
-        (v + OFFSET) as u64
-    };
-    (bits(p.y) << 42) | (bits(p.z) << 21) | bits(p.x)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn pivot_order_is_layer_then_z_then_x() {
-        // Every pair of a few coordinates each way, negative ones too: the
-        // number sorts as the (y, z, x) tuple does.
-        let values = [-(1 << 20), -3, -1, 0, 1, 2, 63, 2047, (1 << 20) - 1];
+    fn clusters_come_in_layer_then_z_then_x_order() {
+        // Loners at every pair of a few coordinates, negative ones too, over
+        // two layers, listed in a shuffled order: one cluster each, ordered
+        // as the (y, z, x) tuples are.
+        let values = [-40, -3, -1, 0, 1, 2, 63, 200];
         let mut pivots = Vec::new();
-        for &y in &values[..4] {
+        for y in [-1, 0] {
             for &z in &values {
                 for &x in &values {
                     pivots.push(IVec3::new(x, y, z));
                 }
             }
         }
-        for &a in &pivots {
-            for &b in &pivots {
-                assert_eq!(
-                    pivot_order(a).cmp(&pivot_order(b)),
-                    (a.y, a.z, a.x).cmp(&(b.y, b.z, b.x)),
-                    "{a} against {b}"
-                );
-            }
+        let mut listed = pivots.clone();
+        let n = listed.len();
+        for i in 0..n {
+            listed.swap(i, (i * 37 + 11) % n);
         }
+        let choices: Vec<CellChoice<IVec3>> = listed
+            .iter()
+            .map(|&p| CellChoice {
+                key: p,
+                pivot: p,
+                target: None,
+            })
+            .collect();
+        let mut set = ClusterSet::default();
+        set.rebuild(&choices);
+        let found: Vec<IVec3> = set.iter().map(|c| c.cells[0]).collect();
+        pivots.sort_by_key(|p| (p.y, p.z, p.x));
+        assert_eq!(found, pivots);
+        // A wanted brick's pivot is found wherever it lies in the box, and a
+        // target no listed cell's pivot is (a brick below) joins nothing.
+        let wants = |key: IVec3, target: IVec3| CellChoice {
+            key,
+            pivot: key,
+            target: Some((target, target)),
+        };
+        let (a, b, c) = (
+            IVec3::new(200, 0, 63),
+            IVec3::new(-40, -1, -40),
+            IVec3::new(5, 0, 5),
+        );
+        set.rebuild(&[wants(a, b), wants(c, IVec3::new(5, -1, 5)), wants(b, a)]);
+        let found: Vec<Vec<IVec3>> = set.iter().map(|c| c.cells.to_vec()).collect();
+        assert_eq!(found, [vec![b, a], vec![c]]);
     }
 
     #[test]

@@ -83,6 +83,12 @@ impl EnergyTerms {
 /// per time step, so it looks each neighbour up once and allocates nothing
 /// for the usual few neighbours.
 pub fn brick_terms<G: BrickGrid>(grid: &G, brick: &Brick) -> EnergyTerms {
+    terms(grid, brick, true)
+}
+
+/// [`brick_terms`], counting shared outline edges only when `seams` (else
+/// `same_vedge` is 0).
+fn terms<G: BrickGrid>(grid: &G, brick: &Brick, seams: bool) -> EnergyTerms {
     let below = brick.pos.y - 1;
     let above = brick.end().y;
     let own_axis = brick.long_axis();
@@ -110,7 +116,11 @@ pub fn brick_terms<G: BrickGrid>(grid: &G, brick: &Brick) -> EnergyTerms {
     EnergyTerms {
         num_bricks: 1,
         dir_altern,
-        same_vedge: same_vedges(grid, brick, below) + same_vedges(grid, brick, above),
+        same_vedge: if seams {
+            same_vedges(grid, brick, below) + same_vedges(grid, brick, above)
+        } else {
+            0
+        },
         num_conn_bricks: neighbours.len() as u32,
         area_conn_bricks,
         num_distinct_color: colors.len() as u32,
@@ -140,7 +150,9 @@ fn same_vedges<G: BrickGrid>(grid: &G, brick: &Brick, y: i32) -> u32 {
     count
 }
 
-/// The energy of one brick where it lies in `grid`.
+/// The energy of one brick where it lies in `grid`. Shared outline edges
+/// are not counted where their weight is 0 (the default, as in the seed):
+/// they cost a third of the terms' time and add nothing then.
 pub fn brick_energy<G: BrickGrid>(grid: &G, brick: &Brick, weights: &EnergyWeights) -> f64 {
-    brick_terms(grid, brick).total(weights)
+    terms(grid, brick, weights.same_vedge != 0.0).total(weights)
 }

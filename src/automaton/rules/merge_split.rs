@@ -58,9 +58,51 @@ pub fn merge_cluster<S: BrickStore>(
     scratch: &mut MergeScratch<S::Key>,
 ) -> MergeOutcome {
     let mut outcome = MergeOutcome::default();
+    let failed = &mut scratch.failed;
+    failed.clear();
+    if cluster.edges.is_empty() {
+        // Only cells with no merge to try, distinct and untouched by any
+        // merge: most clusters of a layer that has settled.
+        failed.extend(cluster.loners.iter().map(|&(key, _)| key));
+    } else {
+        merge_edges(store, cluster, library, &mut scratch.pending, &mut outcome);
+        // Cells whose merge failed, and cells that had no merge to try and
+        // were not merged into by a neighbour (their key is unchanged).
+        failed.extend(scratch.pending.iter().filter_map(|&(s, _)| store.key_at(s)));
+        failed.extend(
+            cluster
+                .loners
+                .iter()
+                .filter(|&&(key, pivot)| store.key_at(pivot) == Some(key))
+                .map(|&(key, _)| key),
+        );
+        failed.sort_unstable();
+        failed.dedup();
+    }
+    for &key in failed.iter() {
+        let brick = store.brick(key);
+        let fails = store.count_failure(key);
+        outcome.failures += 1;
+        let ty = library.find(brick.dims).expect("bricks have library sizes");
+        if fails > merge_fail_limit && roll(brick.pos) < library.get(ty).split_probability {
+            store.split(key, colors);
+            outcome.splits += 1;
+        }
+    }
+    outcome
+}
+
+/// Makes the cluster's merges, leaving in `pending` the edges whose merge
+/// could not be made.
+fn merge_edges<S: BrickStore>(
+    store: &mut S,
+    cluster: Cluster<'_, S::Key>,
+    library: &BrickLibrary,
+    pending: &mut Vec<(IVec3, IVec3)>,
+    outcome: &mut MergeOutcome,
+) {
     // Edges are retried while any merge succeeds: a merge that does not fit
     // yet may fit once the brick it points at has merged with another.
-    let pending = &mut scratch.pending;
     pending.clear();
     pending.extend_from_slice(cluster.edges);
     loop {
@@ -85,29 +127,4 @@ pub fn merge_cluster<S: BrickStore>(
             break;
         }
     }
-    // Cells whose merge failed, and cells that had no merge to try and
-    // were not merged into by a neighbour (their key is unchanged).
-    let failed = &mut scratch.failed;
-    failed.clear();
-    failed.extend(pending.iter().filter_map(|&(s, _)| store.key_at(s)));
-    failed.extend(
-        cluster
-            .loners
-            .iter()
-            .filter(|&&(key, pivot)| store.key_at(pivot) == Some(key))
-            .map(|&(key, _)| key),
-    );
-    failed.sort_unstable();
-    failed.dedup();
-    for &key in failed.iter() {
-        let brick = store.brick(key);
-        let fails = store.count_failure(key);
-        outcome.failures += 1;
-        let ty = library.find(brick.dims).expect("bricks have library sizes");
-        if fails > merge_fail_limit && roll(brick.pos) < library.get(ty).split_probability {
-            store.split(key, colors);
-            outcome.splits += 1;
-        }
-    }
-    outcome
 }

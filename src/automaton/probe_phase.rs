@@ -1,7 +1,7 @@
 //! Phase 1 as a system: every active cell stores its best merge. Cells are
-//! independent here, so the probe runs in parallel when configured to;
-//! each cell draws its tie-breaks from its own random stream, so the result
-//! is the same either way.
+//! independent here, so the probe of a large layer runs in parallel when
+//! configured to; each cell draws its tie-breaks from its own random
+//! stream, so the result is the same either way.
 
 use super::ecs_grid::brick_of;
 use super::rules::cell_rng::{Purpose, cell_rng};
@@ -9,6 +9,13 @@ use super::rules::probe::best_merge;
 use super::{CaClock, CaConfig, CaPhase, CaStep, EnergyCache, StepStats};
 use crate::brick::{ActiveLayer, BestMerge, BrickColor, BrickDims, GridPos, Occupancy};
 use bevy::prelude::*;
+
+/// The fewest active cells a layer's probe hands out to threads. Below
+/// it the hand-out costs more than it saves, and each thread weighs its
+/// own energies: on the bunny at 64 (a few hundred cells a step) the
+/// whole automaton took a median of 136 ms probing serially and 189 ms in
+/// parallel, six runs each on two cores.
+const PARALLEL_MIN_CELLS: usize = 1024;
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(CaStep, probe.in_set(CaPhase::Probe));
@@ -59,7 +66,7 @@ fn probe(
                 rng,
             );
         };
-    if opt.parallel_probe {
+    if opt.parallel_probe && cells.iter().len() >= PARALLEL_MIN_CELLS {
         cells.par_iter_mut().for_each(choose);
     } else {
         cells.iter_mut().for_each(choose);

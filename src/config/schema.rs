@@ -275,7 +275,9 @@ pub struct OptimizerConfig {
     pub merge_fail_limit: u32,
     /// The seed of every random choice: the same seed gives the same layout.
     pub seed: u64,
-    /// Probe cells in parallel; the result is the same either way.
+    /// Probe the cells of large layers in parallel (small ones cost more
+    /// to hand out to threads than to probe); the result is the same
+    /// either way.
     pub parallel_probe: bool,
     /// The energy's weights.
     pub weights: EnergyWeights,

@@ -35,11 +35,22 @@ impl Occupancy {
 
     #[inline]
     fn index(&self, c: IVec3) -> Option<usize> {
-        let d = self.dims.as_ivec3();
-        if c.cmplt(IVec3::ZERO).any() || c.cmpge(d).any() {
+        // A negative coordinate wraps to a number past any grid's side, so
+        // one unsigned comparison an axis checks both ends (this runs for
+        // every probe and every neighbour an energy looks at).
+        let (x, y, z) = (c.x as u32, c.y as u32, c.z as u32);
+        let d = self.dims;
+        if x >= d.x || y >= d.y || z >= d.z {
             return None;
         }
-        Some(((c.y * d.z + c.z) * d.x + c.x) as usize)
+        let (x, y, z, dx, dz) = (
+            x as usize,
+            y as usize,
+            z as usize,
+            d.x as usize,
+            d.z as usize,
+        );
+        Some((y * dz + z) * dx + x)
     }
 
     /// The brick entity at `c`; `None` outside the grid or where no brick is.
@@ -127,5 +138,44 @@ impl BrickGrid for Occupancy {
     #[inline]
     fn brick(&self, key: Entity) -> Brick {
         Occupancy::brick(self, key)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn voxels_inside_are_found_and_every_side_outside_is_not() {
+        let dims = UVec3::new(3, 2, 4);
+        let mut occupancy = Occupancy::new(dims);
+        let entity = World::new().spawn_empty().id();
+        occupancy.place(&Brick::wildcard([0, 0, 0], [3, 2, 4]), entity);
+        let d = dims.as_ivec3();
+        for y in -1..=d.y {
+            for z in -1..=d.z {
+                for x in -1..=d.x {
+                    let c = IVec3::new(x, y, z);
+                    let inside =
+                        (0..d.x).contains(&x) && (0..d.y).contains(&y) && (0..d.z).contains(&z);
+                    assert_eq!(occupancy.get(c), inside.then_some(entity), "{c}");
+                }
+            }
+        }
+        // Far outside, and coordinates whose wrap would land inside a
+        // smaller grid, too.
+        for c in [
+            IVec3::MIN,
+            IVec3::MAX,
+            IVec3::new(i32::MIN, 0, 0),
+            IVec3::new(0, -4, 0),
+        ] {
+            assert_eq!(occupancy.get(c), None, "{c}");
+        }
+        // The row layout: each voxel is its own cell.
+        occupancy.remove(&Brick::wildcard([1, 1, 2], [1, 1, 1]));
+        let left: Vec<IVec3> = occupancy.iter().map(|(c, _)| c).collect();
+        assert_eq!(left.len(), 23);
+        assert!(!left.contains(&IVec3::new(1, 1, 2)));
     }
 }

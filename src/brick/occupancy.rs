@@ -43,14 +43,8 @@ impl Occupancy {
         if x >= d.x || y >= d.y || z >= d.z {
             return None;
         }
-        let (x, y, z, dx, dz) = (
-            x as usize,
-            y as usize,
-            z as usize,
-            d.x as usize,
-            d.z as usize,
-        );
-        Some((y * dz + z) * dx + x)
+        let (dx, dz) = (d.x as usize, d.z as usize);
+        Some((y as usize * dz + z as usize) * dx + x as usize)
     }
 
     /// The brick entity at `c`; `None` outside the grid or where no brick is.

@@ -70,6 +70,20 @@ struct Scratch {
     fill: Vec<[u32; 3]>,
 }
 
+/// The numbers of the set bits of `marks`, in increasing order.
+fn marked(marks: &[u64]) -> impl Iterator<Item = usize> + '_ {
+    marks.iter().enumerate().flat_map(|(w, &word)| {
+        let mut bits = word;
+        std::iter::from_fn(move || {
+            (bits != 0).then(|| {
+                let v = w * 64 + bits.trailing_zeros() as usize;
+                bits &= bits - 1;
+                v
+            })
+        })
+    })
+}
+
 /// [`Scratch::cell_at`] where no cell's pivot is.
 const NO_CELL: u32 = u32::MAX;
 
@@ -147,14 +161,7 @@ impl<K: Copy> ClusterSet<K> {
             s.cell_at[v] = i as u32;
         }
         s.order.clear();
-        for (w, &word) in s.marks.iter().enumerate() {
-            let mut bits = word;
-            while bits != 0 {
-                s.order
-                    .push(s.cell_at[w * 64 + bits.trailing_zeros() as usize]);
-                bits &= bits - 1;
-            }
-        }
+        s.order.extend(marked(&s.marks).map(|v| s.cell_at[v]));
         s.rank.clear();
         s.rank.resize(choices.len(), 0);
         for (n, &i) in s.order.iter().enumerate() {
@@ -173,8 +180,8 @@ impl<K: Copy> ClusterSet<K> {
             }
         }
         // Unmarked for the next step, which may box its pivots otherwise.
-        for c in choices {
-            s.cell_at[bounds.index(c.pivot).expect("in the box")] = NO_CELL;
+        for v in marked(&s.marks) {
+            s.cell_at[v] = NO_CELL;
         }
         let count = s.sets.labels_into(&mut s.labels, &mut s.root_ids);
         // Count each cluster's cells, edges and loners, then place them in

@@ -56,12 +56,23 @@ pub trait BrickGrid {
     /// builds one list for many bricks.
     fn vertical_neighbours_into(&self, brick: &Brick, out: &mut Vec<Self::Key>) {
         let first = out.len();
-        for y in [brick.pos.y - 1, brick.end().y] {
-            for c in brick.footprint_at(y) {
-                if let Some(k) = self.key_at(c)
-                    && !out[first..].contains(&k)
-                {
-                    out.push(k);
+        let (p, e) = (brick.pos, brick.end());
+        for y in [p.y - 1, e.y] {
+            for z in p.z..e.z {
+                // Neighbours cover runs of a row: the voxel after one of the
+                // run's is the same brick, found without a search.
+                let mut last = None;
+                for x in p.x..e.x {
+                    let k = self.key_at(IVec3::new(x, y, z));
+                    if k == last {
+                        continue;
+                    }
+                    last = k;
+                    if let Some(k) = k
+                        && !out[first..].contains(&k)
+                    {
+                        out.push(k);
+                    }
                 }
             }
         }

@@ -59,20 +59,49 @@ impl LayoutIndex {
         index
     }
 
+    #[inline]
     fn cell(&self, c: IVec3) -> Option<usize> {
-        let d = self.dims.as_ivec3();
-        (c.cmpge(IVec3::ZERO).all() && c.cmplt(d).all())
-            .then(|| ((c.y * d.z + c.z) * d.x + c.x) as usize)
+        // A negative coordinate wraps past any side, so one unsigned
+        // comparison an axis checks both ends (the searches of refine and
+        // connect look up millions of voxels).
+        let (x, y, z) = (c.x as u32, c.y as u32, c.z as u32);
+        let d = self.dims;
+        if x >= d.x || y >= d.y || z >= d.z {
+            return None;
+        }
+        Some(((y as usize * d.z as usize) + z as usize) * d.x as usize + x as usize)
+    }
+
+    /// The rows of `brick`'s voxels in `cells`, as ranges; panics if the
+    /// brick leaves the grid, which is always a bug in the caller.
+    fn rows(&self, brick: &Brick) -> impl Iterator<Item = std::ops::Range<usize>> + use<> {
+        let (p, e, d) = (brick.pos, brick.end(), self.dims.as_ivec3());
+        assert!(
+            p.cmpge(IVec3::ZERO).all() && e.cmple(d).all(),
+            "brick inside the grid"
+        );
+        (p.y..e.y).flat_map(move |y| {
+            (p.z..e.z).map(move |z| {
+                let row = ((y * d.z + z) * d.x) as usize;
+                row + p.x as usize..row + e.x as usize
+            })
+        })
     }
 
     /// Adds a brick; panics if it leaves the grid or overlaps another one,
     /// which is always a bug in the caller.
     pub fn insert(&mut self, brick: Brick) -> u32 {
         let key = self.slots.len() as u32;
-        for c in brick.cells() {
-            let i = self.cell(c).expect("brick inside the grid");
-            assert!(self.cells[i] == EMPTY, "bricks overlap at {c}");
-            self.cells[i] = key;
+        let d = self.dims;
+        for row in self.rows(&brick) {
+            let start = row.start;
+            let cells = &mut self.cells[row];
+            if let Some(i) = cells.iter().position(|&k| k != EMPTY) {
+                let at = (start + i) as u32;
+                let c = UVec3::new(at % d.x, at / (d.x * d.z), at / d.x % d.z);
+                panic!("bricks overlap at {c}");
+            }
+            cells.fill(key);
         }
         self.slots.push(Some((brick, 0)));
         key
@@ -81,9 +110,8 @@ impl LayoutIndex {
     /// Takes the brick `key` out and returns it.
     pub fn remove(&mut self, key: u32) -> Brick {
         let (brick, _) = self.slots[key as usize].take().expect("live brick");
-        for c in brick.cells() {
-            let i = self.cell(c).expect("inside");
-            self.cells[i] = EMPTY;
+        for row in self.rows(&brick) {
+            self.cells[row].fill(EMPTY);
         }
         brick
     }
@@ -137,10 +165,12 @@ impl LayoutIndex {
 impl BrickGrid for LayoutIndex {
     type Key = u32;
 
+    #[inline]
     fn key_at(&self, c: IVec3) -> Option<u32> {
         self.cell(c).map(|i| self.cells[i]).filter(|&k| k != EMPTY)
     }
 
+    #[inline]
     fn brick(&self, key: u32) -> Brick {
         self.slots[key as usize].expect("live brick").0
     }
@@ -164,5 +194,68 @@ impl BrickStore for LayoutIndex {
         for c in brick.cells() {
             self.insert(Brick::unit(c, colors.color_at(c)));
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn index_of(bricks: Vec<Brick>) -> LayoutIndex {
+        Layout {
+            dims: UVec3::new(4, 3, 5),
+            bricks,
+        }
+        .index()
+    }
+
+    #[test]
+    fn every_voxel_of_a_brick_names_it_until_it_is_removed() {
+        let tall = Brick::wildcard([1, 0, 2], [2, 2, 3]);
+        let mut index = index_of(vec![Brick::wildcard([0, 0, 0], [1, 1, 1]), tall]);
+        let d = index.dims().as_ivec3();
+        let covered = |i: &LayoutIndex| -> Vec<(IVec3, u32)> {
+            let mut found = Vec::new();
+            for y in 0..d.y {
+                for z in 0..d.z {
+                    for x in 0..d.x {
+                        let c = IVec3::new(x, y, z);
+                        if let Some(k) = i.key_at(c) {
+                            found.push((c, k));
+                        }
+                    }
+                }
+            }
+            found
+        };
+        let mut expected: Vec<(IVec3, u32)> = vec![(IVec3::ZERO, 0)];
+        expected.extend(tall.cells().map(|c| (c, 1)));
+        expected.sort_by_key(|&(c, _)| (c.y, c.z, c.x));
+        assert_eq!(covered(&index), expected);
+        assert_eq!(index.remove(1), tall);
+        assert_eq!(covered(&index), vec![(IVec3::ZERO, 0)]);
+        // Just outside every side, and far off, nothing is found.
+        for c in [
+            IVec3::new(-1, 0, 0),
+            IVec3::new(0, -1, 0),
+            IVec3::new(0, 0, -1),
+            IVec3::new(4, 0, 0),
+            IVec3::new(0, 3, 0),
+            IVec3::new(0, 0, 5),
+            IVec3::splat(i32::MIN),
+        ] {
+            assert_eq!(index.key_at(c), None, "{c}");
+        }
+    }
+
+    #[test]
+    #[should_panic(expected = "bricks overlap at [2, 1, 3]")]
+    fn an_overlap_names_the_first_voxel_taken() {
+        // The second brick's voxels taken by the first begin at (2, 1, 3)
+        // in row order (layer, then z, then x).
+        index_of(vec![
+            Brick::wildcard([2, 1, 3], [2, 1, 2]),
+            Brick::wildcard([0, 0, 0], [4, 3, 4]),
+        ]);
     }
 }

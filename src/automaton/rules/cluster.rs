@@ -71,17 +71,38 @@ struct Scratch {
 }
 
 /// The numbers of the set bits of `marks`, in increasing order.
-fn marked(marks: &[u64]) -> impl Iterator<Item = usize> + '_ {
-    marks.iter().enumerate().flat_map(|(w, &word)| {
-        let mut bits = word;
-        std::iter::from_fn(move || {
-            (bits != 0).then(|| {
-                let v = w * 64 + bits.trailing_zeros() as usize;
-                bits &= bits - 1;
-                v
-            })
-        })
-    })
+fn marked(marks: &[u64]) -> Marked<'_> {
+    Marked {
+        words: marks.iter(),
+        passed: 0,
+        bits: 0,
+    }
+}
+
+/// The iterator of [`marked`]: one word in hand, its bits taken lowest
+/// first (a flat map of one closure per word cost most of what phase 2
+/// spends on its cells).
+struct Marked<'a> {
+    words: std::slice::Iter<'a, u64>,
+    /// Bits in the words taken so far, the one in hand included.
+    passed: usize,
+    /// The bits of the word in hand not yet taken.
+    bits: u64,
+}
+
+impl Iterator for Marked<'_> {
+    type Item = usize;
+
+    #[inline]
+    fn next(&mut self) -> Option<usize> {
+        while self.bits == 0 {
+            self.bits = *self.words.next()?;
+            self.passed += 64;
+        }
+        let v = self.passed - 64 + self.bits.trailing_zeros() as usize;
+        self.bits &= self.bits - 1;
+        Some(v)
+    }
 }
 
 /// [`Scratch::cell_at`] where no cell's pivot is.
@@ -260,6 +281,17 @@ impl<K> ClusterSet<K> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn marked_reads_set_bits_in_order_across_empty_words() {
+        // Bits 0, 5 and 63 of the first word, none in the next two, 0 and 63
+        // of the fourth: 192 + 0 and 192 + 63.
+        let marks = [1 | 1 << 5 | 1 << 63, 0, 0, 1 | 1 << 63];
+        let bits: Vec<usize> = marked(&marks).collect();
+        assert_eq!(bits, vec![0, 5, 63, 192, 255]);
+        assert_eq!(marked(&[0, 0]).next(), None);
+        assert_eq!(marked(&[]).next(), None);
+    }
 
     #[test]
     fn clusters_come_in_layer_then_z_then_x_order() {

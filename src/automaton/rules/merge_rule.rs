@@ -17,6 +17,9 @@ pub enum MergeFailure {
 /// The brick `a` and `b` merge into: they must share a whole face along x,
 /// y or z, the union must be a library size, and their colours must agree
 /// (or one be the wildcard, which the other colour overrides).
+// Always inlined: the probe asks four times per cell of every step, and
+// the call cost about a third of the rule (callgrind, bunny at 64).
+#[inline(always)]
 pub fn try_merge(a: &Brick, b: &Brick, library: &BrickLibrary) -> Result<Brick, MergeFailure> {
     let (ae, be) = (a.end(), b.end());
     // A whole face: touching along one axis, the same span along the other

@@ -84,7 +84,10 @@ pub fn merge_cluster<S: BrickStore>(
         let fails = store.count_failure(key);
         outcome.failures += 1;
         let ty = library.find(brick.dims).expect("bricks have library sizes");
-        if fails > merge_fail_limit && roll(brick.pos) < library.get(ty).split_probability {
+        let p = library.get(ty).split_probability;
+        // A draw in [0, 1) is never below 0: a brick that cannot split
+        // (a 1x1 by default) draws none, and no other draw depends on it.
+        if fails > merge_fail_limit && p > 0.0 && roll(brick.pos) < p {
             store.split(key, colors);
             outcome.splits += 1;
         }

@@ -4,7 +4,7 @@
 //! deeper shortfall.
 
 use super::relayout::{RelayoutOutcome, labels};
-use super::weak_points::weak_points_in;
+use super::weak_points::{BrickGraph, weak_points_in};
 use crate::brick::{BrickGrid, LayoutIndex, TypeCounts, VoxelColors};
 use crate::config::BrickLibrary;
 use crate::retile::{AroundSearch, contact_pairs, retile_around};
@@ -46,6 +46,9 @@ pub fn reinforce_pass(
     let mut current = weak.len();
     let (_, pieces) = labels(index);
     let mut counts = TypeCounts::of(index, library);
+    // The graph as the pass found it or last changed it: a tiling's count
+    // looks again at the bricks it changed only.
+    let mut graph = BrickGraph::of(index);
     let mut any = false;
     for w in &weak {
         if tried.len() >= max_tries || out.relayouts_tried >= max_searches {
@@ -73,10 +76,10 @@ pub fn reinforce_pass(
             &search,
             contact_pairs,
             |index, t| {
-                if t.local_components != 1 && labels(index).1 > pieces {
+                let (now, pieces_now) = graph.weak_points_and_pieces(index);
+                if t.local_components != 1 && pieces_now > pieces {
                     return false;
                 }
-                let now = weak_points_in(index).len();
                 let fewer = now < current;
                 if fewer {
                     current = now;
@@ -86,6 +89,7 @@ pub fn reinforce_pass(
         );
         if kept {
             counts = TypeCounts::of(index, library);
+            graph = BrickGraph::of(index);
             out.reinforcements += 1;
             any = true;
         }

@@ -5,7 +5,7 @@ use glam::{IVec3, UVec3};
 use legolizer::automaton::rules::cluster::Cluster;
 use legolizer::automaton::rules::energy::{EnergyTerms, brick_energy, brick_terms};
 use legolizer::automaton::rules::merge_rule::{MergeFailure, try_merge};
-use legolizer::automaton::rules::merge_split::{MergeScratch, merge_cluster};
+use legolizer::automaton::rules::merge_split::{MergeScratch, fail_alone, merge_cluster};
 use legolizer::automaton::rules::probe::best_merge;
 use legolizer::brick::{Brick, BrickColor, BrickGrid, Layout, LayoutIndex, VoxelColors};
 use legolizer::config::{BrickLibrary, Settings};
@@ -402,6 +402,25 @@ fn a_brick_that_cannot_split_draws_no_roll() {
         assert_eq!((out.failures, out.splits), (1, 0), "failure {n}");
     }
     assert_eq!(g.layout().bricks, vec![b([0, 0, 0], [1, 1, 1], W)]);
+}
+
+#[test]
+fn cells_alone_fail_and_split_as_loners_of_a_cluster_do() {
+    // A 1x1 and a 1x4, each alone: eleven failures each are allowed, then
+    // the 1x4 (p = 0.6) splits on a roll of 0.5 and the 1x1 never does.
+    let lib = library();
+    let mut g = grid(vec![b([0, 0, 0], [1, 1, 1], W), b([2, 0, 0], [4, 1, 1], W)]);
+    let alone: Vec<(u32, IVec3)> = g.keys().map(|k| (k, g.brick(k).pos)).collect();
+    let colors = VoxelColors::default();
+    for n in 1..=11 {
+        let out = fail_alone(&mut g, &alone, &lib, 11, &colors, |_| 0.5);
+        assert_eq!((out.failures, out.splits), (2, 0), "failure {n}");
+    }
+    let out = fail_alone(&mut g, &alone, &lib, 11, &colors, |_| 0.5);
+    assert_eq!((out.failures, out.splits), (2, 1));
+    let bricks = g.layout().bricks;
+    assert_eq!(bricks.len(), 5);
+    assert!(bricks.iter().all(|b| b.dims == UVec3::ONE));
 }
 
 #[test]

@@ -196,7 +196,7 @@ fn the_phase_summaries_of_a_step_are_what_the_rules_give() {
     use legolizer::automaton::rules::cell_rng::{Purpose, cell_rng};
     use legolizer::automaton::rules::cluster::{CellChoice, ClusterSet};
     use legolizer::automaton::rules::energy::brick_energy;
-    use legolizer::automaton::rules::merge_split::{MergeScratch, merge_cluster};
+    use legolizer::automaton::rules::merge_split::{MergeScratch, fail_alone, merge_cluster};
     use legolizer::automaton::rules::probe::best_merge;
     use legolizer::automaton::{CaPhase, StepStats};
     use legolizer::brick::{BrickGrid, VoxelColors};
@@ -247,11 +247,11 @@ fn the_phase_summaries_of_a_step_are_what_the_rules_give() {
     let picked = choices.iter().filter(|c| c.target.is_some()).count();
     let mut found = ClusterSet::default();
     found.rebuild(&choices);
-    let largest = found.iter().map(|c| c.cells.len()).max().unwrap();
+    let largest = found.largest();
     let (mut merges, mut failures, mut splits) = (0, 0, 0);
     let mut scratch = MergeScratch::default();
+    let roll = |pivot| cell_rng(opt.seed, 0, 0, pivot, Purpose::Split).random::<f64>();
     for cluster in found.iter() {
-        let roll = |pivot| cell_rng(opt.seed, 0, 0, pivot, Purpose::Split).random::<f64>();
         let o = merge_cluster(
             &mut index,
             cluster,
@@ -263,6 +263,16 @@ fn the_phase_summaries_of_a_step_are_what_the_rules_give() {
         );
         (merges, failures, splits) = (merges + o.merges, failures + o.failures, splits + o.splits);
     }
+    let alone = found.alone();
+    let o = fail_alone(
+        &mut index,
+        alone,
+        &library,
+        opt.merge_fail_limit,
+        &colors,
+        roll,
+    );
+    (failures, splits) = (failures + o.failures, splits + o.splits);
     let cost = energy(&index);
 
     // By hand: 36 cells of one colour, each with a neighbour to become a

@@ -17,16 +17,18 @@ fn cluster(
     mut choices: Local<Vec<CellChoice<Entity>>>,
 ) {
     choices.clear();
-    choices.extend(cells.iter().map(|(key, pos, best)| {
-        CellChoice {
+    // `for_each` walks the query's tables directly; an iterator's `next`
+    // (as `extend` calls it) checks for the table's end at every cell.
+    cells.iter().for_each(|(key, pos, best)| {
+        choices.push(CellChoice {
             key,
             pivot: pos.0,
             target: best
                 .0
                 .and_then(|v| occupancy.brick_at(v).map(|(_, t)| (t.pos, v))),
-        }
-    }));
+        })
+    });
     out.0.rebuild(&choices);
     stats.clusters = out.0.len();
-    stats.largest_cluster = out.0.iter().map(|c| c.cells.len()).max().unwrap_or(0);
+    stats.largest_cluster = out.0.largest();
 }

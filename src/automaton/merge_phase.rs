@@ -2,7 +2,7 @@
 
 use super::ecs_grid::{BrickEdits, EcsStore};
 use super::rules::cell_rng::{Purpose, cell_rng};
-use super::rules::merge_split::{MergeOutcome, MergeScratch, merge_cluster};
+use super::rules::merge_split::{MergeOutcome, MergeScratch, fail_alone, merge_cluster};
 use super::{CaClock, CaConfig, CaPhase, CaStep, Clusters, StepStats};
 use crate::brick::VoxelColors;
 use bevy::prelude::*;
@@ -24,10 +24,9 @@ fn merge_split(
     let opt = &config.optimizer;
     let mut store = EcsStore::new(&mut edits, clock.layer);
     let mut outcome = MergeOutcome::default();
+    let roll =
+        |pivot| cell_rng(opt.seed, clock.layer, clock.step, pivot, Purpose::Split).random::<f64>();
     for cluster in clusters.0.iter() {
-        let roll = |pivot| {
-            cell_rng(opt.seed, clock.layer, clock.step, pivot, Purpose::Split).random::<f64>()
-        };
         outcome.add(merge_cluster(
             &mut store,
             cluster,
@@ -38,6 +37,16 @@ fn merge_split(
             &mut scratch,
         ));
     }
+    // After every merge: a split piece then takes over an entity a merge
+    // let go, where there is one.
+    outcome.add(fail_alone(
+        &mut store,
+        clusters.0.alone(),
+        &config.library,
+        opt.merge_fail_limit,
+        &colors,
+        roll,
+    ));
     store.finish();
     stats.outcome = outcome;
 }

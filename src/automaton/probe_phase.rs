@@ -71,13 +71,9 @@ fn probe(
     } else {
         cells.iter_mut().for_each(choose);
     }
-    let (mut picked, mut found_none) = (0, 0);
-    for (_, _, _, best) in &cells {
-        if best.0.is_some() {
-            picked += 1;
-        } else {
-            found_none += 1;
-        }
-    }
-    (stats.picked, stats.found_none) = (picked, found_none);
+    let picked = cells
+        .iter()
+        .filter(|(_, _, _, best)| best.0.is_some())
+        .count();
+    (stats.picked, stats.found_none) = (picked, cells.iter().len() - picked);
 }

@@ -146,12 +146,7 @@ fn recolor(world: &mut World) {
         .map_or(1, |o| o.dims().y.max(1));
     let clusters: HashMap<Entity, usize> = world
         .get_resource::<Clusters>()
-        .map(|c| {
-            c.0.iter()
-                .enumerate()
-                .flat_map(|(i, cl)| cl.cells.iter().map(move |e| (*e, i)))
-                .collect()
-        })
+        .map(|c| c.0.numbered().collect())
         .unwrap_or_default();
     // Following the active layer, its bricks are tinted to stand out from
     // the finished layers below.

@@ -32,8 +32,11 @@ pub struct Cluster<'a, K> {
 }
 
 /// The clusters of one time step, in order of their first cell's pivot
-/// (layer, z, x); a cell with no best merge is a cluster of its own
-/// without edges.
+/// (layer, z, x), and the cells alone: those with no best merge that no
+/// cell wants to merge with, each a cluster of its own without edges. Most
+/// cells of a settled layer are alone, and they need neither the pivot
+/// order nor the union-find, nor anything from phase 3 but a failure
+/// count; they are listed apart, in the order of the choices.
 ///
 /// The clusters lie one after another in three flat lists, and every list
 /// and scratch buffer is kept from step to step: phase 2 runs every step,
@@ -45,6 +48,8 @@ pub struct ClusterSet<K> {
     loners: Vec<(K, IVec3)>,
     /// Where each cluster's cells, edges and loners end in the lists.
     ends: Vec<[u32; 3]>,
+    /// The cells alone, with their pivots.
+    alone: Vec<(K, IVec3)>,
     scratch: Scratch,
 }
 
@@ -63,6 +68,9 @@ struct Scratch {
     /// box is, [`NO_CELL`] elsewhere: a target's pivot is found in one
     /// look-up.
     cell_at: Vec<u32>,
+    /// The pivots some cell wants to merge with, one bit per voxel of the
+    /// box: a cell with no merge whose bit is clear is alone.
+    wanted: Vec<u64>,
     sets: UnionFind,
     labels: Vec<u32>,
     root_ids: Vec<u32>,
@@ -151,6 +159,7 @@ impl<K> Default for ClusterSet<K> {
             edges: Vec::new(),
             loners: Vec::new(),
             ends: Vec::new(),
+            alone: Vec::new(),
             scratch: Scratch::default(),
         }
     }
@@ -159,6 +168,7 @@ impl<K> Default for ClusterSet<K> {
 impl<K: Copy> ClusterSet<K> {
     /// The clusters of `choices`, replacing those of the last step.
     pub fn rebuild(&mut self, choices: &[CellChoice<K>]) {
+        self.alone.clear();
         let Some(first) = choices.first() else {
             self.cells.clear();
             self.edges.clear();
@@ -171,6 +181,14 @@ impl<K: Copy> ClusterSet<K> {
         // marks read in order are the pivot order.
         let bounds = PivotBox::around(choices.iter().map(|c| c.pivot));
         let volume = bounds.volume();
+        let bit = |v: usize| (v / 64, 1u64 << (v % 64));
+        s.wanted.clear();
+        s.wanted.resize(volume.div_ceil(64), 0);
+        for (target, _) in choices.iter().filter_map(|c| c.target) {
+            if let Some((w, b)) = bounds.index(target).map(bit) {
+                s.wanted[w] |= b;
+            }
+        }
         s.marks.clear();
         s.marks.resize(volume.div_ceil(64), 0);
         if s.cell_at.len() < volume {
@@ -178,7 +196,12 @@ impl<K: Copy> ClusterSet<K> {
         }
         for (i, c) in choices.iter().enumerate() {
             let v = bounds.index(c.pivot).expect("a pivot lies in their box");
-            s.marks[v / 64] |= 1 << (v % 64);
+            let (w, b) = bit(v);
+            if c.target.is_none() && s.wanted[w] & b == 0 {
+                self.alone.push((c.key, c.pivot));
+                continue;
+            }
+            s.marks[w] |= b;
             s.cell_at[v] = i as u32;
         }
         s.order.clear();
@@ -188,7 +211,7 @@ impl<K: Copy> ClusterSet<K> {
         for (n, &i) in s.order.iter().enumerate() {
             s.rank[i as usize] = n as u32;
         }
-        s.sets.reset(choices.len());
+        s.sets.reset(s.order.len());
         for (n, &i) in s.order.iter().enumerate() {
             if let Some((target, _)) = choices[i as usize].target {
                 // A target outside the listed cells (a brick below, for a
@@ -250,10 +273,8 @@ impl<K: Copy> ClusterSet<K> {
             }
         }
     }
-}
 
-impl<K> ClusterSet<K> {
-    /// The clusters in order.
+    /// The clusters in pivot order, without the cells alone.
     pub fn iter(&self) -> impl ExactSizeIterator<Item = Cluster<'_, K>> + '_ {
         (0..self.ends.len()).map(move |i| {
             let start = if i == 0 { [0; 3] } else { self.ends[i - 1] };
@@ -267,14 +288,45 @@ impl<K> ClusterSet<K> {
         })
     }
 
-    /// The number of clusters.
+    /// The cells alone (clusters of one without edges), with their pivots.
+    pub fn alone(&self) -> &[(K, IVec3)] {
+        &self.alone
+    }
+
+    /// Every cell with the number of its cluster: the clusters in order,
+    /// then each cell alone (what the viewer colours by).
+    pub fn numbered(&self) -> impl Iterator<Item = (K, usize)> + '_ {
+        let clustered = self
+            .iter()
+            .enumerate()
+            .flat_map(|(i, c)| c.cells.iter().map(move |&k| (k, i)));
+        let first_alone = self.ends.len();
+        clustered.chain(
+            self.alone
+                .iter()
+                .enumerate()
+                .map(move |(i, &(k, _))| (k, first_alone + i)),
+        )
+    }
+
+    /// The number of clusters, the cells alone included.
     pub fn len(&self) -> usize {
-        self.ends.len()
+        self.ends.len() + self.alone.len()
     }
 
     /// Whether there are none.
     pub fn is_empty(&self) -> bool {
-        self.ends.is_empty()
+        self.len() == 0
+    }
+
+    /// The most cells in one cluster (0 when there are none).
+    pub fn largest(&self) -> usize {
+        let alone = usize::from(!self.alone.is_empty());
+        self.iter()
+            .map(|c| c.cells.len())
+            .max()
+            .unwrap_or(0)
+            .max(alone)
     }
 }
 
@@ -312,12 +364,14 @@ mod tests {
         for i in 0..n {
             listed.swap(i, (i * 37 + 11) % n);
         }
+        // Each wants the brick at its own pivot: a cluster of one with an
+        // edge, so none is alone.
         let choices: Vec<CellChoice<IVec3>> = listed
             .iter()
             .map(|&p| CellChoice {
                 key: p,
                 pivot: p,
-                target: None,
+                target: Some((p, p)),
             })
             .collect();
         let mut set = ClusterSet::default();
@@ -325,6 +379,7 @@ mod tests {
         let found: Vec<IVec3> = set.iter().map(|c| c.cells[0]).collect();
         pivots.sort_by_key(|p| (p.y, p.z, p.x));
         assert_eq!(found, pivots);
+        assert!(set.alone().is_empty());
         // A wanted brick's pivot is found wherever it lies in the box, and a
         // target no listed cell's pivot is (a brick below) joins nothing.
         let wants = |key: IVec3, target: IVec3| CellChoice {
@@ -360,7 +415,7 @@ mod tests {
             c(4, 4, Some(5)),
         ]);
         let found: Vec<Cluster<u32>> = set.iter().collect();
-        assert_eq!(found.len(), 3);
+        assert_eq!(found.len(), 2);
         assert_eq!(found[0].cells, [0, 1, 2]);
         assert_eq!(
             found[0].edges,
@@ -369,19 +424,26 @@ mod tests {
                 (IVec3::new(2, 0, 0), IVec3::new(1, 0, 0))
             ]
         );
+        // 1 wants nothing but is wanted: a loner of its cluster. 3 wants
+        // nothing and nobody wants it: alone.
         assert_eq!(found[0].loners, [(1, IVec3::new(1, 0, 0))]);
-        assert_eq!(found[1].cells, [3]);
-        assert!(found[1].edges.is_empty());
-        assert_eq!(found[1].loners, [(3, IVec3::new(3, 0, 0))]);
-        assert_eq!(found[2].cells, [4, 5]);
-        assert_eq!(found[2].edges.len(), 2);
+        assert_eq!(found[1].cells, [4, 5]);
+        assert_eq!(found[1].edges.len(), 2);
+        assert!(found[1].loners.is_empty());
+        assert_eq!(set.alone(), [(3, IVec3::new(3, 0, 0))]);
+        assert_eq!((set.len(), set.largest()), (3, 3));
+        let numbered: Vec<(u32, usize)> = set.numbered().collect();
+        assert_eq!(numbered, [(0, 0), (1, 0), (2, 0), (4, 1), (5, 1), (3, 2)]);
         // A second step reuses the set: nothing of the first is left.
-        set.rebuild(&[c(7, 1, None)]);
-        let found: Vec<Cluster<u32>> = set.iter().collect();
-        assert_eq!(found.len(), 1);
-        assert_eq!(found[0].cells, [7]);
-        assert_eq!(found[0].loners, [(7, IVec3::new(1, 0, 0))]);
+        set.rebuild(&[c(7, 1, None), c(8, 2, None)]);
+        assert_eq!(set.iter().len(), 0);
+        assert_eq!(
+            set.alone(),
+            [(7, IVec3::new(1, 0, 0)), (8, IVec3::new(2, 0, 0))]
+        );
+        assert_eq!((set.len(), set.largest()), (2, 1));
         set.rebuild(&[]);
         assert!(set.is_empty());
+        assert_eq!(set.largest(), 0);
     }
 }

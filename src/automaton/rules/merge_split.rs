@@ -54,45 +54,88 @@ pub fn merge_cluster<S: BrickStore>(
     library: &BrickLibrary,
     merge_fail_limit: u32,
     colors: &VoxelColors,
-    mut roll: impl FnMut(IVec3) -> f64,
+    roll: impl FnMut(IVec3) -> f64,
     scratch: &mut MergeScratch<S::Key>,
 ) -> MergeOutcome {
     let mut outcome = MergeOutcome::default();
+    merge_edges(store, cluster, library, &mut scratch.pending, &mut outcome);
+    // Cells whose merge failed, and cells that had no merge to try and were
+    // not merged into by a neighbour (their key is unchanged).
     let failed = &mut scratch.failed;
     failed.clear();
-    if cluster.edges.is_empty() {
-        // Only cells with no merge to try, distinct and untouched by any
-        // merge: most clusters of a layer that has settled.
-        failed.extend(cluster.loners.iter().map(|&(key, _)| key));
-    } else {
-        merge_edges(store, cluster, library, &mut scratch.pending, &mut outcome);
-        // Cells whose merge failed, and cells that had no merge to try and
-        // were not merged into by a neighbour (their key is unchanged).
-        failed.extend(scratch.pending.iter().filter_map(|&(s, _)| store.key_at(s)));
-        failed.extend(
-            cluster
-                .loners
-                .iter()
-                .filter(|&&(key, pivot)| store.key_at(pivot) == Some(key))
-                .map(|&(key, _)| key),
-        );
-        failed.sort_unstable();
-        failed.dedup();
-    }
-    for &key in failed.iter() {
-        let brick = store.brick(key);
-        let fails = store.count_failure(key);
-        outcome.failures += 1;
-        let ty = library.find(brick.dims).expect("bricks have library sizes");
-        let p = library.get(ty).split_probability;
-        // A draw in [0, 1) is never below 0: a brick that cannot split
-        // (a 1x1 by default) draws none, and no other draw depends on it.
-        if fails > merge_fail_limit && p > 0.0 && roll(brick.pos) < p {
-            store.split(key, colors);
-            outcome.splits += 1;
+    failed.extend(scratch.pending.iter().filter_map(|&(s, _)| store.key_at(s)));
+    failed.extend(
+        cluster
+            .loners
+            .iter()
+            .filter(|&&(key, pivot)| store.key_at(pivot) == Some(key))
+            .map(|&(key, _)| key),
+    );
+    failed.sort_unstable();
+    failed.dedup();
+    let rule = SplitRule {
+        library,
+        merge_fail_limit,
+        colors,
+    };
+    rule.fail(store, failed.iter().copied(), roll, &mut outcome);
+    outcome
+}
+
+/// Phase 3 for the cells alone: each has no merge to try, so each fails
+/// once more and may split, as in [`merge_cluster`].
+pub fn fail_alone<S: BrickStore>(
+    store: &mut S,
+    alone: &[(S::Key, IVec3)],
+    library: &BrickLibrary,
+    merge_fail_limit: u32,
+    colors: &VoxelColors,
+    roll: impl FnMut(IVec3) -> f64,
+) -> MergeOutcome {
+    let mut outcome = MergeOutcome::default();
+    let rule = SplitRule {
+        library,
+        merge_fail_limit,
+        colors,
+    };
+    rule.fail(store, alone.iter().map(|&(key, _)| key), roll, &mut outcome);
+    outcome
+}
+
+/// Definition 5: when a brick that failed to merge splits.
+struct SplitRule<'a> {
+    library: &'a BrickLibrary,
+    merge_fail_limit: u32,
+    colors: &'a VoxelColors,
+}
+
+impl SplitRule<'_> {
+    /// Counts one more failure of each of the distinct bricks `keys`, and
+    /// splits those past the limit that pass their split test.
+    fn fail<S: BrickStore>(
+        &self,
+        store: &mut S,
+        keys: impl Iterator<Item = S::Key>,
+        mut roll: impl FnMut(IVec3) -> f64,
+        outcome: &mut MergeOutcome,
+    ) {
+        for key in keys {
+            let brick = store.brick(key);
+            let fails = store.count_failure(key);
+            outcome.failures += 1;
+            let ty = self
+                .library
+                .find(brick.dims)
+                .expect("bricks have library sizes");
+            let p = self.library.get(ty).split_probability;
+            // A draw in [0, 1) is never below 0: a brick that cannot split
+            // (a 1x1 by default) draws none, and no other draw depends on it.
+            if fails > self.merge_fail_limit && p > 0.0 && roll(brick.pos) < p {
+                store.split(key, self.colors);
+                outcome.splits += 1;
+            }
         }
     }
-    outcome
 }
 
 /// Makes the cluster's merges, leaving in `pending` the edges whose merge

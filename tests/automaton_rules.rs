@@ -387,18 +387,11 @@ fn a_brick_that_cannot_split_draws_no_roll() {
     // time, never splits, and its roll is never drawn.
     let lib = library();
     let mut g = grid(vec![b([0, 0, 0], [1, 1, 1], W)]);
-    let key = g.keys().next().unwrap();
-    let (cells, loners) = ([key], [(key, IVec3::ZERO)]);
-    let cluster = Cluster {
-        cells: &cells,
-        edges: &[],
-        loners: &loners,
-    };
-    let mut scratch = MergeScratch::default();
+    let alone = [(g.keys().next().unwrap(), IVec3::ZERO)];
     let colors = VoxelColors::default();
     for n in 1..=20 {
         let no_draw = |_| -> f64 { panic!("a roll drawn for a 1x1") };
-        let out = merge_cluster(&mut g, cluster, &lib, 11, &colors, no_draw, &mut scratch);
+        let out = fail_alone(&mut g, &alone, &lib, 11, &colors, no_draw);
         assert_eq!((out.failures, out.splits), (1, 0), "failure {n}");
     }
     assert_eq!(g.layout().bricks, vec![b([0, 0, 0], [1, 1, 1], W)]);

@@ -56,22 +56,31 @@ pub trait BrickGrid {
     /// builds one list for many bricks.
     fn vertical_neighbours_into(&self, brick: &Brick, out: &mut Vec<Self::Key>) {
         let first = out.len();
+        for y in [brick.pos.y - 1, brick.end().y] {
+            self.footprint_runs(brick, y, |k| {
+                if !out[first..].contains(&k) {
+                    out.push(k);
+                }
+            });
+        }
+    }
+
+    /// Calls `each` with the brick of every run of voxels of layer `y`
+    /// under `brick`'s footprint, row by row: a brick covering several
+    /// voxels of a row comes once for them, found without a search (it may
+    /// come again in another row). Neighbour lists and energies look at
+    /// every brick's footprint above and below.
+    #[inline]
+    fn footprint_runs(&self, brick: &Brick, y: i32, mut each: impl FnMut(Self::Key)) {
         let (p, e) = (brick.pos, brick.end());
-        for y in [p.y - 1, e.y] {
-            for z in p.z..e.z {
-                // Neighbours cover runs of a row: the voxel after one of the
-                // run's is the same brick, found without a search.
-                let mut last = None;
-                for x in p.x..e.x {
-                    let k = self.key_at(IVec3::new(x, y, z));
-                    if k == last {
-                        continue;
-                    }
+        for z in p.z..e.z {
+            let mut last = None;
+            for x in p.x..e.x {
+                let k = self.key_at(IVec3::new(x, y, z));
+                if k != last {
                     last = k;
-                    if let Some(k) = k
-                        && !out[first..].contains(&k)
-                    {
-                        out.push(k);
+                    if let Some(k) = k {
+                        each(k);
                     }
                 }
             }

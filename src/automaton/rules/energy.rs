@@ -95,34 +95,20 @@ fn terms<G: BrickGrid>(grid: &G, brick: &Brick, seams: bool) -> EnergyTerms {
     let mut neighbours: InlineSet<G::Key, 16> = InlineSet::new();
     let mut colors: InlineSet<BrickColor, 8> = InlineSet::new();
     let (mut dir_altern, mut area_conn_bricks) = (0, 0);
-    let (p, e) = (brick.pos, brick.end());
     for y in [below, above] {
-        for z in p.z..e.z {
-            // A neighbour covers a run of the row: the voxel after one of
-            // the run's is the same brick, seen without a search.
-            let mut last = None;
-            for x in p.x..e.x {
-                let found = grid.key_at(IVec3::new(x, y, z));
-                if found == last {
-                    continue;
-                }
-                last = found;
-                let Some(k) = found else {
-                    continue;
-                };
-                if !neighbours.insert(k) {
-                    continue;
-                }
-                let n = grid.brick(k);
-                area_conn_bricks += n.area();
-                if own_axis.is_some_and(|axis| n.long_axis().is_some_and(|a| a != axis)) {
-                    dir_altern += 1;
-                }
-                if n.color != BrickColor::Wildcard {
-                    colors.insert(n.color);
-                }
+        grid.footprint_runs(brick, y, |k| {
+            if !neighbours.insert(k) {
+                return;
             }
-        }
+            let n = grid.brick(k);
+            area_conn_bricks += n.area();
+            if own_axis.is_some_and(|axis| n.long_axis().is_some_and(|a| a != axis)) {
+                dir_altern += 1;
+            }
+            if n.color != BrickColor::Wildcard {
+                colors.insert(n.color);
+            }
+        });
     }
     EnergyTerms {
         num_bricks: 1,

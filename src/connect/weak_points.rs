@@ -12,29 +12,8 @@ pub fn weak_points(layout: &Layout) -> Vec<Brick> {
 }
 
 /// The articulation bricks of an index, in key order.
-///
-/// The reinforcing pass counts them after every tiling it weighs, so the
-/// graph is built without hashing or a list per brick: keys map to dense
-/// numbers through a table, and the neighbours lie in one flat list.
 pub fn weak_points_in(index: &LayoutIndex) -> Vec<Brick> {
-    let keys: Vec<u32> = index.keys().collect();
-    let mut dense = vec![u32::MAX; index.key_bound()];
-    for (i, &k) in keys.iter().enumerate() {
-        dense[k as usize] = i as u32;
-    }
-    let mut graph = Graph {
-        starts: Vec::with_capacity(keys.len() + 1),
-        neighbours: Vec::with_capacity(keys.len() * 4),
-    };
-    for &k in &keys {
-        let first = graph.neighbours.len();
-        graph.starts.push(first);
-        index.vertical_neighbours_into(&index.brick(k), &mut graph.neighbours);
-        for n in &mut graph.neighbours[first..] {
-            *n = dense[*n as usize];
-        }
-    }
-    graph.starts.push(graph.neighbours.len());
+    let (graph, keys) = BrickGraph::of(index).now(index);
     cut_vertices(&graph)
         .cut
         .into_iter()
@@ -79,8 +58,10 @@ impl BrickGraph {
 
     /// The graph of `index` now, which is the index this graph was taken of
     /// with bricks removed and added since, over its live bricks in key
-    /// order.
-    fn now(&self, index: &LayoutIndex) -> Graph {
+    /// order; and those keys. The graph is built without hashing or a list
+    /// per brick: keys map to dense numbers through a table, and the
+    /// neighbours lie in one flat list.
+    fn now(&self, index: &LayoutIndex) -> (Graph, Vec<u32>) {
         let keys: Vec<u32> = index.keys().collect();
         let mut dense = vec![u32::MAX; index.key_bound()];
         for (i, &k) in keys.iter().enumerate() {
@@ -130,12 +111,12 @@ impl BrickGraph {
             }
         }
         graph.starts.push(graph.neighbours.len());
-        graph
+        (graph, keys)
     }
 
     /// The number of weak points and of pieces of `index` now.
     pub(crate) fn weak_points_and_pieces(&self, index: &LayoutIndex) -> (usize, usize) {
-        let found = cut_vertices(&self.now(index));
+        let found = cut_vertices(&self.now(index).0);
         (found.cut.len(), found.pieces)
     }
 }

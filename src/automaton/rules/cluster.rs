@@ -88,8 +88,8 @@ fn marked(marks: &[u64]) -> Marked<'_> {
 }
 
 /// The iterator of [`marked`]: one word in hand, its bits taken lowest
-/// first (a flat map of one closure per word cost most of what phase 2
-/// spends on its cells).
+/// first (phase 2 reads the marks twice a step, and a flat map of a
+/// closure per word cost more).
 struct Marked<'a> {
     words: std::slice::Iter<'a, u64>,
     /// Bits in the words taken so far, the one in hand included.

@@ -235,14 +235,15 @@ fn bricks_with_contact(
     let mut out = Vec::new();
     for d in flat {
         let d = d.as_ivec3();
+        // A brick's cells are listed only once it fits: a long brick has
+        // many places through `c`, and most leave the voxels at once.
+        let cells =
+            |pos: IVec3| (0..d.z).flat_map(move |z| (0..d.x).map(move |x| pos + IVec3::new(x, 0, z)));
         for oz in 0..d.z {
             for ox in 0..d.x {
                 let pos = c - IVec3::new(ox, 0, oz);
-                let cells: Vec<IVec3> = (0..d.z)
-                    .flat_map(|z| (0..d.x).map(move |x| pos + IVec3::new(x, 0, z)))
-                    .collect();
-                if cells.iter().all(|v| voxels.contains(v)) && cells.iter().any(|&v| !bare(v)) {
-                    out.push(cells);
+                if cells(pos).all(|v| voxels.contains(&v)) && cells(pos).any(|v| !bare(v)) {
+                    out.push(cells(pos).collect());
                 }
             }
         }

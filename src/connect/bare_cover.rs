@@ -237,8 +237,9 @@ fn bricks_with_contact(
         let d = d.as_ivec3();
         // A brick's cells are listed only once it fits: a long brick has
         // many places through `c`, and most leave the voxels at once.
-        let cells =
-            |pos: IVec3| (0..d.z).flat_map(move |z| (0..d.x).map(move |x| pos + IVec3::new(x, 0, z)));
+        let cells = |pos: IVec3| {
+            (0..d.z).flat_map(move |z| (0..d.x).map(move |x| pos + IVec3::new(x, 0, z)))
+        };
         for oz in 0..d.z {
             for ox in 0..d.x {
                 let pos = c - IVec3::new(ox, 0, oz);

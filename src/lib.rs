@@ -11,6 +11,7 @@ pub mod atomic_write;
 pub mod automaton;
 pub(crate) mod bench;
 pub mod brick;
+pub(crate) mod cell_index;
 pub mod cli;
 pub(crate) mod color;
 pub mod config;

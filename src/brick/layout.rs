@@ -3,6 +3,7 @@
 
 use super::grid_view::{BrickGrid, BrickStore};
 use super::{Brick, VoxelColors};
+use crate::cell_index::{each_row, index_in, voxel_at};
 use glam::{IVec3, UVec3};
 use serde::Serialize;
 
@@ -59,50 +60,19 @@ impl LayoutIndex {
         index
     }
 
-    #[inline]
-    fn cell(&self, c: IVec3) -> Option<usize> {
-        // A negative coordinate wraps past any side, so one unsigned
-        // comparison an axis checks both ends (the searches of refine and
-        // connect look up millions of voxels).
-        let (x, y, z) = (c.x as u32, c.y as u32, c.z as u32);
-        let d = self.dims;
-        if x >= d.x || y >= d.y || z >= d.z {
-            return None;
-        }
-        Some(((y as usize * d.z as usize) + z as usize) * d.x as usize + x as usize)
-    }
-
-    /// The rows of `brick`'s voxels in `cells`, as ranges; panics if the
-    /// brick leaves the grid, which is always a bug in the caller.
-    fn rows(&self, brick: &Brick) -> impl Iterator<Item = std::ops::Range<usize>> + use<> {
-        let (p, e, d) = (brick.pos, brick.end(), self.dims.as_ivec3());
-        assert!(
-            p.cmpge(IVec3::ZERO).all() && e.cmple(d).all(),
-            "brick inside the grid"
-        );
-        (p.y..e.y).flat_map(move |y| {
-            (p.z..e.z).map(move |z| {
-                let row = ((y * d.z + z) * d.x) as usize;
-                row + p.x as usize..row + e.x as usize
-            })
-        })
-    }
-
     /// Adds a brick; panics if it leaves the grid or overlaps another one,
     /// which is always a bug in the caller.
     pub fn insert(&mut self, brick: Brick) -> u32 {
         let key = self.slots.len() as u32;
-        let d = self.dims;
-        for row in self.rows(&brick) {
+        let dims = self.dims;
+        each_row(dims, brick.pos, brick.end(), |row| {
             let start = row.start;
             let cells = &mut self.cells[row];
             if let Some(i) = cells.iter().position(|&k| k != EMPTY) {
-                let at = (start + i) as u32;
-                let c = UVec3::new(at % d.x, at / (d.x * d.z), at / d.x % d.z);
-                panic!("bricks overlap at {c}");
+                panic!("bricks overlap at {}", voxel_at(dims, start + i));
             }
             cells.fill(key);
-        }
+        });
         self.slots.push(Some((brick, 0)));
         key
     }
@@ -110,9 +80,9 @@ impl LayoutIndex {
     /// Takes the brick `key` out and returns it.
     pub fn remove(&mut self, key: u32) -> Brick {
         let (brick, _) = self.slots[key as usize].take().expect("live brick");
-        for row in self.rows(&brick) {
-            self.cells[row].fill(EMPTY);
-        }
+        each_row(self.dims, brick.pos, brick.end(), |row| {
+            self.cells[row].fill(EMPTY)
+        });
         brick
     }
 
@@ -148,7 +118,7 @@ impl LayoutIndex {
 
     /// Whether `c` lies inside the grid.
     pub fn in_grid(&self, c: IVec3) -> bool {
-        self.cell(c).is_some()
+        index_in(self.dims, c).is_some()
     }
 
     /// Bricks in the index.
@@ -167,7 +137,9 @@ impl BrickGrid for LayoutIndex {
 
     #[inline]
     fn key_at(&self, c: IVec3) -> Option<u32> {
-        self.cell(c).map(|i| self.cells[i]).filter(|&k| k != EMPTY)
+        index_in(self.dims, c)
+            .map(|i| self.cells[i])
+            .filter(|&k| k != EMPTY)
     }
 
     #[inline]

@@ -1,6 +1,7 @@
 //! The seed's pointer matrix Pm: for every voxel, the brick covering it.
 
 use super::{Brick, BrickColor, BrickGrid};
+use crate::cell_index::{each_row, index_in, voxel_at};
 use bevy::prelude::*;
 
 /// The pointer matrix of the seed (Figure 3.17): which brick entity
@@ -33,24 +34,10 @@ impl Occupancy {
         self.dims
     }
 
-    #[inline]
-    fn index(&self, c: IVec3) -> Option<usize> {
-        // A negative coordinate wraps to a number past any grid's side, so
-        // one unsigned comparison an axis checks both ends (this runs for
-        // every probe and every neighbour an energy looks at).
-        let (x, y, z) = (c.x as u32, c.y as u32, c.z as u32);
-        let d = self.dims;
-        if x >= d.x || y >= d.y || z >= d.z {
-            return None;
-        }
-        let (dx, dz) = (d.x as usize, d.z as usize);
-        Some((y as usize * dz + z as usize) * dx + x as usize)
-    }
-
     /// The brick entity at `c`; `None` outside the grid or where no brick is.
     #[inline]
     pub fn get(&self, c: IVec3) -> Option<Entity> {
-        self.index(c).and_then(|i| self.cells[i])
+        index_in(self.dims, c).and_then(|i| self.cells[i])
     }
 
     /// Points every voxel of `brick` at `entity`, whose brick it now is.
@@ -72,17 +59,9 @@ impl Occupancy {
     /// Row by row: a merge places a brick, so this runs several times per
     /// cell per time step.
     fn fill(&mut self, brick: &Brick, entity: Option<Entity>) {
-        let (p, e, d) = (brick.pos, brick.end(), self.dims.as_ivec3());
-        assert!(
-            p.cmpge(IVec3::ZERO).all() && e.cmple(d).all(),
-            "brick inside the grid"
-        );
-        for y in p.y..e.y {
-            for z in p.z..e.z {
-                let row = ((y * d.z + z) * d.x) as usize;
-                self.cells[row + p.x as usize..row + e.x as usize].fill(entity);
-            }
-        }
+        each_row(self.dims, brick.pos, brick.end(), |row| {
+            self.cells[row].fill(entity)
+        });
     }
 
     /// The brick of an entity the matrix points at (any other entity's
@@ -94,11 +73,10 @@ impl Occupancy {
 
     /// Every (voxel, brick) pair, in index order.
     pub fn iter(&self) -> impl Iterator<Item = (IVec3, Entity)> + '_ {
-        let d = self.dims.as_ivec3();
-        self.cells.iter().enumerate().filter_map(move |(i, e)| {
-            let i = i as i32;
-            e.map(|e| (IVec3::new(i % d.x, i / (d.x * d.z), (i / d.x) % d.z), e))
-        })
+        self.cells
+            .iter()
+            .enumerate()
+            .filter_map(move |(i, e)| e.map(|e| (voxel_at(self.dims, i).as_ivec3(), e)))
     }
 
     /// Distinct bricks reaching into layer `y` (in entity order).

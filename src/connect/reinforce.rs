@@ -3,8 +3,8 @@
 //! when the whole layout then has fewer weak points, no more pieces and no
 //! deeper shortfall.
 
-use super::relayout::{RelayoutOutcome, labels};
-use super::weak_points::{BrickGraph, weak_points_in};
+use super::relayout::RelayoutOutcome;
+use super::weak_points::BrickGraph;
 use crate::brick::{BrickGrid, LayoutIndex, TypeCounts, VoxelColors};
 use crate::config::BrickLibrary;
 use crate::retile::{AroundSearch, contact_pairs, retile_around};
@@ -42,13 +42,12 @@ pub fn reinforce_pass(
     max_tries: usize,
     tried: &mut HashSet<IVec3>,
 ) -> bool {
-    let weak = weak_points_in(index);
-    let mut current = weak.len();
-    let (_, pieces) = labels(index);
-    let mut counts = TypeCounts::of(index, library);
     // The graph as the pass found it or last changed it: a tiling's count
     // looks again at the bricks it changed only.
     let mut graph = BrickGraph::of(index);
+    let (weak, pieces) = graph.weak_points_and_pieces(index);
+    let mut current = weak.len();
+    let mut counts = TypeCounts::of(index, library);
     let mut any = false;
     for w in &weak {
         if tried.len() >= max_tries || out.relayouts_tried >= max_searches {
@@ -80,6 +79,7 @@ pub fn reinforce_pass(
                 if t.local_components != 1 && pieces_now > pieces {
                     return false;
                 }
+                let now = now.len();
                 let fewer = now < current;
                 if fewer {
                     current = now;
@@ -102,6 +102,8 @@ mod tests {
     use super::*;
     use crate::brick::{Brick, Layout};
     use crate::config::Settings;
+    use crate::connect::relayout::labels;
+    use crate::connect::weak_points::weak_points_in;
     use glam::UVec3;
 
     #[test]

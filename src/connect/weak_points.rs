@@ -13,12 +13,7 @@ pub fn weak_points(layout: &Layout) -> Vec<Brick> {
 
 /// The articulation bricks of an index, in key order.
 pub fn weak_points_in(index: &LayoutIndex) -> Vec<Brick> {
-    let (graph, keys) = BrickGraph::of(index).now(index);
-    cut_vertices(&graph)
-        .cut
-        .into_iter()
-        .map(|i| index.brick(keys[i]))
-        .collect()
+    BrickGraph::of(index).weak_points_and_pieces(index).0
 }
 
 /// The brick graph of an index at one moment, kept so that the graph of
@@ -114,10 +109,13 @@ impl BrickGraph {
         (graph, keys)
     }
 
-    /// The number of weak points and of pieces of `index` now.
-    pub(crate) fn weak_points_and_pieces(&self, index: &LayoutIndex) -> (usize, usize) {
-        let found = cut_vertices(&self.now(index).0);
-        (found.cut.len(), found.pieces)
+    /// The weak points of `index` now, in key order, and its number of
+    /// pieces.
+    pub(crate) fn weak_points_and_pieces(&self, index: &LayoutIndex) -> (Vec<Brick>, usize) {
+        let (graph, keys) = self.now(index);
+        let found = cut_vertices(&graph);
+        let weak = found.cut.into_iter().map(|i| index.brick(keys[i]));
+        (weak.collect(), found.pieces)
     }
 }
 
@@ -242,11 +240,9 @@ mod tests {
                     index.insert(Brick::wildcard(c.to_array(), [1, 1, 1]));
                 }
             }
-            assert_eq!(
-                graph.weak_points_and_pieces(&index),
-                (weak_points_in(&index).len(), labels(&index).1),
-                "seed {seed}"
-            );
+            let (weak, pieces) = graph.weak_points_and_pieces(&index);
+            let fresh = BrickGraph::of(&index).weak_points_and_pieces(&index).0;
+            assert_eq!((weak, pieces), (fresh, labels(&index).1), "seed {seed}");
         }
     }
 

@@ -1,5 +1,6 @@
 //! The dense voxel grid and its placement in model space.
 
+use crate::cell_index;
 use crate::config::VoxelAspect;
 use glam::{DVec3, IVec3, UVec3};
 use serde::Serialize;
@@ -152,19 +153,13 @@ impl VoxelGrid {
     /// The index of cell `c` in memory order.
     #[inline]
     pub fn index(&self, c: UVec3) -> usize {
-        ((c.y as usize * self.dims.z as usize) + c.z as usize) * self.dims.x as usize + c.x as usize
+        cell_index::index_of(self.dims, c)
     }
 
     /// The cell at memory index `index`.
     #[inline]
     pub fn coord(&self, index: usize) -> UVec3 {
-        let nx = self.dims.x as usize;
-        let nz = self.dims.z as usize;
-        UVec3::new(
-            (index % nx) as u32,
-            (index / (nx * nz)) as u32,
-            ((index / nx) % nz) as u32,
-        )
+        cell_index::voxel_at(self.dims, index)
     }
 
     /// Whether `c` lies inside the grid.

@@ -206,6 +206,7 @@ pub fn build_order(layout: &Layout, per_step: usize, weights: Option<TableWeight
         assembly: vec![usize::MAX; n],
         table: layers.first().copied().unwrap_or(0),
         weights,
+        balances: Vec::new(),
     };
     for root in roots {
         emit(layout, &pieces, root, None, per_step, &mut built, &mut out);
@@ -233,9 +234,26 @@ struct Built<'a> {
     /// The lowest layer: what stands on the table.
     table: i32,
     weights: Option<TableWeights<'a>>,
+    /// With `weights`, each assembly's balance: the bricks placed in it so
+    /// far, those of the subassemblies it took in included.
+    balances: Vec<Balance>,
 }
 
 impl Built<'_> {
+    /// Marks brick `i` part of assembly `a`, and weighs it in.
+    fn place(&mut self, i: usize, a: usize) {
+        if self.assembly[i] == a {
+            return;
+        }
+        self.assembly[i] = a;
+        if let Some(w) = self.weights {
+            if self.balances.len() <= a {
+                self.balances.resize(a + 1, Balance::default());
+            }
+            self.balances[a].add(&w.bodies[i], w.plate_height);
+        }
+    }
+
     /// `chunk`'s steps of `run`, their bricks picked as `build_order` says
     /// while assembly `a` stands on the table.
     fn balanced_chunks(
@@ -249,28 +267,22 @@ impl Built<'_> {
         let Some(w) = self.weights else {
             return steps;
         };
-        let mut members: Vec<usize> = (0..self.assembly.len())
-            .filter(|&k| self.assembly[k] == a)
-            .collect();
-        let mut balance = Balance::of(w.bodies, &members, w.plate_height);
+        let mut balance = self.balances.get(a).cloned().unwrap_or_default();
         if balance.hull.is_empty() {
             return steps;
         }
-        let with = |balance: &Balance, members: &[usize], b: usize| {
-            balance.with(w.bodies, members, b, w.plate_height)
-        };
+        let with = |balance: &Balance, b: usize| balance.with(&w.bodies[b], w.plate_height);
         let mut left: Vec<usize> = steps.iter().flatten().copied().collect();
         let mut out = Vec::with_capacity(steps.len());
         for step in &steps {
             let mut picked = Vec::with_capacity(step.len());
             for _ in 0..step.len() {
                 let (at, next) = (0..left.len())
-                    .map(|k| (k, with(&balance, &members, left[k])))
+                    .map(|k| (k, with(&balance, left[k])))
                     .find(|(_, next)| next.stands())
-                    .unwrap_or_else(|| (0, with(&balance, &members, left[0])));
+                    .unwrap_or_else(|| (0, with(&balance, left[0])));
                 let b = left.remove(at);
                 balance = next;
-                members.push(b);
                 picked.push(b);
             }
             out.push(picked);
@@ -365,7 +377,7 @@ fn emit(
                                 } else {
                                     let a = emit(layout, pieces, o, Some(me), per_step, built, out);
                                     for j in all_bricks(pieces, o) {
-                                        built.assembly[j] = me;
+                                        built.place(j, me);
                                     }
                                     attaches.push(a);
                                 }
@@ -414,7 +426,7 @@ fn push_step(
         out.assemblies[sub].attached_to = Some((a, s));
     }
     for &i in &bricks {
-        built.assembly[i] = a;
+        built.place(i, a);
     }
     out.steps.push(Step {
         bricks,

@@ -29,19 +29,23 @@ pub fn tipping_steps(
 
 /// `tipping_steps` with the bodies already made.
 pub(super) fn steps_that_tip(order: &BuildOrder, weights: TableWeights) -> Vec<usize> {
-    let mut built: Vec<Vec<usize>> = vec![Vec::new(); order.assemblies.len()];
+    // Each assembly's balance so far; an attached one is weighed into the
+    // assembly it joins.
+    let mut built: Vec<Balance> = vec![Balance::default(); order.assemblies.len()];
     let mut out = Vec::new();
     for (s, step) in order.steps.iter().enumerate() {
-        let mut members = std::mem::take(&mut built[step.assembly]);
-        members.extend(&step.bricks);
-        for &a in &step.attaches {
-            members.append(&mut built[a]);
+        let mut balance = std::mem::take(&mut built[step.assembly]);
+        for &b in &step.bricks {
+            balance.add(&weights.bodies[b], weights.plate_height);
         }
-        let balance = Balance::of(weights.bodies, &members, weights.plate_height);
+        for &a in &step.attaches {
+            let attached = std::mem::take(&mut built[a]);
+            balance.absorb(&attached);
+        }
         if !balance.hull.is_empty() && !balance.stands() {
             out.push(s);
         }
-        built[step.assembly] = members;
+        built[step.assembly] = balance;
     }
     out
 }

@@ -5,7 +5,11 @@ use super::body::Body;
 use glam::DVec2;
 
 /// Where a piece's weight acts and the hull it must fall within.
-#[derive(Debug, Clone, PartialEq)]
+///
+/// It is kept as sums, so that bodies and whole pieces can be weighed in
+/// one at a time as a build goes on, at the cost of the body added (and,
+/// for one on the table, of a hull of the hull and its corners).
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct Balance {
     /// Its centre of mass in (x, z), studs.
     pub centre: DVec2,
@@ -14,54 +18,59 @@ pub struct Balance {
     /// The hull of its footprint on the table, counter-clockwise; empty
     /// when nothing of it touches the table.
     pub hull: Vec<DVec2>,
+    /// Σ grams × (x, z) of its bodies' centres.
+    moment: DVec2,
 }
 
 impl Balance {
     /// The balance of the bodies `members`.
     pub fn of(bodies: &[Body], members: &[usize], plate_height: f64) -> Self {
-        let mass: f64 = members.iter().map(|&i| bodies[i].grams).sum();
-        let centre = members
-            .iter()
-            .map(|&i| {
-                let c = bodies[i].centre(plate_height);
-                DVec2::new(c.x, c.z) * bodies[i].grams
-            })
-            .sum::<DVec2>()
-            / mass.max(f64::MIN_POSITIVE);
-        let corners: Vec<DVec2> = members
-            .iter()
-            .map(|&i| bodies[i])
-            .filter(on_table)
-            .flat_map(|b| {
-                let (lo, hi) = (b.min.as_dvec3(), b.max().as_dvec3());
-                [(lo.x, lo.z), (hi.x, lo.z), (lo.x, hi.z), (hi.x, hi.z)]
-                    .map(|(x, z)| DVec2::new(x, z))
-            })
-            .collect();
-        Self {
-            centre,
-            mass,
-            hull: convex_hull(corners),
+        let mut balance = Self::default();
+        for &i in members {
+            balance.add(&bodies[i], plate_height);
         }
+        balance
     }
 
-    /// The balance once body `b` joins `members`, whose balance this is:
-    /// off the table only the centre moves, so the hull is kept and `b`
-    /// weighed into the centre; on the table the hull grows too.
-    pub fn with(&self, bodies: &[Body], members: &[usize], b: usize, plate_height: f64) -> Self {
-        let body = &bodies[b];
-        if on_table(body) {
-            let mut grown = members.to_vec();
-            grown.push(b);
-            return Self::of(bodies, &grown, plate_height);
-        }
+    /// Weighs `body` in: off the table only the centre moves; on the table
+    /// the hull grows to take in its footprint's corners.
+    pub fn add(&mut self, body: &Body, plate_height: f64) {
         let c = body.centre(plate_height);
-        let mass = self.mass + body.grams;
-        Self {
-            centre: (self.centre * self.mass + DVec2::new(c.x, c.z) * body.grams) / mass,
-            mass,
-            hull: self.hull.clone(),
+        self.mass += body.grams;
+        self.moment += DVec2::new(c.x, c.z) * body.grams;
+        if on_table(body) {
+            let (lo, hi) = (body.min.as_dvec3(), body.max().as_dvec3());
+            let mut points = std::mem::take(&mut self.hull);
+            points.extend(
+                [(lo.x, lo.z), (hi.x, lo.z), (lo.x, hi.z), (hi.x, hi.z)]
+                    .map(|(x, z)| DVec2::new(x, z)),
+            );
+            self.hull = convex_hull(points);
         }
+        self.place_centre();
+    }
+
+    /// Weighs in a whole piece whose balance `other` is.
+    pub fn absorb(&mut self, other: &Balance) {
+        self.mass += other.mass;
+        self.moment += other.moment;
+        if !other.hull.is_empty() {
+            let mut points = std::mem::take(&mut self.hull);
+            points.extend_from_slice(&other.hull);
+            self.hull = convex_hull(points);
+        }
+        self.place_centre();
+    }
+
+    /// The balance once `body` joins.
+    pub fn with(&self, body: &Body, plate_height: f64) -> Self {
+        let mut grown = self.clone();
+        grown.add(body, plate_height);
+        grown
+    }
+
+    fn place_centre(&mut self) {
+        self.centre = self.moment / self.mass.max(f64::MIN_POSITIVE);
     }
 
     /// Whether the centre lies inside the hull or on its edge.
@@ -132,17 +141,43 @@ mod tests {
             body([4, 0, 0], [1, 3, 1], 0.43),
         ];
         let foot = Balance::of(&bodies, &[0], 0.4);
-        let arm = foot.with(&bodies, &[0], 1, 0.4);
+        let arm = foot.with(&bodies[1], 0.4);
         let of_both = Balance::of(&bodies, &[0, 1], 0.4);
         assert!((arm.centre - of_both.centre).length() < 1e-12);
         assert_eq!((arm.mass, &arm.hull), (of_both.mass, &of_both.hull));
         // (1.15 × 1 + 1.57 × 0) / 2.72 in x: over the foot's edge at 0.
         assert!((arm.centre.x - 1.15 / 2.72).abs() < 1e-12);
         // A second foot widens the hull.
-        let wide = arm.with(&bodies, &[0, 1], 2, 0.4);
+        let wide = arm.with(&bodies[2], 0.4);
         assert_eq!(wide, Balance::of(&bodies, &[0, 1, 2], 0.4));
         let right = |b: &Balance| b.hull.iter().map(|p| p.x).fold(f64::MIN, f64::max);
         assert_eq!((right(&arm), right(&wide)), (2.0, 5.0));
+    }
+
+    #[test]
+    fn a_piece_weighed_in_gives_the_balance_of_both() {
+        // A 2x2 foot with a 1x4 arm reaching out to x = −2, and apart from
+        // it a 1x1 foot at x = 4 with a 1x2 on it.
+        let bodies = [
+            body([0, 0, 0], [2, 3, 2], 1.15),
+            body([-2, 3, 0], [4, 3, 1], 1.57),
+            body([4, 0, 0], [1, 3, 1], 0.43),
+            body([4, 3, 0], [2, 3, 1], 0.81),
+        ];
+        let mut left = Balance::of(&bodies, &[0, 1], 0.4);
+        left.absorb(&Balance::of(&bodies, &[2, 3], 0.4));
+        let all = Balance::of(&bodies, &[0, 1, 2, 3], 0.4);
+        assert_eq!((left.mass, &left.hull), (all.mass, &all.hull));
+        assert!((left.centre - all.centre).length() < 1e-12);
+        // The hull spans both feet: x from 0 to 5, z from 0 to 2.
+        assert_eq!(
+            all.hull,
+            [(0.0, 0.0), (5.0, 0.0), (5.0, 1.0), (2.0, 2.0), (0.0, 2.0)]
+                .map(|(x, z)| DVec2::new(x, z))
+        );
+        // Centre in x: (1.15 · 1 + 1.57 · 0 + 0.43 · 4.5 + 0.81 · 5) / 3.96.
+        let x = (1.15 + 0.43 * 4.5 + 0.81 * 5.0) / 3.96;
+        assert!((all.centre.x - x).abs() < 1e-12);
     }
 
     #[test]

@@ -36,30 +36,16 @@ impl Balance {
     /// the hull grows to take in its footprint's corners.
     pub fn add(&mut self, body: &Body, plate_height: f64) {
         let c = body.centre(plate_height);
-        self.mass += body.grams;
-        self.moment += DVec2::new(c.x, c.z) * body.grams;
-        if on_table(body) {
-            let (lo, hi) = (body.min.as_dvec3(), body.max().as_dvec3());
-            let mut points = std::mem::take(&mut self.hull);
-            points.extend(
-                [(lo.x, lo.z), (hi.x, lo.z), (lo.x, hi.z), (hi.x, hi.z)]
-                    .map(|(x, z)| DVec2::new(x, z)),
-            );
-            self.hull = convex_hull(points);
-        }
-        self.place_centre();
+        let (lo, hi) = (body.min.as_dvec3(), body.max().as_dvec3());
+        let corners =
+            [(lo.x, lo.z), (hi.x, lo.z), (lo.x, hi.z), (hi.x, hi.z)].map(|(x, z)| DVec2::new(x, z));
+        let footprint: &[DVec2] = if on_table(body) { &corners } else { &[] };
+        self.weigh_in(body.grams, DVec2::new(c.x, c.z) * body.grams, footprint);
     }
 
     /// Weighs in a whole piece whose balance `other` is.
     pub fn absorb(&mut self, other: &Balance) {
-        self.mass += other.mass;
-        self.moment += other.moment;
-        if !other.hull.is_empty() {
-            let mut points = std::mem::take(&mut self.hull);
-            points.extend_from_slice(&other.hull);
-            self.hull = convex_hull(points);
-        }
-        self.place_centre();
+        self.weigh_in(other.mass, other.moment, &other.hull);
     }
 
     /// The balance once `body` joins.
@@ -69,7 +55,16 @@ impl Balance {
         grown
     }
 
-    fn place_centre(&mut self) {
+    /// Adds `mass` with its `moment`, and widens the hull by the points
+    /// `footprint` puts on the table.
+    fn weigh_in(&mut self, mass: f64, moment: DVec2, footprint: &[DVec2]) {
+        self.mass += mass;
+        self.moment += moment;
+        if !footprint.is_empty() {
+            let mut points = std::mem::take(&mut self.hull);
+            points.extend_from_slice(footprint);
+            self.hull = convex_hull(points);
+        }
         self.centre = self.moment / self.mass.max(f64::MIN_POSITIVE);
     }
 

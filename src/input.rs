@@ -27,6 +27,8 @@ pub struct LoadOptions<'a> {
     pub max_cells: u64,
     /// Only the object (OBJ group, glTF node, `.vox` model) of this name.
     pub object: Option<&'a str>,
+    /// Which files the model may name (material files, textures, buffers).
+    pub references: mesh::References,
 }
 
 impl<'a> LoadOptions<'a> {
@@ -36,12 +38,14 @@ impl<'a> LoadOptions<'a> {
         Self {
             max_cells: settings.config.grid.max_cells,
             object: settings.object.as_deref(),
+            references: if settings.confine {
+                mesh::References::Confined
+            } else {
+                mesh::References::Anywhere
+            },
         }
     }
 }
-
-/// The largest mesh file read.
-const MAX_MESH_BYTES: u64 = 2 << 30;
 
 /// A model that cannot be read.
 #[derive(Debug, thiserror::Error)]
@@ -80,7 +84,8 @@ pub fn load(path: &Path, options: LoadOptions) -> Result<ModelInput, InputError>
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase)
         .unwrap_or_default();
-    let mesh = |load: fn(&Path, &[u8], Option<&str>) -> Result<TriangleMesh, MeshError>, up| {
+    let mesh = |load: &dyn Fn(&Path, &[u8], Option<&str>) -> Result<TriangleMesh, MeshError>,
+                up| {
         let bytes = read_mesh(path)?;
         let mesh = load(path, &bytes, options.object)?;
         if mesh.triangles.is_empty() {
@@ -94,18 +99,21 @@ pub fn load(path: &Path, options: LoadOptions) -> Result<ModelInput, InputError>
     };
     match ext.as_str() {
         "obj" => Ok(ModelInput::Mesh(
-            mesh::load_obj(path, options.object)?,
+            mesh::load_obj(path, options.object, options.references)?,
             UpAxis::Y,
         )),
         "stl" => mesh(
-            |p, b, o| no_objects(p, o).and_then(|()| mesh::load_stl(p, b)),
+            &|p, b, o| no_objects(p, o).and_then(|()| mesh::load_stl(p, b)),
             UpAxis::Z,
         ),
         "ply" => mesh(
-            |p, b, o| no_objects(p, o).and_then(|()| mesh::load_ply(p, b)),
+            &|p, b, o| no_objects(p, o).and_then(|()| mesh::load_ply(p, b)),
             UpAxis::Y,
         ),
-        "gltf" | "glb" => mesh(mesh::load_gltf, UpAxis::Y),
+        "gltf" | "glb" => mesh(
+            &|p, b, o| mesh::load_gltf(p, b, o, options.references),
+            UpAxis::Y,
+        ),
         _ => match VoxelFormat::from_path(path) {
             Some(format) => Ok(ModelInput::Voxels(io::read(
                 path,
@@ -131,18 +139,10 @@ fn no_objects(path: &Path, object: Option<&str>) -> Result<(), MeshError> {
 }
 
 fn read_mesh(path: &Path) -> Result<Vec<u8>, MeshError> {
-    let open = |reason: String| MeshError::Open {
+    crate::bounded_file::read_bounded(path, mesh::MAX_FILE_BYTES).map_err(|e| MeshError::Open {
         path: path.into(),
-        reason,
-    };
-    let meta = std::fs::metadata(path).map_err(|e| open(e.to_string()))?;
-    if !meta.is_file() || meta.len() > MAX_MESH_BYTES {
-        return Err(open(format!(
-            "not a regular file of at most {} GiB",
-            MAX_MESH_BYTES >> 30
-        )));
-    }
-    std::fs::read(path).map_err(|e| open(e.to_string()))
+        reason: e.to_string(),
+    })
 }
 
 /// What the input held.

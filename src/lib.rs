@@ -6,10 +6,12 @@
 //! them (see `docs/architecture.md`).
 
 #![warn(missing_docs)]
+#![forbid(unsafe_code)]
 
 pub mod atomic_write;
 pub mod automaton;
 pub(crate) mod bench;
+pub(crate) mod bounded_file;
 pub mod brick;
 pub(crate) mod cell_index;
 pub mod cli;

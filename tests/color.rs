@@ -8,7 +8,7 @@ use common::*;
 use glam::{DVec3, IVec3, UVec3};
 use legolizer::brick::{BrickColor, BrickGrid, Layout, TypeCounts, VoxelColors};
 use legolizer::config::{Settings, load_inventory};
-use legolizer::mesh::{Material, Texture, TriangleMesh, load_obj, shapes};
+use legolizer::mesh::{Material, References, Texture, TriangleMesh, load_obj, shapes};
 use legolizer::paint::{SurfaceSource, sample_surface, visible_cells};
 use legolizer::pipeline::VoxelData;
 use legolizer::voxel::{GridSpec, VoxelGrid};
@@ -100,7 +100,7 @@ fn obj_textures_load_and_a_broken_one_falls_back_to_kd_with_a_warning() {
         out.into_inner()
     };
     std::fs::write(dir.join("quad.png"), &png).unwrap();
-    let mesh = load_obj(&dir.join("box.obj"), None).unwrap();
+    let mesh = load_obj(&dir.join("box.obj"), None, References::Anywhere).unwrap();
     assert!(mesh.warnings.is_empty(), "{:?}", mesh.warnings);
     let texture = mesh.materials[0].texture.as_ref().expect("decoded");
     assert_eq!((texture.width, texture.height), (2, 2));
@@ -108,12 +108,74 @@ fn obj_textures_load_and_a_broken_one_falls_back_to_kd_with_a_warning() {
     assert_eq!(mesh.color_at(0, DVec3::X), Some(BLUE));
     // A corrupt texture: the shape and Kd stay, a warning names the file.
     std::fs::write(dir.join("quad.png"), &png[..20]).unwrap();
-    let mesh = load_obj(&dir.join("box.obj"), None).unwrap();
+    let mesh = load_obj(&dir.join("box.obj"), None, References::Anywhere).unwrap();
     assert_eq!(mesh.triangles.len(), 1);
     assert!(mesh.materials[0].texture.is_none());
     assert_eq!(mesh.warnings.len(), 1);
     assert!(mesh.warnings[0].contains("quad.png"), "{:?}", mesh.warnings);
     assert_eq!(mesh.color_at(0, DVec3::X), Some([128, 64, 255]));
+}
+
+#[test]
+fn an_rle_tga_texture_is_read_by_its_extension() {
+    let dir = scratch("tga-texture");
+    // Corners with uv (0, 0), (1, 0), (0, 1) and (1, 1).
+    let obj = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\nusemtl tex\nf 1/1 2/2 4/4\nf 1/1 4/4 3/3\n";
+    std::fs::write(dir.join("m.obj"), obj).unwrap();
+    std::fs::write(dir.join("m.mtl"), "newmtl tex\nKd 1 1 1\nmap_Kd quad.tga\n").unwrap();
+    // 16 x 16 in four quadrants of one colour each: runs that RLE packs.
+    let img = image::RgbImage::from_fn(16, 16, |x, y| {
+        image::Rgb(quadrants().pixels[((y / 8) * 2 + x / 8) as usize])
+    });
+    let mut tga = Vec::new();
+    image::codecs::tga::TgaEncoder::new(&mut tga)
+        .encode(img.as_raw(), 16, 16, image::ExtendedColorType::Rgb8)
+        .unwrap();
+    // The image type byte: 10 is run-length encoded true colour.
+    assert_eq!(tga[2], 10, "the test writes RLE");
+    assert!(tga.len() < 16 * 16 * 3, "RLE packs the runs");
+    std::fs::write(dir.join("quad.tga"), &tga).unwrap();
+    let mesh = load_obj(&dir.join("m.obj"), None, References::Anywhere).unwrap();
+    assert!(mesh.warnings.is_empty(), "{:?}", mesh.warnings);
+    let q = quadrants().pixels;
+    // Near each corner (barycentric weights of the triangle's corners),
+    // the quadrant's colour: uv (0, 0) is the image's bottom left, as
+    // OBJ's v runs up. Triangle 0 has uv (0, 0), (1, 0), (1, 1); triangle
+    // 1 (0, 0), (1, 1), (0, 1).
+    let near = |corner: usize| {
+        let mut w = [0.05; 3];
+        w[corner] = 0.9;
+        DVec3::from_array(w)
+    };
+    assert_eq!(mesh.color_at(0, near(0)), Some(q[2]), "bottom left");
+    assert_eq!(mesh.color_at(0, near(1)), Some(q[3]), "bottom right");
+    assert_eq!(mesh.color_at(0, near(2)), Some(q[1]), "top right");
+    assert_eq!(mesh.color_at(1, near(2)), Some(q[0]), "top left");
+}
+
+#[test]
+fn confined_files_a_model_names_stay_in_its_folder() {
+    let dir = scratch("confine").join("model");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("../outside.mtl"), "newmtl a\nKd 1 0 0\n").unwrap();
+    std::fs::write(
+        dir.join("m.obj"),
+        "mtllib ../outside.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n",
+    )
+    .unwrap();
+    let open = load_obj(&dir.join("m.obj"), None, References::Anywhere).unwrap();
+    assert_eq!(open.color_at(0, DVec3::X), Some([255, 0, 0]));
+    assert!(open.warnings.is_empty(), "{:?}", open.warnings);
+    let confined = load_obj(&dir.join("m.obj"), None, References::Confined).unwrap();
+    assert_eq!(confined.triangles.len(), 1, "the shape stays");
+    assert!(
+        confined
+            .warnings
+            .iter()
+            .any(|w| w.contains("outside the model's folder")),
+        "{:?}",
+        confined.warnings
+    );
 }
 
 #[test]
@@ -129,7 +191,7 @@ fn a_broken_mtl_loses_colours_not_the_shape() {
         "newmtl a\nKd 1\nKs 0.5 0.5\nKd 0.5 0.5\n",
     )
     .unwrap();
-    let mesh = load_obj(&dir.join("m.obj"), None).unwrap();
+    let mesh = load_obj(&dir.join("m.obj"), None, References::Anywhere).unwrap();
     assert_eq!(mesh.triangles.len(), 1);
     assert_eq!(mesh.color_at(0, DVec3::X), Some(WHITE), "`Kd 1` is white");
     assert!(
@@ -152,7 +214,7 @@ fn vertex_colours_are_read_from_obj() {
         "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nf 1 2 3\n",
     )
     .unwrap();
-    let mesh = load_obj(&dir.join("v.obj"), None).unwrap();
+    let mesh = load_obj(&dir.join("v.obj"), None, References::Anywhere).unwrap();
     assert_eq!(mesh.color_at(0, DVec3::Y), Some([0, 255, 0]));
     assert_eq!(
         mesh.color_at(0, DVec3::new(0.5, 0.0, 0.5)),

@@ -10,8 +10,8 @@ mod common;
 use common::mesh_files::ell;
 use legolizer::config::{Settings, load_inventory};
 use legolizer::input::{LoadOptions, load};
-use legolizer::mesh::load_obj;
-use legolizer::mesh::{ascii_ply, ascii_stl, binary_ply, binary_stl, glb};
+use legolizer::mesh::{References, load_obj};
+use legolizer::mesh::{ascii_ply, ascii_stl, binary_ply, binary_stl, glb, gltf_buffer, gltf_json};
 use legolizer::voxel::io::{self, VoxelFormat};
 use rand::rngs::Xoshiro256PlusPlus;
 use rand::{RngExt, SeedableRng};
@@ -114,12 +114,12 @@ fn obj_and_mtl() {
     let dir = scratch("obj");
     std::fs::write(dir.join("figure.mtl"), asset("figure.mtl")).unwrap();
     fuzz("obj", &asset("figure.obj"), &dir.join("m.obj"), |p| {
-        let _ = load_obj(p, None);
+        let _ = load_obj(p, None, References::Anywhere);
     });
     let obj = dir.join("figure.obj");
     std::fs::write(&obj, asset("figure.obj")).unwrap();
     fuzz("mtl", &asset("figure.mtl"), &dir.join("figure.mtl"), |_| {
-        let _ = load_obj(&obj, None);
+        let _ = load_obj(&obj, None, References::Anywhere);
     });
 }
 
@@ -130,13 +130,20 @@ fn stl_ply_and_gltf() {
     let options = LoadOptions {
         max_cells: 1 << 22,
         object: None,
+        references: References::Anywhere,
     };
-    let seeds: [(&str, Vec<u8>); 5] = [
+    // The .gltf's buffer, beside it, as its seed names it.
+    std::fs::write(dir.join("m.bin"), gltf_buffer(&m)).unwrap();
+    let seeds: [(&str, Vec<u8>); 6] = [
         ("stl", binary_stl(&m)),
         ("stl", ascii_stl(&m).into_bytes()),
         ("ply", ascii_ply(&m, Some([1, 2, 3])).into_bytes()),
         ("ply", binary_ply(&m)),
         ("glb", glb(&m)),
+        (
+            "gltf",
+            gltf_json(&m, Some("m.bin"), [0.8, 0.1, 0.1, 1.0], None).into_bytes(),
+        ),
     ];
     for (n, (ext, bytes)) in seeds.iter().enumerate() {
         fuzz(
@@ -247,7 +254,12 @@ fn analyze_models_and_their_forces() {
                     legolizer::config::Support::Table,
                     legolizer::config::Support::Baseplate,
                 ] {
-                    let _ = legolizer::stability::analyze(&m.bodies, support, &s.physics);
+                    let _ = legolizer::stability::analyze(
+                        &m.bodies,
+                        support,
+                        &s.physics,
+                        legolizer::stability::Exactness::Bound,
+                    );
                 }
             }
         });

@@ -1,6 +1,8 @@
 //! No input crashes the tool: every reproducer of the fuzzing and fault
-//! tests (`tests/reliability/cases/`, each an `args` file and its inputs)
-//! ends in a clean exit, and the scenarios that are not files — builds at
+//! tests (`tests/reliability/cases/`, each an `args` file and its inputs;
+//! `exit` lists the codes it may end with where the table below does
+//! not, `stderr` and `not-stderr` lines its error output must and must
+//! not hold) ends in a clean exit, and the scenarios that are not files — builds at
 //! once to one path, stderr on a full disk, outputs that cannot be
 //! written, injected text — behave.
 
@@ -81,6 +83,16 @@ fn make_big_binvox(case: &Path) {
     std::fs::write(case.join("g1024.binvox"), bytes).unwrap();
 }
 
+/// A Rebrickable CSV of 100,000 distinct parts no library has (1.3 MB),
+/// too large to ship.
+fn make_many_unknown_parts(case: &Path) {
+    let mut csv = String::from("Part,Color,Quantity,Is Spare\n");
+    for i in 0..100_000 {
+        csv.push_str(&format!("x{i},4,1,False\n"));
+    }
+    std::fs::write(case.join("i.csv"), csv).unwrap();
+}
+
 #[test]
 fn every_reproducer_ends_cleanly() {
     let work = scratch("cases");
@@ -91,12 +103,17 @@ fn every_reproducer_ends_cleanly() {
         .filter(|p| p.join("args").exists())
         .collect();
     cases.sort();
-    assert!(cases.len() >= 48, "{} cases", cases.len());
+    assert!(cases.len() >= 66, "{} cases", cases.len());
     let mut bad = Vec::new();
     for case in &cases {
         let name = case.file_name().unwrap().to_string_lossy().to_string();
-        if name == "memory-binvox-2^30-maxcells" {
-            make_big_binvox(case);
+        match name.as_str() {
+            "memory-binvox-2^30-maxcells" => make_big_binvox(case),
+            "turn3-analyze-devzero" => {
+                std::os::unix::fs::symlink("/dev/zero", case.join("z.ldr")).unwrap()
+            }
+            "turn3-csv-many-unknown" => make_many_unknown_parts(case),
+            _ => {}
         }
         let line = std::fs::read_to_string(case.join("args")).unwrap();
         let args = words(&line, case);
@@ -113,8 +130,14 @@ fn every_reproducer_ends_cleanly() {
                     ));
                     continue;
                 }
-                // What each kind should do, from the fault tests' table.
-                let expected: &[i32] = if name.starts_with("memory-")
+                // What each kind should do: its `exit` file, or the fault
+                // tests' table.
+                let listed: Option<Vec<i32>> = std::fs::read_to_string(case.join("exit"))
+                    .ok()
+                    .map(|t| t.split_whitespace().map(|c| c.parse().unwrap()).collect());
+                let expected: &[i32] = if let Some(codes) = &listed {
+                    codes
+                } else if name.starts_with("memory-")
                     || name.starts_with("mut-vox-")
                     || name.starts_with("structured-vox-")
                     || name.starts_with("structured-cfg-")
@@ -133,6 +156,21 @@ fn every_reproducer_ends_cleanly() {
                 }
                 if code == Some(1) && !err.contains("fix:") {
                     bad.push(format!("{name}: an error without a fix line: {err}"));
+                }
+                let lines = |file: &str| {
+                    std::fs::read_to_string(case.join(file))
+                        .map(|t| t.lines().map(str::to_string).collect::<Vec<_>>())
+                        .unwrap_or_default()
+                };
+                for want in lines("stderr") {
+                    if !err.contains(&want) {
+                        bad.push(format!("{name}: stderr does not say `{want}`: {err}"));
+                    }
+                }
+                for unwanted in lines("not-stderr") {
+                    if err.contains(&unwanted) {
+                        bad.push(format!("{name}: stderr says `{unwanted}`: {err}"));
+                    }
                 }
             }
         }
@@ -161,7 +199,12 @@ fn builds_at_once_to_one_path_all_succeed_and_leave_one_whole_file() {
     let alone = dir.join("alone.ldr");
     let model = "assets/models/stick-figure.obj";
     let o = legolizer(&["build", model, "-o", alone.to_str().unwrap(), "-r", "16"]);
-    assert!(o.status.code() != Some(1));
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let children: Vec<_> = (0..4)
         .map(|_| {
             Command::new(env!("CARGO_BIN_EXE_legolizer"))
@@ -175,8 +218,9 @@ fn builds_at_once_to_one_path_all_succeed_and_leave_one_whole_file() {
         .collect();
     for c in children {
         let o = c.wait_with_output().unwrap();
-        assert!(
-            o.status.code() != Some(1),
+        assert_eq!(
+            o.status.code(),
+            Some(0),
             "{}",
             String::from_utf8_lossy(&o.stderr)
         );
@@ -293,8 +337,9 @@ fn text_written_to_ldraw_cannot_inject_lines() {
         "-r",
         "8",
     ]);
-    assert!(
-        o.status.code() != Some(1),
+    assert_eq!(
+        o.status.code(),
+        Some(0),
         "{}",
         String::from_utf8_lossy(&o.stderr)
     );
@@ -321,10 +366,122 @@ fn the_longest_legal_file_name_is_written() {
         "-r",
         "8",
     ]);
-    assert!(
-        o.status.code() != Some(1),
+    assert_eq!(
+        o.status.code(),
+        Some(0),
         "{}",
         String::from_utf8_lossy(&o.stderr)
     );
     assert!(out.exists());
+}
+
+/// As root (CI runs as root): a sticky, world-writable folder where the
+/// model file is the builder's and the wanted list another user's. The
+/// wanted list cannot be replaced, so nothing of the set is: the model
+/// keeps its old text.
+#[cfg(unix)]
+#[test]
+fn a_set_with_a_file_that_cannot_be_replaced_keeps_the_old_set() {
+    use std::os::unix::fs::{MetadataExt, PermissionsExt};
+    let dir = scratch("sticky");
+    let me = std::fs::metadata(&dir).unwrap().uid();
+    assert_eq!(
+        me, 0,
+        "this test makes files of another user, so it runs as root, as CI does"
+    );
+    let shared = dir.join("shared");
+    std::fs::create_dir(&shared).unwrap();
+    std::fs::set_permissions(&shared, std::fs::Permissions::from_mode(0o1777)).unwrap();
+    let (ldr, xml) = (shared.join("out.ldr"), shared.join("out.xml"));
+    std::fs::write(&ldr, "old model\n").unwrap();
+    std::os::unix::fs::chown(&ldr, Some(65534), Some(65534)).unwrap();
+    std::fs::write(&xml, "old wanted list\n").unwrap();
+    let o = Command::new("setpriv")
+        .args(["--reuid=65534", "--regid=65534", "--clear-groups"])
+        .arg(env!("CARGO_BIN_EXE_legolizer"))
+        .args(["build", "assets/models/heart.obj", "-r", "12", "-o"])
+        .arg(&ldr)
+        .arg("--bricklink")
+        .arg(&xml)
+        .current_dir(root())
+        .output()
+        .expect("setpriv (util-linux) runs the tool as another user");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("out.xml") && err.contains("sticky bit"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read_to_string(&ldr).unwrap(), "old model\n");
+    assert_eq!(std::fs::read_to_string(&xml).unwrap(), "old wanted list\n");
+    let left: Vec<_> = std::fs::read_dir(&shared)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(left.len(), 2, "no temporary file left behind: {left:?}");
+}
+
+/// A run killed during its renames leaves temporaries no one holds; the
+/// next write of the same output removes them, and leaves another
+/// output's alone.
+#[test]
+fn temporaries_a_killed_run_left_are_removed_by_the_next_write() {
+    let dir = scratch("stale");
+    let out = dir.join("m.ldr");
+    let o = legolizer(&[
+        "build",
+        "assets/models/heart.obj",
+        "-r",
+        "8",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    // What the killed run left: a temporary of m.ldr under the name a
+    // write of m.ldr gives its temporaries, and one of another file.
+    let names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+        .collect();
+    assert_eq!(names, ["m.ldr"]);
+    let hour_ago = std::time::SystemTime::now() - Duration::from_secs(3600);
+    let leave = |name: &str| {
+        let f = std::fs::File::create(dir.join(name)).unwrap();
+        f.set_modified(hour_ago).unwrap();
+    };
+    // FNV-1a of "m.ldr" and of "other.ldr", as the writer tags them.
+    let tag = |name: &str| {
+        name.bytes().fold(0x811c_9dc5u32, |h, b| {
+            (h ^ b as u32).wrapping_mul(0x0100_0193)
+        })
+    };
+    let stale = format!(".legolizer-{:08x}-abc123", tag("m.ldr"));
+    let other = format!(".legolizer-{:08x}-abc123", tag("other.ldr"));
+    leave(&stale);
+    leave(&other);
+    let o = legolizer(&[
+        "build",
+        "assets/models/heart.obj",
+        "-r",
+        "8",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+        .collect();
+    names.sort();
+    assert_eq!(names, [other, "m.ldr".to_string()]);
 }

@@ -240,9 +240,13 @@ fn a_flat_model_is_refused_with_its_extents_and_a_fix() {
         ])
         .output()
         .unwrap();
+    // Built: it stands (0) or the files say why not (3); never an error
+    // or a crash.
     assert!(
-        o.status.code() != Some(1),
-        "{}",
+        matches!(o.status.code(), Some(0 | 3)),
+        "{:?}: {}",
+        o.status,
         String::from_utf8_lossy(&o.stderr)
     );
+    assert!(out.exists(), "the sculpture is written");
 }

@@ -8,7 +8,7 @@ use glam::IVec3;
 use legolizer::brick::{Brick, Layout, TypeCounts};
 use legolizer::config::{Physics, Settings, Support};
 use legolizer::stability::ldraw_model::{heat_code, heat_color, heatmap_ldraw, read_model};
-use legolizer::stability::{Analysis, Body, analyze};
+use legolizer::stability::{Analysis, Body, Exactness, analyze};
 use legolizer::stability::{
     Repair, RepairInput, RoundOutcome, StabilityReport, analyze_index, repair_round,
 };
@@ -25,8 +25,25 @@ fn brick(x: i32, layer: i32, z: i32, len: i32, wide: i32, grams: f64) -> Body {
     }
 }
 
+/// The optimum's analysis, after checking the certificate against it:
+/// the same verdict, and where it stands, a bound no less than the
+/// optimum.
 fn run(bodies: &[Body], support: Support) -> Analysis {
-    analyze(bodies, support, &Physics::stablelego()).expect("the solver answers")
+    let physics = Physics::stablelego();
+    let exact = analyze(bodies, support, &physics, Exactness::Optimum).expect("the solver answers");
+    let bound = analyze(bodies, support, &physics, Exactness::Bound).expect("the solver answers");
+    assert_eq!(exact.exactness, Exactness::Optimum);
+    assert_eq!(bound.stands, exact.stands, "{bound:?}\n{exact:?}");
+    if let (Some(b), Some(o)) = (bound.max_utilisation, exact.max_utilisation) {
+        assert!(b >= o - 1e-5, "a bound of {b} under the optimum {o}");
+    }
+    // A model that does not stand gets the optimum's verdict; where parts
+    // cannot be held, the rest's shares may be a certificate's.
+    if !exact.stands && exact.unheld.is_empty() {
+        assert_eq!(bound, exact);
+    }
+    assert_eq!(bound.unheld, exact.unheld);
+    exact
 }
 
 // Masses, grams (StableLego's).
@@ -346,6 +363,20 @@ fn ldraw_models_that_cannot_be_analysed_say_where_and_why() {
             "nests",
         ),
         ("0 just a comment\n", "", "no bricks"),
+        // Scaled by 2 along x, a half along z: determinant 1, no rotation.
+        ("1 4 0 0 0 2 0 0 0 1 0 0 0 0.5 3001.dat\n", ":1:", "sheared"),
+        // Sheared: x taken to (1000, 0, 1), z to (999, 0, 1).
+        (
+            "1 4 59980 0 0 1000 0 999 0 1 0 1 0 1 3001.dat\n",
+            ":1:",
+            "sheared",
+        ),
+        // Lines after `0 NOFILE` and before any `0 FILE` are no file's.
+        (
+            "0 NOFILE\n1 4 0 0 0 1 0 0 0 1 0 0 0 1 3001.dat\n",
+            "",
+            "no bricks",
+        ),
     ];
     for (i, (text, line, what)) in cases.iter().enumerate() {
         let p = write(dir.path(), &format!("bad{i}.ldr"), text);
@@ -356,6 +387,43 @@ fn ldraw_models_that_cannot_be_analysed_say_where_and_why() {
         assert!(err.contains(&format!("bad{i}.ldr{line}")), "{text}: {err}");
         assert!(err.contains("fix:"), "{err}");
     }
+}
+
+#[test]
+fn submodels_that_place_each_other_over_and_over_are_counted_not_expanded() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = settings();
+    // 30 submodels (nesting stays under its limit of 32), each placing
+    // the next twice: 2^30 bricks.
+    let mut text = String::new();
+    for i in 0..30 {
+        text += &format!("0 FILE s{i}.ldr\n");
+        for _ in 0..2 {
+            text += &format!("1 4 0 0 0 1 0 0 0 1 0 0 0 1 s{}.ldr\n", i + 1);
+        }
+        text += "0 NOFILE\n";
+    }
+    text += "0 FILE s30.ldr\n1 4 0 0 0 1 0 0 0 1 0 0 0 1 3001.dat\n";
+    let p = write(dir.path(), "dag.mpd", &text);
+    let err = read_model(&p, &s.library, &s.physics)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("places 1073741824 parts"), "{err}");
+    assert!(err.contains("over the limit of 200000"), "{err}");
+}
+
+#[test]
+fn a_latin1_ldraw_file_reads_as_latin1() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = settings();
+    let p = dir.path().join("caf\u{e9}.ldr");
+    std::fs::write(
+        &p,
+        b"0 Caf\xe9 by Ren\xe9\n1 4 0 0 0 1 0 0 0 1 0 0 0 1 3001.dat\n",
+    )
+    .unwrap();
+    let m = read_model(&p, &s.library, &s.physics).unwrap();
+    assert_eq!(m.parts, ["3001"]);
 }
 
 #[test]

@@ -370,7 +370,7 @@ fn formats_table(md: &mut String, dirs: &[PathBuf]) -> Result<serde_json::Value,
     let name = source
         .file_stem()
         .map_or("?".into(), |s| s.to_string_lossy().to_string());
-    let m = mesh::load_obj(&source, None)?;
+    let m = mesh::load_obj(&source, None, mesh::References::Anywhere)?;
     let dir = std::env::temp_dir().join(format!("legolizer-bench-formats-{}", std::process::id()));
     std::fs::create_dir_all(&dir).map_err(BenchError::scratch(&dir))?;
     let files: [(&str, Vec<u8>); 7] = [
@@ -524,38 +524,53 @@ fn instructions_table(
 /// before and after repair, the repairs and the stage's time; and
 /// `analyze` alone on the finished layout.
 fn stability_table(md: &mut String, runs: &[Run]) -> Result<serde_json::Value, BenchError> {
-    use crate::stability::{analyze, bodies_of};
+    use crate::stability::{Exactness, analyze, bodies_of};
     let s = Settings::embedded_default();
     let _ = writeln!(
         md,
-        "\n## Stability on a table, seed 1\n\nThe suite's runs above. Largest share of a contact point's clutch (StableLego's force model, docs/stability.md) on the layout the connect stage hands over and after the stage's repairs (—: no part can be held); stands after (not analysed: more than {} bricks); repairs kept; the stage's time (analysis and repairs); `analyze` alone: the same analysis of the final layout. Target: `analyze` of the bunny at 64 under 2 s.\n",
+        "\n## Stability on a table, seed 1\n\nThe suite's runs above. Largest share of a contact point's clutch (StableLego's force model, docs/stability.md) on the layout the connect stage hands over and after the stage's repairs (—: no part can be held; \"at most\": a certificate's bound); stands after (not analysed: more than {} bricks); repairs kept; the stage's time (analysis and repairs); `analyze` alone on the final layout: the certificate's bound and its time, and `analyze --exact`'s optimum and its time. Targets: `analyze` of the bunny at 64 under 0.5 s, every model at 128 under 5 s.\n",
         s.config.stability.max_bricks
     );
     let _ = writeln!(
         md,
-        "| model | res | bricks | share before | share after | stands | repairs | stage (s) | analyze (s) |\n|---|---:|---:|---:|---:|---|---:|---:|---:|"
+        "| model | res | bricks | share before | share after | stands | repairs | stage (s) | bound | analyze (s) | optimum | exact (s) |\n|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|"
     );
     let share = |u: Option<f64>| u.map_or("—".to_string(), |u| format!("{:.0}%", u * 100.0));
     let mut out = Vec::new();
     for run in runs {
         // Layouts the stage did not analyse are not timed alone either.
-        let analyze_s = match run.stands {
-            Some(_) => {
-                let start = std::time::Instant::now();
-                let bodies = bodies_of(&run.layout, &s.library, &s.physics);
-                analyze(&bodies, s.config.stability.support, &s.physics).map_err(|source| {
-                    BenchError::Solver {
-                        model: run.model.clone().into(),
-                        source,
-                    }
-                })?;
-                Some(start.elapsed().as_secs_f64())
+        let alone = |exactness: Exactness| -> Result<Option<Alone>, BenchError> {
+            if run.stands.is_none() {
+                return Ok(None);
             }
-            None => None,
+            let start = std::time::Instant::now();
+            let bodies = bodies_of(&run.layout, &s.library, &s.physics);
+            let a = analyze(&bodies, s.config.stability.support, &s.physics, exactness).map_err(
+                |source| BenchError::Solver {
+                    model: run.model.clone().into(),
+                    source,
+                },
+            )?;
+            Ok(Some(Alone {
+                share: a.max_utilisation,
+                exactness: a.exactness,
+                seconds: start.elapsed().as_secs_f64(),
+            }))
         };
+        let bound = alone(Exactness::Bound)?;
+        let optimum = alone(Exactness::Optimum)?;
+        let cells = |r: &Option<Alone>| match r {
+            None => ("—".to_string(), "—".to_string()),
+            Some(a) => (
+                a.share.map_or("—".to_string(), |u| a.exactness.percent(u)),
+                format!("{:.2}", a.seconds),
+            ),
+        };
+        let (bound_share, bound_s) = cells(&bound);
+        let (optimum_share, optimum_s) = cells(&optimum);
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} | {} | {} | {} | {:.2} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {:.2} | {bound_share} | {bound_s} | {optimum_share} | {optimum_s} |",
             run.model,
             run.resolution,
             run.bricks,
@@ -565,11 +580,17 @@ fn stability_table(md: &mut String, runs: &[Run]) -> Result<serde_json::Value, B
                 .map_or("not analysed", |s| if s { "yes" } else { "no" }),
             run.repairs,
             run.stage("stability"),
-            analyze_s.map_or("—".to_string(), |t| format!("{t:.2}")),
         );
-        out.push(json!({"model": run.model, "resolution": run.resolution, "bricks": run.bricks, "utilisation_before": run.utilisation_before, "utilisation": run.utilisation, "stands": run.stands, "repairs": run.repairs, "stage_s": run.stage("stability"), "analyze_s": analyze_s}));
+        out.push(json!({"model": run.model, "resolution": run.resolution, "bricks": run.bricks, "utilisation_before": run.utilisation_before, "utilisation": run.utilisation, "stands": run.stands, "repairs": run.repairs, "stage_s": run.stage("stability"), "bound": bound.as_ref().and_then(|a| a.share), "analyze_s": bound.as_ref().map(|a| a.seconds), "optimum": optimum.as_ref().and_then(|a| a.share), "exact_s": optimum.as_ref().map(|a| a.seconds)}));
     }
     Ok(json!(out))
+}
+
+/// `analyze` alone on a run's final layout.
+struct Alone {
+    share: Option<f64>,
+    exactness: crate::stability::Exactness,
+    seconds: f64,
 }
 
 /// Issue 12's table: how each voxelization method keeps each mesh's shape.

@@ -5,7 +5,7 @@ use super::{CliError, Outcome, Overrides, say};
 use crate::atomic_write::{OutputSet, check_output};
 use crate::config::Support;
 use crate::stability::ldraw_model::{heatmap_ldraw, read_model};
-use crate::stability::{Analysis, analyze as analyze_bodies, describe_place};
+use crate::stability::{Analysis, Exactness, analyze as analyze_bodies, describe_place};
 use clap::Args;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -30,6 +30,10 @@ pub struct AnalyzeArgs {
     /// over capacity) as LDraw.
     #[arg(long, value_name = "OUT.ldr")]
     pub heatmap: Option<PathBuf>,
+    /// Solve for the least share of a knob's clutch that holds it (the
+    /// optimum) instead of stopping at forces that prove it stands.
+    #[arg(long)]
+    pub exact: bool,
     #[command(flatten)]
     pub overrides: Overrides,
 }
@@ -60,12 +64,18 @@ pub(super) fn analyze(args: &AnalyzeArgs) -> Result<Outcome, CliError> {
             "raise stability.max_bricks in a config and pass it with --config",
         ));
     }
-    let analysis = analyze_bodies(&model.bodies, support, &settings.physics).map_err(|source| {
-        CliError::Solver {
-            path: args.model.clone(),
-            source,
-        }
-    })?;
+    let exactness = if args.exact {
+        Exactness::Optimum
+    } else {
+        Exactness::Bound
+    };
+    let analysis =
+        analyze_bodies(&model.bodies, support, &settings.physics, exactness).map_err(|source| {
+            CliError::Solver {
+                path: args.model.clone(),
+                source,
+            }
+        })?;
     let seconds = start.elapsed().as_secs_f64();
     print_summary(&analysis, model.bodies.len(), support, seconds);
     let mut outputs = OutputSet::default();
@@ -117,18 +127,18 @@ fn print_summary(analysis: &Analysis, bricks: usize, support: Support, seconds: 
     );
     match analysis.max_utilisation {
         Some(max) if analysis.stands => say!(
-            "stands: the most loaded knob uses {:.0}% of its clutch",
-            max * 100.0
+            "stands: the most loaded knob uses {} of its clutch",
+            analysis.exactness.percent(max)
         ),
         Some(max) if analysis.unheld.is_empty() => say!(
             "does not stand: a knob would need {:.0}% of its clutch",
             max * 100.0
         ),
         Some(max) => say!(
-            "does not stand: {} part{} cannot be held; the rest on its own uses at most {:.0}% of a knob's clutch",
+            "does not stand: {} part{} cannot be held; the rest on its own uses {} of a knob's clutch",
             analysis.unheld.len(),
             if analysis.unheld.len() == 1 { "" } else { "s" },
-            max * 100.0
+            analysis.exactness.percent(max)
         ),
         None => say!("does not stand: no forces hold it"),
     }

@@ -353,10 +353,10 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, CliError> {
     if let Some(a) = &stability.analysis {
         let (hidden, ground) = stability.added_voxels();
         say!(
-            "stability: {}, the most loaded knob at {} of its clutch{}; {} repairs ({} hidden voxels, {} support voxels to the table)",
+            "stability: {}, the most loaded knob uses {} of its clutch{}; {} repairs ({} hidden voxels, {} support voxels to the table)",
             if a.stands { "stands" } else { "does not stand" },
             a.max_utilisation
-                .map_or("—".to_string(), |u| format!("{:.0}%", u * 100.0)),
+                .map_or("—".to_string(), |u| a.exactness.percent(u)),
             match stability.before {
                 Some(b) if stability.rounds > 0 => format!(
                     " ({} before repair)",

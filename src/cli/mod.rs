@@ -122,6 +122,11 @@ pub struct Overrides {
     /// a .vox scene transform.
     #[arg(long, value_name = "NAME")]
     pub object: Option<String>,
+    /// Read only the files inside the model's folder that the model names
+    /// (its material file, textures, glTF buffers): for a service that
+    /// converts uploads. Without it `../` and absolute paths are read too.
+    #[arg(long)]
+    pub confine: bool,
     /// Voxelization method.
     #[arg(long, value_enum, ignore_case = true)]
     pub method: Option<VoxelMethod>,
@@ -171,6 +176,7 @@ impl Overrides {
             settings.config.optimizer.seed = seed;
         }
         settings.object = self.object.clone();
+        settings.confine = self.confine;
         if let Some(path) = &self.palette {
             settings.use_palette(path)?;
         }

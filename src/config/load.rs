@@ -43,6 +43,9 @@ pub struct Settings {
     /// Only the object (OBJ group, glTF node, `.vox` model) of this name,
     /// as `--object` says; `None` loads the whole model.
     pub object: Option<String>,
+    /// Whether files the model names are read only inside its folder, as
+    /// `--confine` says.
+    pub confine: bool,
     /// The force model's constants (`stability.physics`).
     pub physics: Physics,
 }
@@ -145,6 +148,7 @@ impl Settings {
             inventory_path: None,
             warnings,
             object: None,
+            confine: false,
             physics,
         };
         if let Some(inventory) = settings.config.inventory.clone() {
@@ -166,7 +170,24 @@ impl Settings {
     /// Replaces the palette with the one at `path`.
     pub fn use_palette(&mut self, path: &Path) -> Result<(), ConfigError> {
         let text = read_text(path)?;
-        self.full_palette = parse_palette(path, &text)?;
+        let palette = parse_palette(path, &text)?;
+        // The config's colours must be the new palette's: where one is not,
+        // the palette given is what to look at.
+        let config_text = ron::ser::to_string_pretty(&self.config, Default::default())
+            .expect("a config always serializes");
+        check_pipeline(&self.config, &self.config_path, &config_text, &palette).map_err(|e| {
+            ConfigError::new(
+                path,
+                (0, 0),
+                format!(
+                    "the palette lacks a colour the config {} names: {}",
+                    self.config_path.display(),
+                    e.message
+                ),
+                format!("add the colour to the palette, or {}", e.fix),
+            )
+        })?;
+        self.full_palette = palette;
         self.palette = self.full_palette.clone();
         self.palette_path = path.to_path_buf();
         Ok(())
@@ -262,36 +283,30 @@ const MAX_TEXT_BYTES: u64 = 64 << 20;
 
 /// Reads a text file the user named: a regular file of bounded size.
 pub(crate) fn read_text(path: &Path) -> Result<String, ConfigError> {
-    let meta = std::fs::metadata(path).map_err(|e| {
-        ConfigError::new(
+    use crate::bounded_file::{BoundedReadError, read_bounded};
+    let bytes = read_bounded(path, MAX_TEXT_BYTES).map_err(|e| match e {
+        BoundedReadError::Io(e) => ConfigError::new(
             path,
             (0, 0),
             format!("cannot read: {e}"),
             "check the path; config/default.ron is a complete example",
-        )
+        ),
+        BoundedReadError::Directory => {
+            ConfigError::new(path, (0, 0), e.to_string(), "pass the path of a file")
+        }
+        BoundedReadError::NotRegular | BoundedReadError::TooLarge { .. } => ConfigError::new(
+            path,
+            (0, 0),
+            e.to_string(),
+            "pass the path of a text file of at most 64 MiB",
+        ),
     })?;
-    if meta.is_dir() {
-        return Err(ConfigError::new(
-            path,
-            (0, 0),
-            "is a directory, not a file",
-            "pass the path of a file",
-        ));
-    }
-    if !meta.is_file() || meta.len() > MAX_TEXT_BYTES {
-        return Err(ConfigError::new(
-            path,
-            (0, 0),
-            "is not a regular file of at most 64 MiB",
-            "pass the path of a text file",
-        ));
-    }
-    std::fs::read_to_string(path).map_err(|e| {
+    String::from_utf8(bytes).map_err(|e| {
         ConfigError::new(
             path,
             (0, 0),
-            format!("cannot read: {e}"),
-            "check the path and that the file is UTF-8 text",
+            format!("is not UTF-8 text: {e}"),
+            "save the file as UTF-8 text",
         )
     })
 }

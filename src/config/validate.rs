@@ -222,6 +222,22 @@ pub fn check_pipeline(
     Ok(())
 }
 
+/// An LDraw part number as written in a library (`3001`, or `3001.dat`)
+/// without its `.dat`; `None` where it holds anything but letters, digits,
+/// `-` and `_` (a newline would write lines of its own into the model).
+fn ldraw_part_number(text: &str) -> Option<String> {
+    let number = text
+        .strip_suffix(".dat")
+        .or_else(|| text.strip_suffix(".DAT"))
+        .unwrap_or(text);
+    let fine = !number.is_empty()
+        && number.len() <= 32
+        && number
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_');
+    fine.then(|| number.to_string())
+}
+
 pub fn check_library(
     lib: LibraryFile,
     file: &Path,
@@ -334,12 +350,36 @@ pub fn check_library(
                 "merge the two entries and add their quantities",
             ));
         }
+        let part = ldraw_part_number(&entry.part).ok_or_else(|| {
+            ConfigError::new(
+                file,
+                at("part", i),
+                format!(
+                    "brick {} has the part number {:?}, which is not an LDraw part number",
+                    i + 1,
+                    entry.part
+                ),
+                "write the part's number as LDraw names its file, e.g. \"3001\" (letters, digits, - and _, at most 32)",
+            )
+        })?;
+        if entry.name.chars().any(char::is_control) {
+            return Err(ConfigError::new(
+                file,
+                at("name", i),
+                format!(
+                    "brick {}'s name {:?} holds a control character",
+                    i + 1,
+                    entry.name
+                ),
+                "write the name on one line, without tabs or other control characters",
+            ));
+        }
         types.push(BrickType {
             width,
             height: h,
             length,
             split_probability: entry.split_probability,
-            part: entry.part,
+            part,
             name: entry.name,
         });
     }

@@ -181,12 +181,12 @@ impl Diagnosis {
     fn stands_note(&self) -> String {
         match &self.stability {
             Some(s) => format!(
-                " that stands on {} (its most loaded knob at {:.0}% of its clutch)",
+                " that stands on {} (its most loaded knob uses {} of its clutch)",
                 match s.support {
                     crate::config::Support::Table => "a table",
                     crate::config::Support::Baseplate => "a baseplate",
                 },
-                s.max_utilisation.unwrap_or(0.0) * 100.0
+                s.exactness.percent(s.max_utilisation.unwrap_or(0.0))
             ),
             None => String::new(),
         }

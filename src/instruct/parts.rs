@@ -57,11 +57,14 @@ pub fn part_counts(
         .collect()
 }
 
+/// A CSV field, on one line (control characters become spaces), quoted
+/// where it holds a comma or a quote.
 fn csv_field(s: &str) -> String {
-    if s.contains([',', '"', '\n']) {
+    let s = crate::ldraw_format::one_line(s);
+    if s.contains([',', '"']) {
         format!("\"{}\"", s.replace('"', "\"\""))
     } else {
-        s.to_string()
+        s
     }
 }
 
@@ -83,8 +86,11 @@ pub fn to_csv(parts: &[PartCount]) -> String {
     out
 }
 
+/// XML character data: escaped, on one line (control characters, which
+/// XML 1.0 forbids, become spaces).
 fn xml_text(s: &str) -> String {
-    s.replace('&', "&amp;")
+    crate::ldraw_format::one_line(s)
+        .replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
 }

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 pub enum MeshError {
     /// The file cannot be opened.
-    #[error("{path}: cannot open: {reason}\n  fix: check the path")]
+    #[error("{path}: the file {reason}\n  fix: check the path; give a regular mesh file")]
     Open {
         /// The file.
         path: PathBuf,

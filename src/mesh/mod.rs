@@ -8,6 +8,7 @@ mod mtl;
 mod obj;
 mod obj_writer;
 mod ply;
+mod references;
 pub mod shapes;
 mod stl;
 mod surface;
@@ -21,12 +22,16 @@ pub use gltf::load_gltf;
 pub use obj::load_obj;
 pub use obj_writer::{ObjFiles, to_obj, to_obj_with_materials};
 pub use ply::load_ply;
+pub use references::{OutsideFolder, References};
 pub use stl::load_stl;
 pub use surface::{Material, Rgb8, Texture, to_rgb8};
 pub use texture::{TextureError, load_texture};
 pub use up_axis::to_y_up;
 
 use glam::DVec3;
+
+/// The largest mesh file (or glTF buffer) read.
+pub(crate) const MAX_FILE_BYTES: u64 = 2 << 30;
 
 /// A triangle soup with what its surface looks like (materials, texture
 /// coordinates, vertex colours), kept for painting the voxels.

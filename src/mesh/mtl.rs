@@ -20,23 +20,8 @@ pub struct MtlMaterial {
 
 /// Reads `path`; the error is a warning's text naming the file.
 pub fn read_mtl(path: &Path) -> Result<(Vec<MtlMaterial>, Vec<String>), String> {
-    let meta = std::fs::metadata(path)
-        .map_err(|e| format!("{}: cannot read the material file: {e}", path.display()))?;
-    if !meta.is_file() {
-        return Err(format!(
-            "{}: the material file is not a regular file",
-            path.display()
-        ));
-    }
-    if meta.len() > MAX_MTL_BYTES {
-        return Err(format!(
-            "{}: the material file is {} bytes, over the limit of {MAX_MTL_BYTES}",
-            path.display(),
-            meta.len()
-        ));
-    }
-    let bytes = std::fs::read(path)
-        .map_err(|e| format!("{}: cannot read the material file: {e}", path.display()))?;
+    let bytes = crate::bounded_file::read_bounded(path, MAX_MTL_BYTES)
+        .map_err(|e| format!("{}: the material file {e}", path.display()))?;
     let dir = path.parent().unwrap_or(Path::new(""));
     Ok(parse_mtl(&String::from_utf8_lossy(&bytes), dir, path))
 }

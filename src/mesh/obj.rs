@@ -3,23 +3,30 @@
 //! vertex colours (`v x y z r g b`).
 
 use super::mtl::{MtlMaterial, read_mtl};
-use super::{Material, MeshError, Texture, TriangleMesh, load_texture};
+use super::{Material, MeshError, References, Texture, TriangleMesh, load_texture};
 use glam::DVec3;
 use std::cell::RefCell;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-/// Loads every object and group of the OBJ, or only those named `object`.
-pub fn load_obj(path: &Path, object: Option<&str>) -> Result<TriangleMesh, MeshError> {
+/// Loads every object and group of the OBJ, or only those named `object`;
+/// its material file and textures are read where `references` allows.
+pub fn load_obj(
+    path: &Path,
+    object: Option<&str>,
+    references: References,
+) -> Result<TriangleMesh, MeshError> {
     if path.is_dir() {
         return Err(MeshError::Directory { path: path.into() });
     }
     // Read the bytes ourselves so that a missing file and a parse error are
     // told apart, and materials resolve relative to the OBJ.
-    let bytes = std::fs::read(path).map_err(|e| MeshError::Open {
-        path: path.into(),
-        reason: e.to_string(),
+    let bytes = crate::bounded_file::read_bounded(path, super::MAX_FILE_BYTES).map_err(|e| {
+        MeshError::Open {
+            path: path.into(),
+            reason: e.to_string(),
+        }
     })?;
     let options = tobj::LoadOptions {
         triangulate: true,
@@ -32,7 +39,11 @@ pub fn load_obj(path: &Path, object: Option<&str>) -> Result<TriangleMesh, MeshE
     let read = RefCell::new(Vec::<MtlMaterial>::new());
     let warnings = RefCell::new(Vec::<String>::new());
     let (models, _) = tobj::load_obj_buf(&mut bytes.as_slice(), &options, |mtl| {
-        let found = match read_mtl(&dir.join(mtl)) {
+        let found = match references
+            .resolve(&dir, Path::new(mtl))
+            .map_err(|e| format!("{}: the material file {e}", path.display()))
+            .and_then(|p| read_mtl(&p))
+        {
             Ok((found, w)) => {
                 warnings.borrow_mut().extend(w);
                 found
@@ -65,7 +76,7 @@ pub fn load_obj(path: &Path, object: Option<&str>) -> Result<TriangleMesh, MeshE
         reason: e.to_string(),
     })?;
     let mut warnings = warnings.into_inner();
-    let materials = load_textures(read.into_inner(), &mut warnings);
+    let materials = load_textures(read.into_inner(), &dir, references, &mut warnings);
 
     let mut positions = Vec::new();
     let mut triangles = Vec::new();
@@ -135,19 +146,32 @@ pub fn load_obj(path: &Path, object: Option<&str>) -> Result<TriangleMesh, MeshE
 
 /// Turns the MTL materials into the mesh's, decoding each texture once; a
 /// texture that cannot be used is a warning, and its material keeps `Kd`.
-fn load_textures(read: Vec<MtlMaterial>, warnings: &mut Vec<String>) -> Vec<Material> {
+fn load_textures(
+    read: Vec<MtlMaterial>,
+    dir: &Path,
+    references: References,
+    warnings: &mut Vec<String>,
+) -> Vec<Material> {
     let mut decoded: HashMap<PathBuf, Option<Arc<Texture>>> = HashMap::new();
     read.into_iter()
         .map(|m| {
             let texture = m.texture.and_then(|path| {
                 decoded
                     .entry(path.clone())
-                    .or_insert_with(|| match load_texture(&path) {
-                        Ok(t) => Some(Arc::new(t)),
-                        Err(e) => {
-                            warnings
-                                .push(format!("{e}; material `{}` keeps its Kd colour", m.name));
-                            None
+                    .or_insert_with(|| {
+                        match references
+                            .check(dir, path.clone())
+                            .map_err(|e| e.to_string())
+                            .and_then(|p| load_texture(&p).map_err(|e| e.to_string()))
+                        {
+                            Ok(t) => Some(Arc::new(t)),
+                            Err(e) => {
+                                warnings.push(format!(
+                                    "{e}; material `{}` keeps its Kd colour",
+                                    m.name
+                                ));
+                                None
+                            }
                         }
                     })
                     .clone()

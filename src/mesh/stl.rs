@@ -23,7 +23,7 @@ pub fn load_stl(path: &Path, bytes: &[u8]) -> Result<TriangleMesh, MeshError> {
             format!("{} bytes: a binary STL has an 84-byte header", bytes.len()),
         ));
     }
-    let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as u64;
+    let n = facet_count(bytes).unwrap_or(0);
     let need = 84 + 50 * n;
     if (bytes.len() as u64) < need {
         return Err(MeshError::parse(
@@ -54,16 +54,31 @@ pub fn load_stl(path: &Path, bytes: &[u8]) -> Result<TriangleMesh, MeshError> {
 /// Whether the length is exactly what a binary header's facet count says
 /// (binary files that start with "solid" exist).
 fn binary_length_matches(bytes: &[u8]) -> bool {
-    bytes.len() >= 84 && {
-        let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as u64;
-        84 + 50 * n == bytes.len() as u64
-    }
+    facet_count(bytes).is_some_and(|n| 84 + 50 * n == bytes.len() as u64)
+}
+
+/// The facet count of a binary header, where the file is long enough to
+/// have one.
+fn facet_count(bytes: &[u8]) -> Option<u64> {
+    let b = bytes.get(80..84)?;
+    Some(u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as u64)
 }
 
 /// ASCII STL: every `vertex x y z`, three to a facet.
 fn load_ascii(path: &Path, bytes: &[u8]) -> Result<TriangleMesh, MeshError> {
-    let text = std::str::from_utf8(bytes)
-        .map_err(|e| MeshError::parse(path, "STL", format!("not UTF-8 text: {e}")))?;
+    let text = std::str::from_utf8(bytes).map_err(|e| {
+        // A binary file whose header happens to start with "solid" and
+        // whose length is off: say what its header counts.
+        let reason = match facet_count(bytes) {
+            Some(n) => format!(
+                "it starts with \"solid\" but is not text ({e}); read as binary, its header counts {n} facets ({} bytes) where the file has {} bytes",
+                84 + 50 * n,
+                bytes.len()
+            ),
+            None => format!("not UTF-8 text: {e}"),
+        };
+        MeshError::parse(path, "STL", reason)
+    })?;
     let mut positions = Vec::new();
     let mut words = text.split_ascii_whitespace();
     while let Some(word) = words.next() {

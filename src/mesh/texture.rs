@@ -50,51 +50,83 @@ pub enum TextureError {
     },
 }
 
-/// Reads and decodes the texture at `path`.
+/// Reads and decodes the texture at `path`; its format comes from the
+/// extension first (TGA has no magic number to guess it by), then from
+/// the content.
 pub fn load_texture(path: &Path) -> Result<Texture, TextureError> {
-    let meta = std::fs::metadata(path).map_err(|e| TextureError::Read {
-        path: path.into(),
-        reason: e.to_string(),
-    })?;
-    if !meta.is_file() {
-        return Err(TextureError::NotAFile { path: path.into() });
-    }
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(TextureError::TooLarge {
+    use crate::bounded_file::{BoundedReadError, read_bounded};
+    let bytes = read_bounded(path, MAX_FILE_BYTES).map_err(|e| match e {
+        BoundedReadError::Directory | BoundedReadError::NotRegular => {
+            TextureError::NotAFile { path: path.into() }
+        }
+        BoundedReadError::TooLarge { bytes, limit } => TextureError::TooLarge {
             path: path.into(),
-            bytes: meta.len(),
-            limit: MAX_FILE_BYTES,
-        });
-    }
-    let bytes = std::fs::read(path).map_err(|e| TextureError::Read {
-        path: path.into(),
-        reason: e.to_string(),
+            bytes,
+            limit,
+        },
+        BoundedReadError::Io(e) => TextureError::Read {
+            path: path.into(),
+            reason: e.to_string(),
+        },
     })?;
-    decode_texture(&bytes).map_err(|reason| TextureError::Decode {
+    let named = image::ImageFormat::from_path(path).ok();
+    decode_texture(&bytes, named).map_err(|reason| TextureError::Decode {
         path: path.into(),
         reason,
     })
 }
 
-/// Decodes an image held in memory (any format `image` was built with).
-pub(crate) fn decode_texture(bytes: &[u8]) -> Result<Texture, String> {
-    let mut reader = image::ImageReader::new(Cursor::new(bytes))
-        .with_guessed_format()
-        .map_err(|e| e.to_string())?;
-    let mut limits = image::Limits::default();
-    limits.max_image_width = Some(MAX_SIDE);
-    limits.max_image_height = Some(MAX_SIDE);
-    limits.max_alloc = Some(MAX_DECODE_BYTES);
-    reader.limits(limits);
-    let image = reader.decode().map_err(|e| e.to_string())?.to_rgb8();
-    let (width, height) = image.dimensions();
-    if width == 0 || height == 0 {
-        return Err("the image has no pixels".into());
+/// The most pixels a texture may decode to (4096 x 4096): colours are
+/// sampled per voxel, so a larger map adds time and memory, not colour.
+const MAX_PIXELS: u64 = 1 << 24;
+
+/// Decodes an image held in memory: as `named` where that format reads
+/// it, else as the content says (any format `image` was built with). The
+/// size is checked from the header before any pixel is decoded.
+pub(crate) fn decode_texture(
+    bytes: &[u8],
+    named: Option<image::ImageFormat>,
+) -> Result<Texture, String> {
+    let reader = |format: Option<image::ImageFormat>| -> Result<_, String> {
+        let mut reader = image::ImageReader::new(Cursor::new(bytes));
+        match format {
+            Some(f) => reader.set_format(f),
+            None => reader = reader.with_guessed_format().map_err(|e| e.to_string())?,
+        }
+        let mut limits = image::Limits::default();
+        limits.max_image_width = Some(MAX_SIDE);
+        limits.max_image_height = Some(MAX_SIDE);
+        limits.max_alloc = Some(MAX_DECODE_BYTES);
+        reader.limits(limits);
+        Ok(reader)
+    };
+    let decode = |format: Option<image::ImageFormat>| -> Result<Texture, String> {
+        let (width, height) = reader(format)?
+            .into_dimensions()
+            .map_err(|e| e.to_string())?;
+        if width as u64 * height as u64 > MAX_PIXELS {
+            return Err(format!(
+                "the image is {width} x {height} pixels, over the limit of {MAX_PIXELS} pixels (4096 x 4096); scale it down"
+            ));
+        }
+        let image = reader(format)?
+            .decode()
+            .map_err(|e| e.to_string())?
+            .to_rgb8();
+        let (width, height) = image.dimensions();
+        if width == 0 || height == 0 {
+            return Err("the image has no pixels".into());
+        }
+        let pixels = image.pixels().map(|p| p.0).collect();
+        Ok(Texture {
+            width,
+            height,
+            pixels,
+        })
+    };
+    match named {
+        Some(format) => decode(Some(format))
+            .or_else(|by_name| decode(None).map_err(|_| format!("as {format:?}: {by_name}"))),
+        None => decode(None),
     }
-    let pixels = image.pixels().map(|p| p.0).collect();
-    Ok(Texture {
-        width,
-        height,
-        pixels,
-    })
 }

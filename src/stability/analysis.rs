@@ -4,24 +4,13 @@
 
 use super::body::{Body, PLATES_PER_BRICK};
 use super::contact::{Below, Contacts, contacts};
-use super::forces::{Solution, SolverFailed, solve};
+use super::forces::{Exactness, Solution, SolverFailed, over_capacity, solve};
 use super::tipping::Balance;
 use crate::config::Physics;
 use crate::config::Support;
 use crate::union_find::UnionFind;
 use glam::IVec3;
 use serde::Serialize;
-
-/// A share of capacity this close above 1 still stands: the solver's
-/// tolerance, not a margin.
-const TOLERANCE: f64 = 1e-6;
-
-/// Whether a share of a contact point's clutch is more than it holds (past
-/// the solver's tolerance): the one test the verdict, the repairs, the
-/// heat maps and the overlay share.
-pub fn over_capacity(share: f64) -> bool {
-    share > 1.0 + TOLERANCE
-}
 
 /// Where two bodies (or a body and the baseplate) hold each other by
 /// their knobs.
@@ -65,6 +54,10 @@ pub struct Analysis {
     /// parts cannot be held, that of the rest on its own; `None` when no
     /// part can be held.
     pub max_utilisation: Option<f64>,
+    /// Whether the shares are the optimum's or a certificate's (then each
+    /// is at most what the forces that prove it stands need, and the
+    /// optimum may be less).
+    pub exactness: Exactness,
     /// Each body's largest share over its joints (0 for one that only
     /// rests), in the order of the bodies.
     pub utilisation: Vec<f64>,
@@ -92,27 +85,34 @@ impl Analysis {
     }
 }
 
-/// Analyses `bodies` standing on `support`.
+/// Analyses `bodies` standing on `support`, to a certificate or to the
+/// optimum (`exactness`); a verdict that it does not stand is always the
+/// optimum's.
 pub fn analyze(
     bodies: &[Body],
     support: Support,
     physics: &Physics,
+    exactness: Exactness,
 ) -> Result<Analysis, SolverFailed> {
     let contacts = contacts(bodies);
     let (labels, pieces) = pieces(bodies.len(), &contacts);
     let solution = if bodies.is_empty() {
-        Solution::Held { shares: Vec::new() }
+        Solution::Held {
+            shares: Vec::new(),
+            exactness: Exactness::Optimum,
+        }
     } else {
-        solve(bodies, &contacts, support, physics)?
+        solve(bodies, &contacts, support, physics, exactness)?
     };
     Ok(match solution {
-        Solution::Held { shares } => {
+        Solution::Held { shares, exactness } => {
             let joints = joints(&contacts, &shares, support);
             let max = joints.first().map_or(0.0, |j| j.utilisation);
             Analysis {
                 pieces,
                 stands: !over_capacity(max),
                 max_utilisation: Some(max),
+                exactness,
                 utilisation: body_shares(bodies.len(), &joints),
                 joints,
                 unheld: Vec::new(),
@@ -120,11 +120,13 @@ pub fn analyze(
         }
         Solution::Unheld { bodies: lacking } => {
             let unheld = unheld(bodies, &lacking, &labels, support, physics.plate_height());
-            let (max_utilisation, joints) = rest_without(bodies, &unheld, support, physics)?;
+            let (max_utilisation, joints, exactness) =
+                rest_without(bodies, &unheld, support, physics, exactness)?;
             Analysis {
                 pieces,
                 stands: false,
                 max_utilisation,
+                exactness,
                 utilisation: body_shares(bodies.len(), &joints),
                 joints,
                 unheld,
@@ -145,15 +147,16 @@ fn body_shares(n: usize, joints: &[Joint]) -> Vec<f64> {
 }
 
 /// The largest share and the joints of the pieces that can be held, on
-/// their own: what the rest of a sculpture needs once the parts nothing
-/// holds are taken away. `None` when nothing is left or the rest cannot
-/// be held either.
+/// their own, and how exact they are: what the rest of a sculpture needs
+/// once the parts nothing holds are taken away. `None` when nothing is
+/// left or the rest cannot be held either.
 fn rest_without(
     bodies: &[Body],
     unheld: &[Unheld],
     support: Support,
     physics: &Physics,
-) -> Result<(Option<f64>, Vec<Joint>), SolverFailed> {
+    exactness: Exactness,
+) -> Result<(Option<f64>, Vec<Joint>, Exactness), SolverFailed> {
     let mut dropped = vec![false; bodies.len()];
     for u in unheld {
         for &i in &u.piece {
@@ -162,12 +165,14 @@ fn rest_without(
     }
     let kept: Vec<usize> = (0..bodies.len()).filter(|&i| !dropped[i]).collect();
     if kept.is_empty() || kept.len() == bodies.len() {
-        return Ok((None, Vec::new()));
+        return Ok((None, Vec::new(), Exactness::Optimum));
     }
     let rest: Vec<Body> = kept.iter().map(|&i| bodies[i]).collect();
     let contacts = contacts(&rest);
-    let Solution::Held { shares } = solve(&rest, &contacts, support, physics)? else {
-        return Ok((None, Vec::new()));
+    let Solution::Held { shares, exactness } =
+        solve(&rest, &contacts, support, physics, exactness)?
+    else {
+        return Ok((None, Vec::new(), Exactness::Optimum));
     };
     let joints: Vec<Joint> = joints(&contacts, &shares, support)
         .into_iter()
@@ -177,7 +182,11 @@ fn rest_without(
             ..j
         })
         .collect();
-    Ok((Some(joints.first().map_or(0.0, |j| j.utilisation)), joints))
+    Ok((
+        Some(joints.first().map_or(0.0, |j| j.utilisation)),
+        joints,
+        exactness,
+    ))
 }
 
 /// Components over the knob joints between bodies.

@@ -9,6 +9,12 @@ use glam::{DVec3, IVec3};
 /// Plates in the height of one brick, and of one layer of a layout.
 pub const PLATES_PER_BRICK: i32 = 3;
 
+/// What a force does to a body: force along x, y and z and torque about
+/// the x and z axes through its centre. Torque about the vertical involves
+/// only horizontal forces, which nothing but the contacts themselves exert,
+/// so the force model keeps no row for it.
+pub(crate) type Wrench = [f64; 5];
+
 /// A rigid box: `min` is its lowest corner, `size` its extent (x and z in
 /// studs, y in plates).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -36,6 +42,19 @@ impl Body {
     pub fn centre(&self, plate_height: f64) -> DVec3 {
         let c = self.min.as_dvec3() + self.size.as_dvec3() / 2.0;
         DVec3::new(c.x, c.y * plate_height, c.z)
+    }
+
+    /// The wrench of `force` acting at `at` (stud pitches, y scaled by
+    /// `plate_height`).
+    pub(crate) fn wrench(&self, plate_height: f64, at: DVec3, force: DVec3) -> Wrench {
+        let r = at - self.centre(plate_height);
+        [
+            force.x,
+            force.y,
+            force.z,
+            r.y * force.z - r.z * force.y,
+            r.x * force.y - r.y * force.x,
+        ]
     }
 
     /// The (x, z) studs of its footprint.

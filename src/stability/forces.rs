@@ -24,7 +24,8 @@
 //! (`JointPresses::share`): the least pull its points need to carry the
 //! force and moments the solution gives the joint.
 
-use super::body::Body;
+use super::body::{Body, Wrench};
+use super::certificate::{Forces, JointLoad, SidePress, TableLoad, certify};
 use super::contact::{Below, Contacts, KnobJoint, Side};
 use super::tipping::convex_hull;
 use crate::config::{Physics, Support};
@@ -41,22 +42,35 @@ use glam::{DVec2, DVec3};
 const FOUR_POINTS: [(f64, f64); 4] = [(0.0, -0.25), (-0.25, 0.0), (0.0, 0.25), (0.25, 0.0)];
 const THREE_POINTS: [(f64, f64); 3] = [(0.125, -0.125), (-0.25, 0.0), (0.125, 0.125)];
 
-/// Rows per body: force along x, y, z and torque about x and z. Torque
-/// about the vertical axis involves only horizontal forces, which nothing
-/// but the contacts themselves exert.
-const ROWS_PER_BODY: usize = 5;
+/// Rows per body: one per entry of its `Wrench`.
+const ROWS_PER_BODY: usize = std::mem::size_of::<Wrench>() / std::mem::size_of::<f64>();
 
 /// The solver's tolerances (relative): a share of capacity to a millionth
 /// is all a verdict needs, and each tenfold costs about a third more time.
 const TOLERANCE: f64 = 1e-6;
+
+/// The most interior-point steps a full solve takes: far more than the
+/// 19 to 27 the shared models need.
+const MAX_STEPS: u32 = 200;
+
+/// Whether a share of a contact point's clutch is more than it holds (past
+/// the solver's tolerance, which is no margin): the one test the verdict,
+/// the certificate, the repairs, the heat maps and the overlay share.
+pub fn over_capacity(share: f64) -> bool {
+    share > 1.0 + TOLERANCE
+}
 
 /// The solved forces.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Solution {
     /// Every body balances. `shares` is, for each joint of
     /// `Contacts::joints`, the share of a contact point's capacity its
-    /// most pulled point needs (0 on a table's ground).
-    Held { shares: Vec<f64> },
+    /// most pulled point needs (0 on a table's ground): the optimum's, or
+    /// a certificate's where `exactness` is `Bound`.
+    Held {
+        shares: Vec<f64>,
+        exactness: Exactness,
+    },
     /// No forces balance every body: these bodies (indices) still need
     /// force or torque that no contact can give.
     Unheld { bodies: Vec<usize> },
@@ -106,13 +120,10 @@ struct Bodies<'a> {
 impl Bodies<'_> {
     /// Adds `var` as a force along `dir` at `point` on body `i`.
     fn push(&self, p: &mut Program, i: usize, var: usize, point: DVec3, dir: DVec3) {
-        let r = point - self.bodies[i].centre(self.plate_height);
-        let row = i * ROWS_PER_BODY;
-        p.coef(row, var, dir.x);
-        p.coef(row + 1, var, dir.y);
-        p.coef(row + 2, var, dir.z);
-        p.coef(row + 3, var, r.y * dir.z - r.z * dir.y);
-        p.coef(row + 4, var, r.x * dir.y - r.y * dir.x);
+        let wrench = self.bodies[i].wrench(self.plate_height, point, dir);
+        for (k, c) in wrench.into_iter().enumerate() {
+            p.coef(i * ROWS_PER_BODY + k, var, c);
+        }
     }
 
     /// A force on `upper` and its opposite on what is below.
@@ -124,45 +135,57 @@ impl Bodies<'_> {
     }
 }
 
-/// A knob joint's presses: the corners of its contact points' hull, each
-/// with its press variable, and the points' count and centre.
+/// A knob joint's variables: the corners of its contact points' hull,
+/// each with its press variable, the horizontal pair, and where it acts.
 struct JointPresses {
+    below: Below,
+    upper: usize,
     corners: Vec<(DVec2, usize)>,
+    horizontal: [usize; 2],
     points: f64,
     centre: DVec2,
+    plane: f64,
 }
 
 impl JointPresses {
-    /// The least share `t` of the joint's points' capacity that carries the
-    /// force and moments the solution `x` (largest share `largest`) gives
-    /// the joint: `t = largest` does, as the solution's own pulls, and the
-    /// presses allow less by how far their resultant lies inside the hull.
-    /// With `P` the presses' sum, `N` the points and `g_e` an edge's
-    /// distance function (positive inside), the joint's resultant with
-    /// pulls `t` at every point lies in the presses' cone while
-    /// `t ≥ largest − P / N` and
-    /// `t ≥ largest − Σ_c w_c g_e(c) / (N g_e(centre))` for every edge.
-    fn share(&self, x: &[f64], largest: f64) -> f64 {
-        let press = |v: usize| x[v].max(0.0);
-        let total: f64 = self.corners.iter().map(|&(_, v)| press(v)).sum();
-        let mut slack = total / self.points;
-        let k = self.corners.len();
-        for e in 0..k {
-            let (a, b) = (self.corners[e].0, self.corners[(e + 1) % k].0);
-            let inside = |q: DVec2| (b - a).perp_dot(q - a);
-            let depth = inside(self.centre);
-            if depth <= 0.0 {
-                continue;
-            }
-            let moment: f64 = self
-                .corners
-                .iter()
-                .map(|&(c, v)| press(v) * inside(c))
-                .sum();
-            slack = slack.min(moment / (self.points * depth));
+    /// What the solution `x` (largest share `largest`) has the joint carry:
+    /// every point pulling `largest`, the presses at the corners.
+    fn load(&self, x: &[f64], largest: f64) -> JointLoad {
+        let mut vertical = -largest * self.points * DVec3::new(1.0, self.centre.x, self.centre.y);
+        for &(c, v) in &self.corners {
+            vertical += x[v].max(0.0) * DVec3::new(1.0, c.x, c.y);
         }
-        (largest - slack).max(0.0)
+        JointLoad {
+            below: self.below,
+            upper: self.upper,
+            plane: self.plane,
+            points: self.points,
+            centre: self.centre,
+            hull: self.corners.iter().map(|&(c, _)| c).collect(),
+            vertical,
+            horizontal: DVec2::new(x[self.horizontal[0]], x[self.horizontal[1]]),
+        }
     }
+}
+
+/// A body on the table: its footprint, its four corner presses and its
+/// hold from sliding.
+struct TableVars {
+    body: usize,
+    lo: DVec2,
+    hi: DVec2,
+    corners: [(DVec2, usize); 4],
+    hold: [usize; 2],
+}
+
+/// A side press variable: `high` pressed along `dir` at `at`, `low` the
+/// other way.
+struct SideVar {
+    low: usize,
+    high: usize,
+    at: DVec3,
+    dir: DVec3,
+    var: usize,
 }
 
 /// The forces of one knob joint, per the module's note: every point may
@@ -197,36 +220,50 @@ fn joint_forces(p: &mut Program, b: &Bodies, joint: &KnobJoint, largest: usize) 
     let centre = points.iter().sum::<DVec2>() / n;
     let r = at(centre);
     b.pair(p, joint.below, joint.upper, largest, r, -DVec3::Y * n);
-    for dir in [DVec3::X, DVec3::Z] {
+    let horizontal = [DVec3::X, DVec3::Z].map(|dir| {
         let v = p.var(false);
         b.pair(p, joint.below, joint.upper, v, r, dir);
-    }
+        v
+    });
     JointPresses {
+        below: joint.below,
+        upper: joint.upper,
         corners,
+        horizontal,
         points: n,
         centre,
+        plane: y,
     }
 }
 
 /// A body on a table: the table presses up anywhere under its footprint
 /// (the corners span it) and holds it from sliding.
-fn table_forces(p: &mut Program, b: &Bodies, i: usize) {
+fn table_forces(p: &mut Program, b: &Bodies, i: usize) -> TableVars {
     let body = b.bodies[i];
     let (lo, hi) = (body.min.as_dvec3(), body.max().as_dvec3());
-    for (x, z) in [(lo.x, lo.z), (hi.x, lo.z), (lo.x, hi.z), (hi.x, hi.z)] {
+    let corners = [(lo.x, lo.z), (hi.x, lo.z), (lo.x, hi.z), (hi.x, hi.z)].map(|(x, z)| {
         let press = p.var(true);
         b.push(p, i, press, DVec3::new(x, 0.0, z), DVec3::Y);
-    }
+        (DVec2::new(x, z), press)
+    });
     let centre = DVec3::new((lo.x + hi.x) / 2.0, 0.0, (lo.z + hi.z) / 2.0);
-    for dir in [DVec3::X, DVec3::Z] {
+    let hold = [DVec3::X, DVec3::Z].map(|dir| {
         let v = p.var(false);
         b.push(p, i, v, centre, dir);
+        v
+    });
+    TableVars {
+        body: i,
+        lo: DVec2::new(lo.x, lo.z),
+        hi: DVec2::new(hi.x, hi.z),
+        corners,
+        hold,
     }
 }
 
 /// Side faces press, never pull, anywhere in the hull of the middles of
 /// the columns two bodies share.
-fn side_forces(p: &mut Program, b: &Bodies, contacts: &Contacts) {
+fn side_forces(p: &mut Program, b: &Bodies, contacts: &Contacts) -> Vec<SideVar> {
     // Each pair of faces, in the order its first column comes, with the
     // middles of its columns in (across, y).
     let mut faces: Vec<(&Side, Vec<DVec2>)> = Vec::new();
@@ -242,6 +279,7 @@ fn side_forces(p: &mut Program, b: &Bodies, contacts: &Contacts) {
         });
         faces[i].1.push(point);
     }
+    let mut vars = Vec::new();
     for (s, points) in faces {
         let mut dir = DVec3::ZERO;
         dir[s.axis] = 1.0;
@@ -253,137 +291,301 @@ fn side_forces(p: &mut Program, b: &Bodies, contacts: &Contacts) {
             let press = p.var(true);
             b.push(p, s.high, press, at, dir);
             b.push(p, s.low, press, at, -dir);
+            vars.push(SideVar {
+                low: s.low,
+                high: s.high,
+                at,
+                dir,
+                var: press,
+            });
+        }
+    }
+    vars
+}
+
+/// How far `solve` goes for a sculpture that stands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Exactness {
+    /// A certificate is enough: shares are those of forces that provably
+    /// hold every body, at most the reported share of any knob's clutch,
+    /// and the optimum is solved only where no certificate is found.
+    #[default]
+    Bound,
+    /// The least largest share: the program solved to its optimum.
+    Optimum,
+}
+
+impl Exactness {
+    /// A share of a knob's clutch as a person reads it: "at most 53%" for
+    /// a certificate's, "53%" for the optimum's.
+    pub fn percent(self, share: f64) -> String {
+        match self {
+            Exactness::Bound => format!("at most {:.0}%", share * 100.0),
+            Exactness::Optimum => format!("{:.0}%", share * 100.0),
         }
     }
 }
 
+/// Interior-point steps whose iterate the certificate repairs: the study
+/// in docs/stability.md certified every shared model at 32 and 64 after 3
+/// to 5, and each step costs as much as any other.
+const CERTIFY_STEPS: u32 = 5;
+
 /// Solves for the forces that hold `bodies` with the least largest share
-/// of a contact point's capacity; where none hold them, finds the bodies
-/// that no contact can hold.
+/// of a contact point's capacity (or, with `Exactness::Bound`, forces a
+/// certificate proves hold them); where none hold them, finds the bodies
+/// that no contact can hold. A sculpture is said not to stand only by the
+/// program's optimum.
 pub fn solve(
     bodies: &[Body],
     contacts: &Contacts,
     support: Support,
     physics: &Physics,
+    exactness: Exactness,
 ) -> Result<Solution, SolverFailed> {
-    match solve_with(bodies, contacts, support, physics, false)? {
-        Some(solution) => Ok(solution),
-        None => solve_with(bodies, contacts, support, physics, true)?
-            .ok_or_else(|| SolverFailed("the relaxed program has no solution".into())),
+    let program = Built::new(bodies, contacts, support, physics, false);
+    if exactness == Exactness::Bound
+        && let Some(x) = program.iterate(CERTIFY_STEPS)?
+        && let Some(c) = certify(
+            bodies,
+            program.forces(&x),
+            physics.plate_height(),
+            physics.capacity_grams(),
+        )
+        && !over_capacity(c.bound)
+    {
+        let mut certified = c.shares.into_iter();
+        return Ok(Solution::Held {
+            shares: program
+                .joints
+                .iter()
+                .map(|j| j.as_ref().map_or(0.0, |_| certified.next().unwrap_or(0.0)))
+                .collect(),
+            exactness: Exactness::Bound,
+        });
     }
+    if let Some(solution) = program.optimum()? {
+        return Ok(solution);
+    }
+    Built::new(bodies, contacts, support, physics, true)
+        .optimum()?
+        .ok_or_else(|| SolverFailed("the relaxed program has no solution".into()))
 }
 
-/// One program: `relaxed` lets every vertical and rotational equilibrium
-/// row miss by a slack the objective minimizes instead (and lifts the
-/// capacity: `largest` costs nothing), which names the bodies that cannot
-/// be held. `None`: the exact program is infeasible.
-fn solve_with(
-    bodies: &[Body],
-    contacts: &Contacts,
-    support: Support,
-    physics: &Physics,
+/// One program, ready for the solver, and where each force's variables
+/// are: `relaxed` lets every vertical and rotational equilibrium row miss
+/// by a slack the objective minimizes instead (and lifts the capacity:
+/// `largest` costs nothing), which names the bodies that cannot be held.
+struct Built {
+    a: CscMatrix<f64>,
+    q: Vec<f64>,
+    rhs: Vec<f64>,
+    eq_rows: usize,
     relaxed: bool,
-) -> Result<Option<Solution>, SolverFailed> {
-    let capacity = physics.capacity_grams();
-    let b = Bodies {
-        bodies,
-        plate_height: physics.plate_height(),
-    };
-    let mut p = Program::default();
-    let largest = p.var(true);
-    if !relaxed {
-        p.objective.push((largest, 1.0));
-    }
-    let mut presses: Vec<Option<JointPresses>> = Vec::with_capacity(contacts.joints.len());
-    let mut on_table = vec![false; bodies.len()];
-    for joint in &contacts.joints {
-        if joint.below == Below::Ground && support == Support::Table {
-            if !on_table[joint.upper] {
-                on_table[joint.upper] = true;
-                table_forces(&mut p, &b, joint.upper);
-            }
-            presses.push(None);
-            continue;
+    largest: usize,
+    /// Per joint of `Contacts::joints`; `None` for a table's ground.
+    joints: Vec<Option<JointPresses>>,
+    tables: Vec<TableVars>,
+    sides: Vec<SideVar>,
+    /// Each slack's body and variable.
+    slacks: Vec<(usize, usize)>,
+    /// Each body's weight over a contact point's capacity.
+    weights: Vec<f64>,
+}
+
+impl Built {
+    fn new(
+        bodies: &[Body],
+        contacts: &Contacts,
+        support: Support,
+        physics: &Physics,
+        relaxed: bool,
+    ) -> Self {
+        let capacity = physics.capacity_grams();
+        let b = Bodies {
+            bodies,
+            plate_height: physics.plate_height(),
+        };
+        let mut p = Program::default();
+        let largest = p.var(true);
+        if !relaxed {
+            p.objective.push((largest, 1.0));
         }
-        presses.push(Some(joint_forces(&mut p, &b, joint, largest)));
-    }
-    side_forces(&mut p, &b, contacts);
-    let eq_rows = bodies.len() * ROWS_PER_BODY;
-    let mut slacks = Vec::new();
-    if relaxed {
-        for i in 0..bodies.len() {
-            for k in [1, 3, 4] {
-                let row = i * ROWS_PER_BODY + k;
-                for sign in [1.0, -1.0] {
-                    let v = p.var(true);
-                    p.coef(row, v, sign);
-                    p.objective.push((v, 1.0));
-                    slacks.push((i, v));
+        let mut joints = Vec::with_capacity(contacts.joints.len());
+        let mut tables = Vec::new();
+        let mut on_table = vec![false; bodies.len()];
+        for joint in &contacts.joints {
+            if joint.below == Below::Ground && support == Support::Table {
+                if !on_table[joint.upper] {
+                    on_table[joint.upper] = true;
+                    tables.push(table_forces(&mut p, &b, joint.upper));
+                }
+                joints.push(None);
+                continue;
+            }
+            joints.push(Some(joint_forces(&mut p, &b, joint, largest)));
+        }
+        let sides = side_forces(&mut p, &b, contacts);
+        let eq_rows = bodies.len() * ROWS_PER_BODY;
+        let mut slacks = Vec::new();
+        if relaxed {
+            for i in 0..bodies.len() {
+                for k in [1, 3, 4] {
+                    let row = i * ROWS_PER_BODY + k;
+                    for sign in [1.0, -1.0] {
+                        let v = p.var(true);
+                        p.coef(row, v, sign);
+                        p.objective.push((v, 1.0));
+                        slacks.push((i, v));
+                    }
                 }
             }
         }
+        // Rows: equilibrium (= weight), then −x ≤ 0 for each non-negative
+        // variable.
+        let weights: Vec<f64> = bodies.iter().map(|b| b.grams / capacity).collect();
+        let mut rhs = vec![0.0; eq_rows];
+        for (i, w) in weights.iter().enumerate() {
+            rhs[i * ROWS_PER_BODY + 1] = *w;
+        }
+        let mut row = eq_rows;
+        for v in std::mem::take(&mut p.nonneg) {
+            p.coef(row, v, -1.0);
+            row += 1;
+        }
+        rhs.resize(row, 0.0);
+        let mut q = vec![0.0; p.vars];
+        for &(v, c) in &p.objective {
+            q[v] += c;
+        }
+        let a = CscMatrix::new_from_triplets(row, p.vars, p.rows, p.cols, p.vals);
+        Built {
+            a,
+            q,
+            rhs,
+            eq_rows,
+            relaxed,
+            largest,
+            joints,
+            tables,
+            sides,
+            slacks,
+            weights,
+        }
     }
-    // Rows: equilibrium (= weight), then −x ≤ 0 for each non-negative
-    // variable.
-    let mut rhs = vec![0.0; eq_rows];
-    for (i, body) in bodies.iter().enumerate() {
-        rhs[i * ROWS_PER_BODY + 1] = body.grams / capacity;
+
+    /// Runs the interior-point method for at most `steps` iterations: its
+    /// status and last iterate.
+    fn run(&self, steps: u32) -> Result<(SolverStatus, Vec<f64>), SolverFailed> {
+        let n = self.q.len();
+        let rows = self.rhs.len();
+        let zero_p = CscMatrix::<f64>::zeros((n, n));
+        let cones = [
+            ZeroConeT(self.eq_rows),
+            NonnegativeConeT(rows - self.eq_rows),
+        ];
+        // Iterative refinement costs more than it gives at these tolerances.
+        let settings = DefaultSettingsBuilder::default()
+            .verbose(false)
+            .max_iter(steps)
+            .tol_gap_abs(TOLERANCE)
+            .tol_gap_rel(TOLERANCE)
+            .tol_feas(TOLERANCE)
+            .iterative_refinement_enable(false)
+            .build()
+            .map_err(|e| SolverFailed(e.to_string()))?;
+        let mut solver = DefaultSolver::new(&zero_p, &self.q, &self.a, &self.rhs, &cones, settings)
+            .map_err(|e| SolverFailed(format!("{e:?}")))?;
+        solver.solve();
+        Ok((
+            solver.solution.status,
+            std::mem::take(&mut solver.solution.x),
+        ))
     }
-    let mut row = eq_rows;
-    for v in std::mem::take(&mut p.nonneg) {
-        p.coef(row, v, -1.0);
-        row += 1;
+
+    /// The iterate after `steps` steps, for a certificate; `None` where the
+    /// method already found the program infeasible.
+    fn iterate(&self, steps: u32) -> Result<Option<Vec<f64>>, SolverFailed> {
+        let (status, x) = self.run(steps)?;
+        Ok(match status {
+            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => None,
+            _ if x.iter().all(|v| v.is_finite()) => Some(x),
+            _ => None,
+        })
     }
-    rhs.resize(row, 0.0);
-    let n = p.vars;
-    let mut q = vec![0.0; n];
-    for &(v, c) in &p.objective {
-        q[v] += c;
-    }
-    let a = CscMatrix::new_from_triplets(row, n, p.rows, p.cols, p.vals);
-    let zero_p = CscMatrix::<f64>::zeros((n, n));
-    let cones = [ZeroConeT(eq_rows), NonnegativeConeT(row - eq_rows)];
-    // Iterative refinement costs more than it gives at these tolerances.
-    let settings = DefaultSettingsBuilder::default()
-        .verbose(false)
-        .max_iter(200)
-        .tol_gap_abs(TOLERANCE)
-        .tol_gap_rel(TOLERANCE)
-        .tol_feas(TOLERANCE)
-        .iterative_refinement_enable(false)
-        .build()
-        .map_err(|e| SolverFailed(e.to_string()))?;
-    let mut solver = DefaultSolver::new(&zero_p, &q, &a, &rhs, &cones, settings)
-        .map_err(|e| SolverFailed(format!("{e:?}")))?;
-    solver.solve();
-    let x = &solver.solution.x;
-    match solver.solution.status {
-        SolverStatus::Solved | SolverStatus::AlmostSolved if relaxed => {
-            // A body is unheld when it needs more than a thousandth of its
-            // own weight (or its weight times a stud of torque).
-            let mut missing = vec![0.0; bodies.len()];
-            for &(i, v) in &slacks {
-                missing[i] += x[v].max(0.0);
+
+    /// The program's optimum; `None`: the exact program is infeasible.
+    fn optimum(&self) -> Result<Option<Solution>, SolverFailed> {
+        let (status, x) = self.run(MAX_STEPS)?;
+        match status {
+            SolverStatus::Solved | SolverStatus::AlmostSolved if self.relaxed => {
+                // A body is unheld when it needs more than a thousandth of
+                // its own weight (or its weight times a stud of torque).
+                let mut missing = vec![0.0; self.weights.len()];
+                for &(i, v) in &self.slacks {
+                    missing[i] += x[v].max(0.0);
+                }
+                Ok(Some(Solution::Unheld {
+                    bodies: (0..self.weights.len())
+                        .filter(|&i| missing[i] > 1e-3 * self.weights[i])
+                        .collect(),
+                }))
             }
-            Ok(Some(Solution::Unheld {
-                bodies: (0..bodies.len())
-                    .filter(|&i| missing[i] > 1e-3 * bodies[i].grams / capacity)
-                    .collect(),
-            }))
+            SolverStatus::Solved | SolverStatus::AlmostSolved => {
+                let u = x[self.largest].max(0.0);
+                Ok(Some(Solution::Held {
+                    shares: self
+                        .joints
+                        .iter()
+                        .map(|j| j.as_ref().map_or(0.0, |j| j.load(&x, u).share()))
+                        .collect(),
+                    exactness: Exactness::Optimum,
+                }))
+            }
+            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible
+                if !self.relaxed =>
+            {
+                Ok(None)
+            }
+            status => Err(SolverFailed(format!("{status:?}"))),
         }
-        SolverStatus::Solved | SolverStatus::AlmostSolved => {
-            let u = x[largest].max(0.0);
-            Ok(Some(Solution::Held {
-                shares: presses
-                    .iter()
-                    .map(|j| j.as_ref().map_or(0.0, |j| j.share(x, u)))
-                    .collect(),
-            }))
+    }
+
+    /// The forces the solution `x` gives, for the certificate.
+    fn forces(&self, x: &[f64]) -> Forces {
+        let u = x[self.largest].max(0.0);
+        Forces {
+            joints: self.joints.iter().flatten().map(|j| j.load(x, u)).collect(),
+            tables: self
+                .tables
+                .iter()
+                .map(|t| {
+                    let mut vertical = DVec3::ZERO;
+                    for &(c, v) in &t.corners {
+                        vertical += x[v].max(0.0) * DVec3::new(1.0, c.x, c.y);
+                    }
+                    TableLoad {
+                        body: t.body,
+                        lo: t.lo,
+                        hi: t.hi,
+                        vertical,
+                        horizontal: DVec2::new(x[t.hold[0]], x[t.hold[1]]),
+                    }
+                })
+                .collect(),
+            sides: self
+                .sides
+                .iter()
+                .map(|s| SidePress {
+                    low: s.low,
+                    high: s.high,
+                    at: s.at,
+                    dir: s.dir,
+                    press: x[s.var],
+                })
+                .collect(),
         }
-        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible if !relaxed => {
-            Ok(None)
-        }
-        status => Err(SolverFailed(format!("{status:?}"))),
     }
 }
 
@@ -391,53 +593,145 @@ fn solve_with(
 mod tests {
     use super::*;
 
-    /// One knob under a 1-wide brick: its four contact points, the hull's
-    /// corners in hull order, press `k` in `x[k]`.
-    fn one_knob() -> JointPresses {
+    /// One knob under a 1-wide brick, its four points pulling `u` and
+    /// pressed by `w` at the given corners of their hull.
+    fn one_knob(u: f64, presses: &[(DVec2, f64)]) -> JointLoad {
         let points: Vec<DVec2> = FOUR_POINTS
             .iter()
             .map(|&(dx, dz)| DVec2::new(0.5 + dx, 0.5 + dz))
             .collect();
-        let corners = convex_hull(points).into_iter().zip(0..).collect();
-        JointPresses {
-            corners,
+        let hull = convex_hull(points);
+        let mut vertical = -4.0 * u * DVec3::new(1.0, 0.5, 0.5);
+        for &(q, w) in presses {
+            assert!(hull.contains(&q), "a corner");
+            vertical += w * DVec3::new(1.0, q.x, q.y);
+        }
+        JointLoad {
+            below: Below::Ground,
+            upper: 0,
+            plane: 0.0,
             points: 4.0,
             centre: DVec2::splat(0.5),
+            hull,
+            vertical,
+            horizontal: DVec2::ZERO,
         }
-    }
-
-    fn presses_at(joint: &JointPresses, at: &[(DVec2, f64)]) -> Vec<f64> {
-        let mut x = vec![0.0; joint.corners.len()];
-        for &(q, w) in at {
-            let (_, v) = joint
-                .corners
-                .iter()
-                .find(|(c, _)| *c == q)
-                .expect("a corner");
-            x[*v] = w;
-        }
-        x
     }
 
     #[test]
     fn a_joints_share_is_the_least_pull_its_force_and_moment_need() {
-        let joint = one_knob();
         let u = 0.4;
+        let corners = one_knob(0.0, &[]).hull;
         // Presses of u at every point balance the pulls of u: nothing is
         // carried, no share is needed.
-        let even: Vec<(DVec2, f64)> = joint.corners.iter().map(|&(c, _)| (c, u)).collect();
-        assert!(joint.share(&presses_at(&joint, &even), u).abs() < 1e-12);
+        let even: Vec<(DVec2, f64)> = corners.iter().map(|&c| (c, u)).collect();
+        assert!(one_knob(u, &even).share().abs() < 1e-12);
         // No press: a pull of 4u at the centre, u at each point.
-        assert!((joint.share(&[0.0; 4], u) - u).abs() < 1e-12);
+        assert!((one_knob(u, &[]).share() - u).abs() < 1e-12);
         // Presses of 0.3 at two opposite points: the resultant is a pull of
         // 4u − 0.6 = 1.0 at the centre, shared by four points: 0.25 each.
         let (a, c) = (DVec2::new(0.5, 0.25), DVec2::new(0.5, 0.75));
-        let x = presses_at(&joint, &[(a, 0.3), (c, 0.3)]);
-        assert!((joint.share(&x, u) - 0.25).abs() < 1e-12);
+        assert!((one_knob(u, &[(a, 0.3), (c, 0.3)]).share() - 0.25).abs() < 1e-12);
         // A press of 2u at one point: it presses u there and pulls u at
         // the others, and the opposite point's pull cannot be moved onto
         // the pressed one, so the share stays u.
-        let x = presses_at(&joint, &[(DVec2::new(0.75, 0.5), 2.0 * u)]);
-        assert!((joint.share(&x, u) - u).abs() < 1e-12);
+        let x = one_knob(u, &[(DVec2::new(0.75, 0.5), 2.0 * u)]);
+        assert!((x.share() - u).abs() < 1e-12);
+        // The same joint's hull the other way round needs the same pull.
+        let mut reversed = x.clone();
+        reversed.hull.reverse();
+        assert!((reversed.share() - u).abs() < 1e-12);
+    }
+
+    /// Random heaps of bricks on a few layers, each kept only where it
+    /// overlaps nothing and stands on a brick below (or on the ground).
+    fn random_heap(rng: &mut impl rand::RngExt, bricks: usize) -> Vec<Body> {
+        const SIZES: [(i32, i32); 7] = [(1, 1), (1, 2), (2, 1), (2, 2), (2, 4), (4, 2), (1, 4)];
+        let mut cells = std::collections::HashSet::new();
+        let mut bodies = Vec::new();
+        for _ in 0..bricks * 4 {
+            if bodies.len() == bricks {
+                break;
+            }
+            let (sx, sz) = SIZES[rng.random_range(0..SIZES.len())];
+            let min = glam::IVec3::new(
+                rng.random_range(0..6),
+                rng.random_range(0..4) * 3,
+                rng.random_range(0..6),
+            );
+            let body = Body {
+                min,
+                size: glam::IVec3::new(sx, 3, sz),
+                grams: 0.4 * (sx * sz) as f64,
+            };
+            let own: Vec<(i32, i32, i32)> = body.footprint().map(|(x, z)| (x, min.y, z)).collect();
+            let on_something =
+                min.y == 0 || own.iter().any(|&(x, y, z)| cells.contains(&(x, y - 3, z)));
+            if on_something && own.iter().all(|c| !cells.contains(c)) {
+                cells.extend(own);
+                bodies.push(body);
+            }
+        }
+        bodies
+    }
+
+    /// StableLego's stair of `bricks` 2x4 bricks, each two studs further
+    /// out than the one below.
+    fn stair(bricks: i32) -> Vec<Body> {
+        (0..bricks)
+            .map(|k| Body {
+                min: glam::IVec3::new(2 * k, 3 * k, 0),
+                size: glam::IVec3::new(4, 3, 2),
+                grams: 2.16,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_repair_balances_every_body_and_bounds_the_optimum() {
+        use rand::SeedableRng;
+        let physics = Physics::stablelego();
+        let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(3);
+        let mut cases: Vec<(Vec<Body>, Support)> = vec![
+            (stair(19), Support::Baseplate),
+            (stair(12), Support::Baseplate),
+        ];
+        for k in 0..60 {
+            let support = if k % 2 == 0 {
+                Support::Table
+            } else {
+                Support::Baseplate
+            };
+            cases.push((random_heap(&mut rng, 6 + k % 20), support));
+        }
+        let mut certified = 0;
+        for (bodies, support) in &cases {
+            let contacts = super::super::contact::contacts(bodies);
+            let program = Built::new(bodies, &contacts, *support, &physics, false);
+            for steps in [1, 3, 5, 12] {
+                let Some(x) = program.iterate(steps).unwrap() else {
+                    continue;
+                };
+                let Some(c) = certify(
+                    bodies,
+                    program.forces(&x),
+                    physics.plate_height(),
+                    physics.capacity_grams(),
+                ) else {
+                    continue;
+                };
+                certified += 1;
+                assert!(c.residual < 1e-9, "{steps} steps: residual {}", c.residual);
+                // Forces that hold every body need at least the optimum.
+                match program.optimum().unwrap() {
+                    Some(Solution::Held { shares, .. }) => {
+                        let optimum = shares.iter().copied().fold(0.0, f64::max);
+                        assert!(c.bound >= optimum - 1e-5, "{} < {optimum}", c.bound);
+                    }
+                    other => panic!("certified at {} but the program says {other:?}", c.bound),
+                }
+            }
+        }
+        assert!(certified > cases.len(), "only {certified} certificates");
     }
 }

@@ -2,8 +2,8 @@
 //! with submodels) made of basic bricks and plates, and the layout JSON
 //! `build -o OUT.json` writes; and the heat map it writes back as LDraw.
 
-use super::analysis::over_capacity;
 use super::body::{Body, PLATES_PER_BRICK};
+use super::forces::over_capacity;
 use crate::config::{BrickLibrary, Physics};
 use crate::ldraw_format;
 use bevy::platform::collections::{HashMap, HashSet};
@@ -15,6 +15,12 @@ const LDU_PER_STUD: f64 = ldraw_format::LDU_PER_STUD as f64;
 const LDU_PER_PLATE: f64 = ldraw_format::LDU_PER_PLATE as f64;
 /// Submodels nested deeper than this are taken for a cycle.
 const MAX_DEPTH: usize = 32;
+/// The largest model file read.
+const MAX_MODEL_BYTES: u64 = 64 << 20;
+/// The most parts a model may place, submodels counted as often as they
+/// are placed: counted before any is placed, so a file of submodels that
+/// each place the next twice is refused at once, not expanded.
+const MAX_PLACEMENTS: u64 = 200_000;
 
 /// A model to analyse: its bodies and the LDraw part of each.
 #[derive(Debug, Clone, PartialEq)]
@@ -74,14 +80,16 @@ pub fn read_model(
     library: &BrickLibrary,
     physics: &Physics,
 ) -> Result<Model, ModelError> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
+    let bytes = crate::bounded_file::read_bounded(path, MAX_MODEL_BYTES).map_err(|e| {
         ModelError::new(
             path,
             None,
-            format!("cannot read the model: {e}"),
-            "check the path; analyze reads .ldr, .mpd and the .json of build -o",
+            format!("the model {e}"),
+            "check the path; analyze reads a regular .ldr, .mpd or the .json of build -o, of at most 64 MiB",
         )
     })?;
+    // LDraw files from older tools are Latin-1; clients read them as such.
+    let text = crate::bounded_file::text_or_latin1(bytes);
     let ext = path
         .extension()
         .and_then(|e| e.to_str())
@@ -151,23 +159,26 @@ fn from_ldraw(
 ) -> Result<Model, ModelError> {
     let mut subs: HashMap<String, Sub> = HashMap::new();
     let mut order: Vec<String> = Vec::new();
-    let mut current = String::new();
+    // The file lines belong to: the unnamed main model until the first
+    // `0 FILE`, none between a `0 NOFILE` and the next `0 FILE`.
+    let mut current = Some(String::new());
     for (n, line) in text.lines().enumerate() {
         let words: Vec<&str> = line.split_whitespace().collect();
         match words.as_slice() {
             ["0", "FILE", ..] => {
-                let name = line.trim_start()[1..].trim_start()[4..].trim();
-                current = normal_name(name);
-                order.push(current.clone());
-                subs.entry(current.clone())
+                let name = normal_name(line.trim_start()[1..].trim_start()[4..].trim());
+                order.push(name.clone());
+                subs.entry(name.clone())
                     .or_insert(Sub { lines: Vec::new() });
+                current = Some(name);
             }
-            ["0", "NOFILE", ..] => current = String::from("\u{0}"),
+            ["0", "NOFILE", ..] => current = None,
             ["1", ..] => {
+                let Some(name) = &current else { continue };
                 if order.is_empty() {
-                    order.push(String::new());
+                    order.push(name.clone());
                 }
-                subs.entry(current.clone())
+                subs.entry(name.clone())
                     .or_insert(Sub { lines: Vec::new() })
                     .lines
                     .push((n + 1, line));
@@ -183,6 +194,23 @@ fn from_ldraw(
             library,
             physics,
         };
+        let mut counted = HashMap::new();
+        let placements = ctx.placements(main, 0, &mut counted)?;
+        if placements > MAX_PLACEMENTS {
+            return Err(ModelError::new(
+                path,
+                None,
+                format!(
+                    "the model places {} parts (submodels counted each time they are placed), over the limit of {MAX_PLACEMENTS}",
+                    if placements == u64::MAX {
+                        "more than 10^19".to_string()
+                    } else {
+                        placements.to_string()
+                    }
+                ),
+                "analyze a model of fewer parts, or check that submodels do not place each other over and over",
+            ));
+        }
         ctx.place(
             main,
             DMat3::IDENTITY,
@@ -215,7 +243,9 @@ impl Ctx<'_> {
         placed: &mut Vec<Placed>,
         parts: &mut Vec<String>,
     ) -> Result<(), ModelError> {
-        let sub = &self.subs[name];
+        let Some(sub) = self.subs.get(name) else {
+            return Ok(());
+        };
         for &(n, line) in &sub.lines {
             let err =
                 |message: String, fix: &str| ModelError::new(self.path, Some(n), message, fix);
@@ -265,7 +295,7 @@ impl Ctx<'_> {
             };
             let (min, size) = box_at(size, turned, here).ok_or_else(|| {
                 err(
-                    format!("the part `{file}` is tilted or mirrored"),
+                    format!("the part `{file}` is tilted, mirrored, scaled or sheared"),
                     "place parts upright, turned by quarter turns about the vertical",
                 )
             })?;
@@ -279,15 +309,63 @@ impl Ctx<'_> {
         }
         Ok(())
     }
+
+    /// How many parts submodel `name` places, its submodels counted each
+    /// time they are placed (saturating), without placing any; `counted`
+    /// remembers each submodel's count.
+    fn placements(
+        &self,
+        name: &str,
+        depth: usize,
+        counted: &mut HashMap<String, u64>,
+    ) -> Result<u64, ModelError> {
+        if let Some(&n) = counted.get(name) {
+            return Ok(n);
+        }
+        let Some(sub) = self.subs.get(name) else {
+            return Ok(0);
+        };
+        let mut total: u64 = 0;
+        for &(n, line) in &sub.lines {
+            let key = normal_name(
+                &line
+                    .split_whitespace()
+                    .skip(14)
+                    .collect::<Vec<_>>()
+                    .join(" "),
+            );
+            let here = if self.subs.contains_key(&key) {
+                if depth >= MAX_DEPTH {
+                    return Err(ModelError::new(
+                        self.path,
+                        Some(n),
+                        format!("submodel `{key}` nests more than {MAX_DEPTH} deep"),
+                        "a submodel must not include itself",
+                    ));
+                }
+                self.placements(&key, depth + 1, counted)?
+            } else {
+                1
+            };
+            total = total.saturating_add(here);
+        }
+        counted.insert(name.to_string(), total);
+        Ok(total)
+    }
 }
 
 /// Where a part of `size` (its frame: length along x, origin at the top
 /// centre, +y down) placed by `rot` and `at` in LDraw units lies: its
 /// lowest corner in studs and plates, not yet on a grid, and its size.
 fn box_at(size: IVec3, rot: DMat3, at: DVec3) -> Option<(DVec3, IVec3)> {
-    let upright = (rot.y_axis - DVec3::Y).length() < 1e-6
-        && rot.x_axis.y.abs() < 1e-6
-        && rot.z_axis.y.abs() < 1e-6
+    // A quarter turn about the vertical: orthonormal (no scale, no shear),
+    // not mirrored, the vertical kept, x taken to ±x or ±z.
+    let orthonormal = (rot.transpose() * rot - DMat3::IDENTITY)
+        .to_cols_array()
+        .iter()
+        .all(|e| e.abs() < 1e-6);
+    let upright = orthonormal
+        && (rot.y_axis - DVec3::Y).length() < 1e-6
         && (rot.determinant() - 1.0).abs() < 1e-6
         && [rot.x_axis.x, rot.x_axis.z]
             .iter()

@@ -6,6 +6,7 @@
 
 mod analysis;
 mod body;
+mod certificate;
 mod contact;
 mod forces;
 pub mod ldraw_model;
@@ -14,9 +15,9 @@ mod stage;
 mod tipping;
 mod verdict;
 
-pub use analysis::{Analysis, Joint, Unheld, analyze, describe_place, over_capacity};
+pub use analysis::{Analysis, Joint, Unheld, analyze, describe_place};
 pub use body::{Body, PLATES_PER_BRICK, bodies_of};
-pub use forces::SolverFailed;
+pub use forces::{Exactness, SolverFailed, over_capacity};
 pub use tipping::Balance;
 pub use verdict::StabilityVerdict;
 

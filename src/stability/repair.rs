@@ -5,8 +5,9 @@
 //! over) its upper brick, and, where the config allows, a column of
 //! support voxels from a part that tips down to the table.
 
-use super::analysis::{Analysis, analyze, over_capacity};
+use super::analysis::{Analysis, analyze};
 use super::body::bodies_of;
+use super::forces::{Exactness, over_capacity};
 use super::tipping::Balance;
 use crate::brick::{Brick, BrickColor, BrickGrid, LayoutIndex, TypeCounts, VoxelColors};
 use crate::config::{BrickLibrary, Physics, Support};
@@ -61,7 +62,7 @@ fn badness(a: &Analysis) -> (usize, f64) {
 pub fn analyze_index(index: &LayoutIndex, input: &RepairInput) -> Option<Analysis> {
     let layout = index.layout();
     let bodies = bodies_of(&layout, input.library, input.physics);
-    analyze(&bodies, input.support, input.physics).ok()
+    analyze(&bodies, input.support, input.physics, Exactness::Bound).ok()
 }
 
 fn pieces(index: &LayoutIndex) -> usize {

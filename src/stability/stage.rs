@@ -2,7 +2,9 @@
 //! a frame while the sculpture does not stand, so a viewer can watch and
 //! step the repairs like connect's rounds.
 
-use super::{Analysis, Repair, RepairInput, RoundOutcome, analyze, bodies_of, repair_round};
+use super::{
+    Analysis, Exactness, Repair, RepairInput, RoundOutcome, analyze, bodies_of, repair_round,
+};
 use crate::brick::{Brick, VoxelColors, sync_world, world_layout};
 use crate::run_state::{
     PipelineFailure, PipelineRequest, PipelineState, RunTimes, VoxelData, not_held, reset,
@@ -113,7 +115,12 @@ fn start_stability(world: &mut World) {
         report.skipped = Some(layout.bricks.len());
     } else if stability.enabled {
         let bodies = bodies_of(&layout, &settings.library, &settings.physics);
-        match analyze(&bodies, stability.support, &settings.physics) {
+        match analyze(
+            &bodies,
+            stability.support,
+            &settings.physics,
+            Exactness::Bound,
+        ) {
             Ok(a) => {
                 report.before = Some(BeforeRepair {
                     stands: a.stands,

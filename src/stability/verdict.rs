@@ -2,7 +2,8 @@
 //! capacity, the joints over it and the weakest ones, and the parts that
 //! cannot be held, for the diagnosis, the report and the LDraw header.
 
-use super::analysis::{Analysis, Joint, Unheld, describe_place, over_capacity};
+use super::analysis::{Analysis, Joint, Unheld, describe_place};
+use super::forces::{Exactness, over_capacity};
 use crate::config::Support;
 use serde::Serialize;
 
@@ -18,6 +19,8 @@ pub struct StabilityVerdict {
     pub stands: bool,
     /// The largest share of a knob's clutch used; `None`: nothing holds it.
     pub max_utilisation: Option<f64>,
+    /// Whether the shares are a certificate's bound or the optimum.
+    pub exactness: Exactness,
     /// Every joint that would need more than its knobs hold.
     pub over_capacity: Vec<Joint>,
     /// The most used joints.
@@ -33,6 +36,7 @@ impl StabilityVerdict {
             support,
             stands: analysis.stands,
             max_utilisation: analysis.max_utilisation,
+            exactness: analysis.exactness,
             over_capacity: analysis
                 .joints
                 .iter()

@@ -4,7 +4,7 @@
 //! skipped.
 
 use super::rebrickable::parse_quantity;
-use super::{InventoryLine, ParsedInventory, position};
+use super::{InventoryLine, LineStarts, ParsedInventory};
 use crate::color::LegoPalette;
 use crate::config::error::ConfigError;
 use std::path::Path;
@@ -14,6 +14,15 @@ pub(super) fn parse(
     text: &str,
     palette: &LegoPalette,
 ) -> Result<ParsedInventory, ConfigError> {
+    if let Some(offset) = nested_past(text, MAX_DEPTH) {
+        return Err(ConfigError::new(
+            path,
+            LineStarts::new(text).position(offset),
+            format!("the elements nest more than {MAX_DEPTH} deep"),
+            "give a BrickLink XML inventory: <INVENTORY> holds <ITEM>s, each holding its fields",
+        ));
+    }
+    let starts = LineStarts::new(text);
     let doc = roxmltree::Document::parse(text).map_err(|e| {
         let p = e.pos();
         ConfigError::new(
@@ -27,7 +36,7 @@ pub(super) fn parse(
     if !root.has_tag_name("INVENTORY") {
         return Err(ConfigError::new(
             path,
-            position(text, root.range().start),
+            starts.position(root.range().start),
             format!(
                 "the root element is <{}>, not <INVENTORY>",
                 root.tag_name().name()
@@ -37,12 +46,12 @@ pub(super) fn parse(
     }
     let mut lines = Vec::new();
     for item in root.children().filter(|n| n.has_tag_name("ITEM")) {
-        let at = position(text, item.range().start);
+        let at = starts.position(item.range().start);
         let child = |name: &str| {
             item.children().find(|c| c.has_tag_name(name)).map(|c| {
                 (
                     c.text().unwrap_or("").trim(),
-                    position(text, c.range().start),
+                    starts.position(c.range().start),
                 )
             })
         };
@@ -108,4 +117,57 @@ pub(super) fn parse(
         lines,
         strict_parts: false,
     })
+}
+
+/// The deepest nesting of elements read: a BrickLink inventory nests 3
+/// deep; the parser recurses, so a file nested 20,000 deep would
+/// overflow the stack.
+const MAX_DEPTH: usize = 64;
+
+/// The byte offset of the first tag that opens an element deeper than
+/// `limit`, found by a scan of the tags alone (comments, CDATA,
+/// declarations and processing instructions skipped); `None` within it.
+fn nested_past(text: &str, limit: usize) -> Option<usize> {
+    let mut depth = 0usize;
+    let mut at = 0;
+    while let Some(found) = text[at..].find('<') {
+        let start = at + found;
+        let rest = &text[start..];
+        let skip_to = |end: &str| rest.find(end).map_or(text.len(), |i| start + i + end.len());
+        at = if rest.starts_with("<!--") {
+            skip_to("-->")
+        } else if rest.starts_with("<![CDATA[") {
+            skip_to("]]>")
+        } else if rest.starts_with("<?") || rest.starts_with("<!") {
+            skip_to(">")
+        } else {
+            let end = skip_to(">");
+            let tag = &text[start..end];
+            if tag.starts_with("</") {
+                depth = depth.saturating_sub(1);
+            } else if !tag.ends_with("/>") {
+                depth += 1;
+                if depth > limit {
+                    return Some(start);
+                }
+            }
+            end
+        };
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nesting_is_measured_by_tags_alone() {
+        let deep = |n: usize| "<a>".repeat(n) + &"</a>".repeat(n);
+        assert_eq!(nested_past(&deep(3), 3), None);
+        assert_eq!(nested_past(&deep(4), 3), Some(9));
+        let flat =
+            "<?xml version=\"1.0\"?><!-- <a><a><a><a> --><I><![CDATA[<a><a><a>]]><B/><B/></I>";
+        assert_eq!(nested_past(flat, 1), None);
+    }
 }

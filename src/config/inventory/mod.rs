@@ -71,6 +71,7 @@ pub(crate) fn resolve(
 ) -> Result<(Stock, Vec<String>), ConfigError> {
     let mut items: Vec<Owned> = Vec::new();
     let mut skipped: Vec<String> = Vec::new();
+    let mut seen = std::collections::HashSet::new();
     for line in parsed.lines {
         let Some(ty) = library.by_part(&line.part) else {
             if parsed.strict_parts {
@@ -82,7 +83,7 @@ pub(crate) fn resolve(
                     format!("use the library's parts: {}", known.join(", ")),
                 ));
             }
-            if !skipped.contains(&line.part) {
+            if seen.insert(line.part.clone()) {
                 skipped.push(line.part);
             }
             continue;
@@ -111,11 +112,7 @@ pub(crate) fn resolve(
     }
     let mut warnings = Vec::new();
     if !skipped.is_empty() {
-        warnings.push(format!(
-            "{}: skipped parts that are not bricks of the library: {}",
-            path.display(),
-            skipped.join(", ")
-        ));
+        warnings.push(skipped_warning(path, &skipped));
     }
     let colors = palette.colors.iter().map(|c| c.code).collect();
     Ok((
@@ -128,10 +125,76 @@ pub(crate) fn resolve(
     ))
 }
 
-/// 1-based (line, column) of byte `offset` in `text`.
-pub(crate) fn position(text: &str, offset: usize) -> (usize, usize) {
-    let before = &text[..offset.min(text.len())];
-    let line = before.matches('\n').count() + 1;
-    let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-    (line, col)
+/// Where each line of a text starts, to turn byte offsets into 1-based
+/// (line, column) positions in logarithmic time, however many items a file
+/// has.
+pub(crate) struct LineStarts<'a> {
+    text: &'a str,
+    starts: Vec<usize>,
+}
+
+impl<'a> LineStarts<'a> {
+    pub fn new(text: &'a str) -> Self {
+        let starts = std::iter::once(0)
+            .chain(text.match_indices('\n').map(|(i, _)| i + 1))
+            .collect();
+        Self { text, starts }
+    }
+
+    /// 1-based (line, column) of byte `offset`.
+    pub fn position(&self, offset: usize) -> (usize, usize) {
+        let offset = offset.min(self.text.len());
+        let line = self.starts.partition_point(|&s| s <= offset);
+        let start = self.starts[line - 1];
+        let col = self
+            .text
+            .get(start..offset)
+            .map_or(0, |l| l.chars().count())
+            + 1;
+        (line, col)
+    }
+}
+
+/// The most skipped parts a warning names; the rest are counted.
+const SKIPPED_NAMED: usize = 20;
+
+/// The warning for parts an inventory names that the library lacks: the
+/// first few by name, then how many more.
+fn skipped_warning(path: &Path, skipped: &[String]) -> String {
+    let named = skipped[..skipped.len().min(SKIPPED_NAMED)].join(", ");
+    let more = match skipped.len().saturating_sub(SKIPPED_NAMED) {
+        0 => String::new(),
+        n => format!(" and {n} more"),
+    };
+    format!(
+        "{}: skipped {} parts that are not bricks of the library: {named}{more}",
+        path.display(),
+        skipped.len()
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn positions_count_lines_and_characters_from_1() {
+        let lines = LineStarts::new("ab\nçd\n\nx");
+        assert_eq!(lines.position(0), (1, 1));
+        assert_eq!(lines.position(1), (1, 2));
+        assert_eq!(lines.position(3), (2, 1));
+        assert_eq!(lines.position(5), (2, 2));
+        assert_eq!(lines.position(7), (3, 1));
+        assert_eq!(lines.position(8), (4, 1));
+        assert_eq!(lines.position(99), (4, 2));
+    }
+
+    #[test]
+    fn a_long_list_of_skipped_parts_is_cut_with_a_count() {
+        let parts: Vec<String> = (0..25).map(|i| format!("p{i}")).collect();
+        let w = skipped_warning(Path::new("i.csv"), &parts);
+        assert!(w.starts_with("i.csv: skipped 25 parts"), "{w}");
+        assert!(w.ends_with("p19 and 5 more"), "{w}");
+        assert!(!w.contains("p20"), "{w}");
+    }
 }

@@ -88,7 +88,7 @@ impl From<GridError> for ReadError {
 #[derive(Debug, thiserror::Error)]
 pub enum VoxelIoError {
     /// The file cannot be read.
-    #[error("{path}: cannot read: {reason}\n  fix: check the path")]
+    #[error("{path}: the file {reason}\n  fix: check the path; give a regular voxel file")]
     Read {
         /// The file.
         path: PathBuf,
@@ -127,6 +127,9 @@ pub enum VoxelIoError {
     },
 }
 
+/// The largest voxel file read.
+const MAX_FILE_BYTES: u64 = 2 << 30;
+
 /// Reads a voxel file; a grid over `max_cells` cells, or over the free
 /// memory, is refused before it is allocated.
 ///
@@ -138,9 +141,11 @@ pub fn read(
     max_cells: u64,
     object: Option<&str>,
 ) -> Result<VoxelModel, VoxelIoError> {
-    let bytes = std::fs::read(path).map_err(|e| VoxelIoError::Read {
-        path: path.into(),
-        reason: e.to_string(),
+    let bytes = crate::bounded_file::read_bounded(path, MAX_FILE_BYTES).map_err(|e| {
+        VoxelIoError::Read {
+            path: path.into(),
+            reason: e.to_string(),
+        }
     })?;
     let parsed = match (format, object) {
         (VoxelFormat::MagicaVoxel, _) => magica::parse(&bytes, max_cells, object),

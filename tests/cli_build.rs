@@ -340,16 +340,36 @@ fn analyze_refuses_what_it_cannot_read_with_exit_1() {
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(err.contains("bad.ldr:1:") && err.contains("fix:"), "{err}");
     // More parts than stability.max_bricks: refused before any solving.
-    let many: String = (0..6001)
+    let config = include_str!("../config/default.ron")
+        .replace("max_bricks: 100000", "max_bricks: 100")
+        .replace(
+            "\"bricks/basic.ron\"",
+            concat!(
+                "\"",
+                env!("CARGO_MANIFEST_DIR"),
+                "/config/bricks/basic.ron\""
+            ),
+        );
+    assert!(
+        config.contains("max_bricks: 100,"),
+        "the default names its limit"
+    );
+    std::fs::write(dir.join("c.ron"), config).unwrap();
+    let many: String = (0..101)
         .map(|i| format!("1 4 {} 0 0 1 0 0 0 1 0 0 0 1 3005.dat\n", 20 * i))
         .collect();
     let big = dir.join("big.ldr");
     std::fs::write(&big, many).unwrap();
-    let o = legolizer(&["analyze", big.to_str().unwrap()]);
+    let o = legolizer(&[
+        "analyze",
+        big.to_str().unwrap(),
+        "--config",
+        dir.join("c.ron").to_str().unwrap(),
+    ]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(
-        err.contains("6001 parts are more than stability.max_bricks (6000)"),
+        err.contains("101 bricks are more than stability.max_bricks (100)"),
         "{err}"
     );
 }

@@ -5,7 +5,9 @@ use super::{CliError, Outcome, Overrides, say};
 use crate::atomic_write::{OutputSet, check_output};
 use crate::config::Support;
 use crate::stability::ldraw_model::{heatmap_ldraw, read_model};
-use crate::stability::{Analysis, Exactness, analyze as analyze_bodies, describe_place};
+use crate::stability::{
+    Analysis, Exactness, analyze as analyze_bodies, describe_place, not_analysed,
+};
 use clap::Args;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -53,15 +55,11 @@ pub(super) fn analyze(args: &AnalyzeArgs) -> Result<Outcome, CliError> {
     let support = args.support.unwrap_or(settings.config.stability.support);
     let start = Instant::now();
     let model = read_model(&args.model, &settings.library, &settings.physics)?;
-    let most = settings.config.stability.max_bricks as usize;
-    if model.bodies.len() > most {
+    if let Some(why) = not_analysed(model.bodies.len(), settings.config.stability.max_bricks) {
         return Err(CliError::file(
             &args.model,
-            format!(
-                "{} parts are more than stability.max_bricks ({most}); the analysis's time grows faster than the parts",
-                model.bodies.len()
-            ),
-            "raise stability.max_bricks in a config and pass it with --config",
+            why.to_string(),
+            "analyze a smaller model, or raise stability.max_bricks in a config passed with --config",
         ));
     }
     let exactness = if args.exact {

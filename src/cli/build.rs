@@ -344,19 +344,19 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, CliError> {
         },
         plan.diagnosis.weak_points.len()
     );
-    if let Some(n) = stability.skipped {
-        say!(
-            "stability: not analysed, {n} bricks are more than stability.max_bricks ({}); raise it in the config to analyse (the time grows faster than the bricks)",
-            settings.config.stability.max_bricks
-        );
+    if let Some(why) = stability.skipped {
+        say!("stability: not analysed, {why}");
     }
     if let Some(a) = &stability.analysis {
         let (hidden, ground) = stability.added_voxels();
         say!(
-            "stability: {}, the most loaded knob uses {} of its clutch{}; {} repairs ({} hidden voxels, {} support voxels to the table)",
+            "stability: {}, {}{}; {} repairs ({} hidden voxels, {} support voxels to the table)",
             if a.stands { "stands" } else { "does not stand" },
             a.max_utilisation
-                .map_or("—".to_string(), |u| a.exactness.percent(u)),
+                .map_or("no forces hold it".to_string(), |u| format!(
+                    "the most loaded knob uses {} of its clutch",
+                    a.exactness.percent(u)
+                )),
             match stability.before {
                 Some(b) if stability.rounds > 0 => format!(
                     " ({} before repair)",

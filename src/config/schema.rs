@@ -362,8 +362,10 @@ pub struct StabilityConfig {
     /// At most this many repair rounds, each one analysis or a few.
     pub max_repairs: u32,
     /// Sculptures of more bricks are not analysed (the verdict says so):
-    /// the program's time grows faster than its size, about 3 s at 4,400
-    /// bricks on two cores.
+    /// with the certificate, the dragon of the corpus (15,554 bricks)
+    /// takes 15 s on two cores, and the time grows faster than the size.
+    /// Below it, the memory guard still refuses a program the free memory
+    /// cannot hold.
     pub max_bricks: u32,
     /// Support voxels below a foot that does not reach the ground, which
     /// add bricks the model does not have (counted in the report).
@@ -380,7 +382,7 @@ impl Default for StabilityConfig {
             support: Support::Table,
             repair: true,
             max_repairs: 20,
-            max_bricks: 6_000,
+            max_bricks: 100_000,
             ground_supports: false,
             physics: None,
         }

@@ -135,7 +135,7 @@ pub fn report_json(r: &ReportInput) -> Value {
         "stability": {
             "verdict": d.stability,
             "before_repair": r.stability.before,
-            "not_analysed_bricks": r.stability.skipped,
+            "not_analysed": r.stability.skipped,
             "repair_rounds": r.stability.rounds,
             "retilings": r.stability.repairs.iter().filter(|x| matches!(x, Repair::Retiled(_))).count(),
             "hidden_voxels_added": r.stability.added_voxels().0,

@@ -19,6 +19,10 @@ use super::contact::Below;
 use glam::{DVec2, DVec3};
 use std::collections::VecDeque;
 
+/// How many times the repair starts again after dropping the side presses
+/// of a body on the table that could not take its lack.
+const MAX_RETRIES: usize = 16;
+
 /// What a knob joint carries, as forces on its upper body (the lower one
 /// gets the opposite).
 #[derive(Debug, Clone, PartialEq)]
@@ -286,7 +290,55 @@ pub(crate) fn certify(
     if order.len() < n {
         return None;
     }
-    let mut have = wrenches(&rows, &forces);
+    // A body on the table that cannot take what it lacks is often one the
+    // iterate presses from the side too hard: its side presses go, and the
+    // repair starts again.
+    let mut tries = 0;
+    let forces = loop {
+        let mut trial = forces.clone();
+        match repair(&rows, &mut trial, &order, &parent, &root) {
+            Ok(()) => break trial,
+            Err(i) if tries < MAX_RETRIES => {
+                tries += 1;
+                let mut dropped = false;
+                for s in &mut forces.sides {
+                    if (s.low == i || s.high == i) && s.press > 0.0 {
+                        s.press = 0.0;
+                        dropped = true;
+                    }
+                }
+                if !dropped {
+                    return None;
+                }
+            }
+            Err(_) => return None,
+        }
+    };
+    let residual = wrenches(&rows, &forces)
+        .iter()
+        .enumerate()
+        .flat_map(|(i, w)| sub(rows.weight(i), *w))
+        .fold(0.0f64, |m, d| m.max(d.abs()));
+    let shares: Vec<f64> = forces.joints.iter().map(JointLoad::share).collect();
+    let bound = shares.iter().copied().fold(0.0, f64::max);
+    Some(Certificate {
+        shares,
+        bound,
+        residual,
+    })
+}
+
+/// Hands each body's lack to its parent joint, leaves first, or to the
+/// table for a root on it. `Err(i)`: body `i` on the table would be
+/// pulled down or pressed outside its footprint.
+fn repair(
+    rows: &Rows,
+    forces: &mut Forces,
+    order: &[usize],
+    parent: &[Option<usize>],
+    root: &[Option<Root>],
+) -> Result<(), usize> {
+    let mut have = wrenches(rows, forces);
     for &i in order.iter().rev() {
         let need = sub(rows.weight(i), have[i]);
         if need.iter().all(|&d| d == 0.0) {
@@ -300,7 +352,7 @@ pub(crate) fn certify(
                 table.vertical += v;
                 table.horizontal += h;
                 if !table.holds() {
-                    return None;
+                    return Err(i);
                 }
                 add(&mut have[i], need, 1.0);
                 continue;
@@ -331,18 +383,7 @@ pub(crate) fn certify(
             );
         }
     }
-    let residual = wrenches(&rows, &forces)
-        .iter()
-        .enumerate()
-        .flat_map(|(i, w)| sub(rows.weight(i), *w))
-        .fold(0.0f64, |m, d| m.max(d.abs()));
-    let shares: Vec<f64> = forces.joints.iter().map(JointLoad::share).collect();
-    let bound = shares.iter().copied().fold(0.0, f64::max);
-    Some(Certificate {
-        shares,
-        bound,
-        residual,
-    })
+    Ok(())
 }
 
 /// What holds a root body: the table (its load's index) or a baseplate

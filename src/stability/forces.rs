@@ -327,10 +327,18 @@ impl Exactness {
     }
 }
 
-/// Interior-point steps whose iterate the certificate repairs: the study
-/// in docs/stability.md certified every shared model at 32 and 64 after 3
-/// to 5, and each step costs as much as any other.
-const CERTIFY_STEPS: u32 = 5;
+/// Interior-point steps whose iterate the certificate repairs, tried in
+/// turn while a certificate is over capacity, by the sculpture's size:
+/// the method's start (ordering and factorizing its system) costs as much
+/// as 7 steps at 18,000 bricks, so each try costs that again. 5 steps
+/// certify every shared model at 32 and 64 (the bunny at 64 at most 20%,
+/// its optimum 6.9%); larger sculptures need more: the dragon of the
+/// corpus (15,554 bricks) is at most 143% after 5 steps, 39% after 8 and
+/// 25% after 12, the bunny at 128 (18,354) 554% after 5, 129% after 10
+/// and 71% after 15 (its optimum 44%).
+fn certify_steps(bodies: usize) -> &'static [u32] {
+    if bodies <= 8_000 { &[5, 14] } else { &[14] }
+}
 
 /// Solves for the forces that hold `bodies` with the least largest share
 /// of a contact point's capacity (or, with `Exactness::Bound`, forces a
@@ -345,25 +353,31 @@ pub fn solve(
     exactness: Exactness,
 ) -> Result<Solution, SolverFailed> {
     let program = Built::new(bodies, contacts, support, physics, false);
-    if exactness == Exactness::Bound
-        && let Some(x) = program.iterate(CERTIFY_STEPS)?
-        && let Some(c) = certify(
-            bodies,
-            program.forces(&x),
-            physics.plate_height(),
-            physics.capacity_grams(),
-        )
-        && !over_capacity(c.bound)
-    {
-        let mut certified = c.shares.into_iter();
-        return Ok(Solution::Held {
-            shares: program
-                .joints
-                .iter()
-                .map(|j| j.as_ref().map_or(0.0, |_| certified.next().unwrap_or(0.0)))
-                .collect(),
-            exactness: Exactness::Bound,
-        });
+    if exactness == Exactness::Bound {
+        for &steps in certify_steps(bodies.len()) {
+            let Some(x) = program.iterate(steps)? else {
+                break;
+            };
+            let Some(c) = certify(
+                bodies,
+                program.forces(&x),
+                physics.plate_height(),
+                physics.capacity_grams(),
+            ) else {
+                break;
+            };
+            if !over_capacity(c.bound) {
+                let mut certified = c.shares.into_iter();
+                return Ok(Solution::Held {
+                    shares: program
+                        .joints
+                        .iter()
+                        .map(|j| j.as_ref().map_or(0.0, |_| certified.next().unwrap_or(0.0)))
+                        .collect(),
+                    exactness: Exactness::Bound,
+                });
+            }
+        }
     }
     if let Some(solution) = program.optimum()? {
         return Ok(solution);

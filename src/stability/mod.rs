@@ -11,6 +11,7 @@ mod contact;
 mod forces;
 pub mod ldraw_model;
 mod repair;
+mod size_guard;
 mod stage;
 mod tipping;
 mod verdict;
@@ -18,6 +19,7 @@ mod verdict;
 pub use analysis::{Analysis, Joint, Unheld, analyze, describe_place};
 pub use body::{Body, PLATES_PER_BRICK, bodies_of};
 pub use forces::{Exactness, SolverFailed, over_capacity};
+pub use size_guard::{NotAnalysed, not_analysed};
 pub use tipping::Balance;
 pub use verdict::StabilityVerdict;
 

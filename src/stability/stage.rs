@@ -3,7 +3,8 @@
 //! step the repairs like connect's rounds.
 
 use super::{
-    Analysis, Exactness, Repair, RepairInput, RoundOutcome, analyze, bodies_of, repair_round,
+    Analysis, Exactness, NotAnalysed, Repair, RepairInput, RoundOutcome, analyze, bodies_of,
+    not_analysed, repair_round,
 };
 use crate::brick::{Brick, VoxelColors, sync_world, world_layout};
 use crate::run_state::{
@@ -36,9 +37,9 @@ pub struct StabilityReport {
     pub before: Option<BeforeRepair>,
     /// The repairs kept, in order.
     pub repairs: Vec<Repair>,
-    /// Not analysed: the sculpture has more bricks than
-    /// `stability.max_bricks` (this many).
-    pub skipped: Option<usize>,
+    /// Not analysed, and why: more bricks than `stability.max_bricks`,
+    /// or more than the free memory holds the program of.
+    pub skipped: Option<NotAnalysed>,
     /// Repair rounds run (kept or not).
     pub rounds: usize,
 }
@@ -111,8 +112,9 @@ fn start_stability(world: &mut World) {
     world.insert_resource(RepairWork::default());
     let mut report = StabilityReport::default();
     let layout = world_layout(world).layout();
-    if stability.enabled && layout.bricks.len() > stability.max_bricks as usize {
-        report.skipped = Some(layout.bricks.len());
+    let skipped = not_analysed(layout.bricks.len(), stability.max_bricks);
+    if stability.enabled && skipped.is_some() {
+        report.skipped = skipped;
     } else if stability.enabled {
         let bodies = bodies_of(&layout, &settings.library, &settings.physics);
         match analyze(

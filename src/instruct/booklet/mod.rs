@@ -18,7 +18,7 @@ use crate::brick::{Brick, BrickColor, Layout};
 use crate::color::LegoPalette;
 use crate::config::BrickLibrary;
 use glam::{IVec3, UVec3, Vec2};
-use painter::{MAX_BRICKS, draw_ids};
+use painter::{IdCanvas, IdImage, MAX_BRICKS, draw_ids};
 use picture::{Look, compose};
 use std::collections::BTreeMap;
 use thiserror::Error;
@@ -45,6 +45,9 @@ const MAX_STUD_PX: f32 = 36.0;
 const PART_STUD_PX: f32 = 16.0;
 /// Blank pixels around a picture.
 const MARGIN: f32 = 6.0;
+/// Steps of the model coloured and encoded together, one batch over the
+/// cores.
+const COMPOSE_BATCH: usize = 16;
 
 /// One kind of part in one colour, with its picture.
 #[derive(Debug, Clone)]
@@ -159,11 +162,15 @@ pub fn make_booklet(
         built[a].extend(&new);
         jobs.push((s, built[a].clone(), new));
     }
-    let pictures = parallel_map(&jobs, |(_, drawn, new)| {
-        let mut is_new = vec![false; layout.bricks.len()];
-        for &i in new {
-            is_new[i] = true;
-        }
+    // The model's own steps go onto one canvas a view, each brick drawn
+    // once; a subassembly's steps (few bricks) are drawn whole, in parallel.
+    let mut pictures: Vec<Option<Picture>> = vec![None; jobs.len()];
+    let subs: Vec<&(usize, Vec<usize>, Vec<usize>)> = jobs
+        .iter()
+        .filter(|(s, _, _)| order.steps[*s].assembly != 0)
+        .collect();
+    let drawn_whole = parallel_map(&subs, |(_, drawn, new)| {
+        let is_new = marks(layout.bricks.len(), new);
         let view = frame.best_view(layout, drawn, &is_new);
         frame.draw(
             layout,
@@ -176,6 +183,39 @@ pub fn make_booklet(
             },
         )
     });
+    for ((s, _, _), picture) in subs.into_iter().zip(drawn_whole) {
+        pictures[*s] = Some(picture);
+    }
+    let mut canvases = frame.canvases(layout);
+    let mut pending: Vec<(usize, u8, IdImage)> = Vec::new();
+    let main_steps: Vec<&(usize, Vec<usize>, Vec<usize>)> = jobs
+        .iter()
+        .filter(|(s, _, _)| order.steps[*s].assembly == 0)
+        .collect();
+    for (k, (s, _, new)) in main_steps.iter().enumerate() {
+        let is_new = marks(layout.bricks.len(), new);
+        std::thread::scope(|scope| {
+            for canvas in canvases.iter_mut() {
+                scope.spawn(|| canvas.add(layout, new));
+            }
+        });
+        let view = best_of(canvases.iter().map(|c| new_pixels(c.raw(), &is_new)));
+        pending.push((*s, view, canvases[view as usize].image()));
+        // Pictures are coloured and encoded a batch at a time, in parallel.
+        if pending.len() == COMPOSE_BATCH || k + 1 == main_steps.len() {
+            let composed = parallel_map(&pending, |(s, view, ids)| {
+                let new = &jobs[*s].2;
+                let is_new = marks(layout.bricks.len(), new);
+                frame.compose_step(layout, *view, ids, new, |i| colors[i], &is_new)
+            });
+            for ((s, _, _), picture) in pending.drain(..).zip(composed) {
+                pictures[s] = Some(picture);
+            }
+        }
+    }
+    let pictures = pictures
+        .into_iter()
+        .map(|p| p.expect("every step is drawn"));
     let below: std::collections::HashSet<usize> = order.placed_below.iter().copied().collect();
     let pages = jobs
         .into_iter()
@@ -286,27 +326,35 @@ impl Frame {
     /// The view that shows the most pixels of the new bricks (the first of
     /// equals).
     fn best_view(&self, layout: &Layout, drawn: &[usize], is_new: &[bool]) -> u8 {
-        (0..4u8)
-            .map(|v| {
-                let ids = draw_ids(
-                    layout,
-                    drawn,
-                    &self.views[v as usize],
-                    self.width,
-                    self.height,
-                );
-                let shown = ids
-                    .raw()
-                    .iter()
-                    .filter(|&&id| painter::decode(id).is_some_and(|(b, _)| is_new[b]))
-                    .count();
-                (v, shown)
-            })
-            .fold(
-                (0, 0),
-                |best, (v, n)| if n > best.1 { (v, n) } else { best },
+        best_of(self.views.iter().map(|v| {
+            new_pixels(
+                draw_ids(layout, drawn, v, self.width, self.height).raw(),
+                is_new,
             )
-            .0
+        }))
+    }
+
+    /// An empty canvas for each view.
+    fn canvases(&self, layout: &Layout) -> [IdCanvas; 4] {
+        std::array::from_fn(|v| IdCanvas::new(layout, self.views[v], self.width, self.height))
+    }
+
+    /// A step's picture from what its view shows (`ids`): the new bricks
+    /// full and outlined, the rest faded.
+    fn compose_step(
+        &self,
+        layout: &Layout,
+        view: u8,
+        ids: &IdImage,
+        new: &[usize],
+        color: impl Fn(usize) -> [u8; 3],
+        is_new: &[bool],
+    ) -> Picture {
+        let projection = self.views[view as usize];
+        let mask = draw_ids(layout, new, &projection, self.width, self.height);
+        compose(ids, Some(&mask), projection, color, |i| {
+            if is_new[i] { Look::Full } else { Look::Dimmed }
+        })
     }
 
     /// The bricks `drawn` in view `view`, the rim of `new` (a subset)
@@ -325,6 +373,34 @@ impl Frame {
         let mask = new.map(|n| draw_ids(layout, n, &projection, self.width, self.height));
         compose(&ids, mask.as_ref(), projection, color, look)
     }
+}
+
+/// The pixels of `ids` that show a new brick.
+fn new_pixels(ids: &[u32], is_new: &[bool]) -> usize {
+    ids.iter()
+        .filter(|&&id| painter::decode(id).is_some_and(|(b, _)| is_new[b]))
+        .count()
+}
+
+/// Which view (in order) shows the most pixels of the new bricks, the
+/// first of equals.
+fn best_of(new_pixels: impl Iterator<Item = usize>) -> u8 {
+    new_pixels
+        .enumerate()
+        .fold(
+            (0, 0),
+            |best, (v, n)| if n > best.1 { (v as u8, n) } else { best },
+        )
+        .0
+}
+
+/// A flag per brick of a layout of `bricks`, set for those in `set`.
+fn marks(bricks: usize, set: &[usize]) -> Vec<bool> {
+    let mut marked = vec![false; bricks];
+    for &i in set {
+        marked[i] = true;
+    }
+    marked
 }
 
 /// A part alone, long side across, at the parts' common scale.

@@ -2,16 +2,16 @@
 //! pixel of a picture shows.
 //!
 //! Bricks are cut into their voxels and each voxel's outer faces (top, +x,
-//! +z after the view's turn) and studs are filled back to front by tiny-skia
-//! into a pixmap whose colour is the surface's id. Voxels of one grid are
-//! translates of one box, and a ray towards the reader passes through
-//! voxels whose coordinates only grow, so drawing in order of x + y + z is a
-//! correct painter's order.
+//! +z after the view's turn) and studs are rasterized by tiny-skia and kept
+//! where they come later in painter's order than what a pixel shows. Voxels
+//! of one grid are translates of one box, and a ray towards the reader
+//! passes through voxels whose coordinates only grow, so the order of
+//! x + y + z is a correct painter's order.
 
 use super::projection::Projection;
 use crate::brick::Layout;
 use glam::{IVec3, UVec3, Vec2, Vec3};
-use tiny_skia::{BlendMode, FillRule, Paint, PathBuilder, Pixmap, Rect, Transform};
+use tiny_skia::{FillRule, Mask, Path, PathBuilder, Rect, Transform};
 
 /// The part of a brick a pixel shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -72,7 +72,7 @@ fn encode(brick: usize, surface: Surface) -> u32 {
     ((brick as u32) << 3 | s as u32) + 1
 }
 
-/// One thing to fill, in painter's order.
+/// One thing to fill, in painter's order (`key`, as `IdCanvas::order`).
 struct Drawable {
     key: i32,
     brick: usize,
@@ -97,115 +97,185 @@ pub(crate) fn draw_ids(
     width: u32,
     height: u32,
 ) -> IdImage {
-    let dims = Projection::turned_dims(projection.view, layout.dims);
-    let turned: Vec<(usize, IVec3, UVec3)> = drawn
-        .iter()
-        .map(|&i| {
-            let b = &layout.bricks[i];
-            let (lo, size) = projection.turn_box(b.pos, b.dims);
-            (i, lo, size)
-        })
-        .collect();
-    let mut occupied = vec![false; (dims.x * dims.y * dims.z) as usize];
-    let cell_index = |c: IVec3| -> Option<usize> {
-        (c.cmpge(IVec3::ZERO).all() && c.cmplt(dims.as_ivec3()).all())
-            .then(|| ((c.y as u32 * dims.z + c.z as u32) * dims.x + c.x as u32) as usize)
-    };
-    for &(_, lo, size) in &turned {
-        for c in cells(lo, size) {
-            if let Some(k) = cell_index(c) {
-                occupied[k] = true;
-            }
-        }
-    }
-    let free = |c: IVec3| cell_index(c).is_none_or(|k| !occupied[k]);
-    let mut list: Vec<Drawable> = Vec::new();
-    for &(i, lo, size) in &turned {
-        let hi = lo + size.as_ivec3() - IVec3::ONE;
-        for c in cells(lo, size) {
-            let key = c.x + c.y + c.z;
-            let mut add = |what: Shape, key: i32| {
-                list.push(Drawable {
-                    key,
-                    brick: i,
-                    cell: c,
-                    what,
-                })
-            };
-            if c.y == hi.y && free(c + IVec3::Y) {
-                add(Shape::Top, key);
-                // A stud stands in the voxel above: it is drawn with that
-                // voxel's order.
-                add(Shape::Stud, key + 1);
-            }
-            if c.x == hi.x && free(c + IVec3::X) {
-                add(Shape::Right, key);
-            }
-            if c.z == hi.z && free(c + IVec3::Z) {
-                add(Shape::Left, key);
-            }
-        }
-    }
-    list.sort_by_key(|d| (d.key, matches!(d.what, Shape::Stud)));
+    let mut canvas = IdCanvas::new(layout, *projection, width, height);
+    canvas.add(layout, drawn);
+    canvas.image()
+}
 
-    let mut pixmap = Pixmap::new(width.max(1), height.max(1)).expect("picture size");
-    let mut paint = Paint {
-        anti_alias: false,
-        blend_mode: BlendMode::Source,
-        ..Paint::default()
-    };
-    let project = |p: Vec3| projection.screen(p);
-    for d in &list {
-        let c = d.cell.as_vec3();
-        match d.what {
-            Shape::Top => fill_quad(
-                &mut pixmap,
-                &mut paint,
-                encode(d.brick, Surface::Top),
-                [
-                    c + Vec3::Y,
-                    c + Vec3::new(1.0, 1.0, 0.0),
-                    c + Vec3::ONE,
-                    c + Vec3::new(0.0, 1.0, 1.0),
-                ]
-                .map(project),
-            ),
-            Shape::Right => fill_quad(
-                &mut pixmap,
-                &mut paint,
-                encode(d.brick, Surface::Right),
-                [
-                    c + Vec3::X,
-                    c + Vec3::new(1.0, 1.0, 0.0),
-                    c + Vec3::ONE,
-                    c + Vec3::new(1.0, 0.0, 1.0),
-                ]
-                .map(project),
-            ),
-            Shape::Left => fill_quad(
-                &mut pixmap,
-                &mut paint,
-                encode(d.brick, Surface::Left),
-                [
-                    c + Vec3::Z,
-                    c + Vec3::new(1.0, 0.0, 1.0),
-                    c + Vec3::ONE,
-                    c + Vec3::new(0.0, 1.0, 1.0),
-                ]
-                .map(project),
-            ),
-            Shape::Stud => fill_stud(&mut pixmap, &mut paint, d.brick, c, projection),
+/// An id image bricks are added to a step at a time: each pixel keeps the
+/// surface drawn last in painter's order, so a brick added later behind
+/// others stays hidden, and a brick's faces hidden by one added later are
+/// drawn over by it (a ray towards the reader leaves a voxel through a face
+/// it shares with the next one, whose own faces then lie in front). A
+/// booklet's steps so draw each brick once, not once a step.
+pub(crate) struct IdCanvas {
+    projection: Projection,
+    /// The grid after the view's turn.
+    dims: UVec3,
+    occupied: Vec<bool>,
+    width: u32,
+    height: u32,
+    ids: Vec<u32>,
+    /// Each pixel's place in painter's order: twice the voxel's
+    /// x + y + z for a face, one more for a stud on it (a stud lies in the
+    /// voxel above, in front of faces at the same sum, behind the next).
+    order: Vec<i32>,
+}
+
+impl IdCanvas {
+    pub(crate) fn new(layout: &Layout, projection: Projection, width: u32, height: u32) -> Self {
+        let dims = Projection::turned_dims(projection.view, layout.dims);
+        let (width, height) = (width.max(1), height.max(1));
+        IdCanvas {
+            projection,
+            dims,
+            occupied: vec![false; (dims.x * dims.y * dims.z) as usize],
+            width,
+            height,
+            ids: vec![0; (width * height) as usize],
+            order: vec![i32::MIN; (width * height) as usize],
         }
     }
-    let ids = pixmap
-        .pixels()
-        .iter()
-        .map(|p| u32::from(p.red()) << 16 | u32::from(p.green()) << 8 | u32::from(p.blue()))
-        .collect();
-    IdImage {
-        width: pixmap.width(),
-        height: pixmap.height(),
-        ids,
+
+    fn cell_index(&self, c: IVec3) -> Option<usize> {
+        let d = self.dims;
+        (c.cmpge(IVec3::ZERO).all() && c.cmplt(d.as_ivec3()).all())
+            .then(|| ((c.y as u32 * d.z + c.z as u32) * d.x + c.x as u32) as usize)
+    }
+
+    fn free(&self, c: IVec3) -> bool {
+        self.cell_index(c).is_none_or(|k| !self.occupied[k])
+    }
+
+    /// Draws `bricks` (not drawn before) over what is drawn.
+    pub(crate) fn add(&mut self, layout: &Layout, bricks: &[usize]) {
+        let turned: Vec<(usize, IVec3, UVec3)> = bricks
+            .iter()
+            .map(|&i| {
+                let b = &layout.bricks[i];
+                let (lo, size) = self.projection.turn_box(b.pos, b.dims);
+                (i, lo, size)
+            })
+            .collect();
+        for &(_, lo, size) in &turned {
+            for c in cells(lo, size) {
+                if let Some(k) = self.cell_index(c) {
+                    self.occupied[k] = true;
+                }
+            }
+        }
+        let mut list: Vec<Drawable> = Vec::new();
+        for &(i, lo, size) in &turned {
+            let hi = lo + size.as_ivec3() - IVec3::ONE;
+            for c in cells(lo, size) {
+                let key = 2 * (c.x + c.y + c.z);
+                let mut add = |what: Shape, key: i32| {
+                    list.push(Drawable {
+                        key,
+                        brick: i,
+                        cell: c,
+                        what,
+                    })
+                };
+                if c.y == hi.y && self.free(c + IVec3::Y) {
+                    add(Shape::Top, key);
+                    add(Shape::Stud, key + 1);
+                }
+                if c.x == hi.x && self.free(c + IVec3::X) {
+                    add(Shape::Right, key);
+                }
+                if c.z == hi.z && self.free(c + IVec3::Z) {
+                    add(Shape::Left, key);
+                }
+            }
+        }
+        list.sort_by_key(|d| d.key);
+        for d in &list {
+            let c = d.cell.as_vec3();
+            let quad = |corners: [Vec3; 4]| corners.map(|p| self.projection.screen(c + p));
+            match d.what {
+                Shape::Top => {
+                    let q = quad([
+                        Vec3::Y,
+                        Vec3::new(1.0, 1.0, 0.0),
+                        Vec3::ONE,
+                        Vec3::new(0.0, 1.0, 1.0),
+                    ]);
+                    self.fill(&quad_path(q), encode(d.brick, Surface::Top), d.key);
+                }
+                Shape::Right => {
+                    let q = quad([
+                        Vec3::X,
+                        Vec3::new(1.0, 1.0, 0.0),
+                        Vec3::ONE,
+                        Vec3::new(1.0, 0.0, 1.0),
+                    ]);
+                    self.fill(&quad_path(q), encode(d.brick, Surface::Right), d.key);
+                }
+                Shape::Left => {
+                    let q = quad([
+                        Vec3::Z,
+                        Vec3::new(1.0, 0.0, 1.0),
+                        Vec3::ONE,
+                        Vec3::new(0.0, 1.0, 1.0),
+                    ]);
+                    self.fill(&quad_path(q), encode(d.brick, Surface::Left), d.key);
+                }
+                Shape::Stud => {
+                    for (path, surface) in stud_paths(c, &self.projection) {
+                        self.fill(&path, encode(d.brick, surface), d.key);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Fills `path` with `id` where nothing later in painter's order than
+    /// `order` is drawn.
+    fn fill(&mut self, path: &Path, id: u32, order: i32) {
+        let bounds = path.bounds();
+        let x0 = (bounds.left().floor() as i32 - 1).max(0);
+        let y0 = (bounds.top().floor() as i32 - 1).max(0);
+        let x1 = (bounds.right().ceil() as i32 + 1).min(self.width as i32);
+        let y1 = (bounds.bottom().ceil() as i32 + 1).min(self.height as i32);
+        if x1 <= x0 || y1 <= y0 {
+            return;
+        }
+        let (w, h) = ((x1 - x0) as u32, (y1 - y0) as u32);
+        let Some(mut mask) = Mask::new(w, h) else {
+            return;
+        };
+        mask.fill_path(
+            path,
+            FillRule::Winding,
+            false,
+            Transform::from_translate(-x0 as f32, -y0 as f32),
+        );
+        for (k, &m) in mask.data().iter().enumerate() {
+            if m == 0 {
+                continue;
+            }
+            let (x, y) = (x0 as u32 + k as u32 % w, y0 as u32 + k as u32 / w);
+            let p = (y * self.width + x) as usize;
+            if order >= self.order[p] {
+                self.order[p] = order;
+                self.ids[p] = id;
+            }
+        }
+    }
+
+    /// The id of every pixel drawn so far, row by row.
+    pub(crate) fn raw(&self) -> &[u32] {
+        &self.ids
+    }
+
+    /// What is drawn so far.
+    pub(crate) fn image(&self) -> IdImage {
+        IdImage {
+            width: self.width,
+            height: self.height,
+            ids: self.ids.clone(),
+        }
     }
 }
 
@@ -216,55 +286,46 @@ fn cells(lo: IVec3, size: UVec3) -> impl Iterator<Item = IVec3> {
     })
 }
 
-fn set_id(paint: &mut Paint, id: u32) {
-    paint.set_color_rgba8((id >> 16) as u8, (id >> 8) as u8, id as u8, 255);
-}
-
-fn fill_quad(pixmap: &mut Pixmap, paint: &mut Paint, id: u32, corners: [Vec2; 4]) {
+fn quad_path(corners: [Vec2; 4]) -> Path {
     let mut pb = PathBuilder::new();
     pb.move_to(corners[0].x, corners[0].y);
     for c in &corners[1..] {
         pb.line_to(c.x, c.y);
     }
     pb.close();
-    if let Some(path) = pb.finish() {
-        set_id(paint, id);
-        pixmap.fill_path(&path, paint, FillRule::Winding, Transform::identity(), None);
-    }
+    pb.finish().unwrap_or_else(|| {
+        PathBuilder::from_rect(Rect::from_xywh(-2.0, -2.0, 1.0, 1.0).expect("a rect"))
+    })
 }
 
-/// A stud on voxel `c`: its side (the lower half of its foot, and the band
-/// up to its top) and its top.
-fn fill_stud(
-    pixmap: &mut Pixmap,
-    paint: &mut Paint,
-    brick: usize,
-    c: Vec3,
-    projection: &Projection,
-) {
+/// A stud on voxel `c`, in drawing order: its side (the lower half of its
+/// foot, and the band up to its top) and its top.
+fn stud_paths(c: Vec3, projection: &Projection) -> Vec<(Path, Surface)> {
     // A horizontal circle of radius r is an ellipse √2·r·cos 30° wide and
     // √2·r·sin 30° high on screen.
     let r = STUD_RADIUS * projection.scale * std::f32::consts::SQRT_2;
     let (rx, ry) = (r * 0.866_025_4, r * 0.5);
     let foot = projection.screen(c + Vec3::new(0.5, 1.0, 0.5));
     let top = projection.screen(c + Vec3::new(0.5, 1.0 + STUD_HEIGHT, 0.5));
-    let side = encode(brick, Surface::StudSide);
-    if let Some(oval) = Rect::from_ltrb(foot.x - rx, foot.y - ry, foot.x + rx, foot.y + ry)
-        .and_then(PathBuilder::from_oval)
-    {
-        set_id(paint, side);
-        pixmap.fill_path(&oval, paint, FillRule::Winding, Transform::identity(), None);
-    }
-    if let Some(band) = Rect::from_ltrb(foot.x - rx, top.y, foot.x + rx, foot.y) {
-        set_id(paint, side);
-        pixmap.fill_rect(band, paint, Transform::identity(), None);
-    }
-    if let Some(oval) = Rect::from_ltrb(top.x - rx, top.y - ry, top.x + rx, top.y + ry)
-        .and_then(PathBuilder::from_oval)
-    {
-        set_id(paint, encode(brick, Surface::StudTop));
-        pixmap.fill_path(&oval, paint, FillRule::Winding, Transform::identity(), None);
-    }
+    [
+        (
+            Rect::from_ltrb(foot.x - rx, foot.y - ry, foot.x + rx, foot.y + ry)
+                .and_then(PathBuilder::from_oval),
+            Surface::StudSide,
+        ),
+        (
+            Rect::from_ltrb(foot.x - rx, top.y, foot.x + rx, foot.y).map(PathBuilder::from_rect),
+            Surface::StudSide,
+        ),
+        (
+            Rect::from_ltrb(top.x - rx, top.y - ry, top.x + rx, top.y + ry)
+                .and_then(PathBuilder::from_oval),
+            Surface::StudTop,
+        ),
+    ]
+    .into_iter()
+    .filter_map(|(path, surface)| path.map(|p| (p, surface)))
+    .collect()
 }
 
 #[cfg(test)]
@@ -273,29 +334,78 @@ mod tests {
     use crate::brick::Brick;
 
     #[test]
-    fn an_id_comes_back_from_the_pixmap_unchanged() {
-        let mut pixmap = Pixmap::new(4, 4).unwrap();
-        let mut paint = Paint {
-            anti_alias: false,
-            blend_mode: BlendMode::Source,
-            ..Paint::default()
-        };
+    fn an_id_names_its_brick_and_surface() {
         for (brick, surface) in [
             (0, Surface::Top),
             (12_345, Surface::Left),
             (MAX_BRICKS - 1, Surface::StudTop),
         ] {
             let id = encode(brick, surface);
-            set_id(&mut paint, id);
-            pixmap.fill_rect(
-                Rect::from_xywh(0.0, 0.0, 4.0, 4.0).unwrap(),
-                &paint,
-                Transform::identity(),
-                None,
-            );
-            let p = pixmap.pixels()[5];
-            let back = u32::from(p.red()) << 16 | u32::from(p.green()) << 8 | u32::from(p.blue());
-            assert_eq!(decode(back), Some((brick, surface)));
+            assert!(id < 1 << 24, "ids fit a pixel's 24 bits");
+            assert_eq!(decode(id), Some((brick, surface)));
+        }
+        assert_eq!(decode(0), None);
+    }
+
+    /// A layout of random bricks stacked on the ones below.
+    fn random_layout(seed: u64) -> Layout {
+        use rand::{RngExt, SeedableRng, rngs::Xoshiro256PlusPlus};
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+        let dims = UVec3::new(10, 6, 10);
+        let mut taken = std::collections::HashSet::new();
+        let mut bricks = Vec::new();
+        for y in 0..dims.y as i32 {
+            for _ in 0..30 {
+                let (sx, sz) = [(1, 1), (1, 2), (2, 1), (2, 4), (4, 2)][rng.random_range(0..5)];
+                let (x, z) = (rng.random_range(0..=10 - sx), rng.random_range(0..=10 - sz));
+                let own: Vec<(i32, i32, i32)> = (x..x + sx)
+                    .flat_map(|x| (z..z + sz).map(move |z| (x, y, z)))
+                    .collect();
+                if own.iter().all(|c| !taken.contains(c)) {
+                    taken.extend(own);
+                    bricks.push(Brick::wildcard([x, y, z], [sx as u32, 1, sz as u32]));
+                }
+            }
+        }
+        Layout { dims, bricks }
+    }
+
+    #[test]
+    fn bricks_added_step_by_step_draw_what_all_at_once_draws() {
+        for seed in 0..6 {
+            let layout = random_layout(seed);
+            for view in 0..4 {
+                let projection = Projection {
+                    view,
+                    dims: layout.dims,
+                    scale: 12.0,
+                    origin: Vec2::new(150.0, 60.0),
+                };
+                let all: Vec<usize> = (0..layout.bricks.len()).collect();
+                let whole = draw_ids(&layout, &all, &projection, 300, 260);
+                // In steps of three, from the top down: every later brick
+                // goes in under or behind earlier ones.
+                let mut canvas = IdCanvas::new(&layout, projection, 300, 260);
+                let backwards: Vec<usize> = all.iter().rev().copied().collect();
+                for step in backwards.chunks(3) {
+                    canvas.add(&layout, step);
+                }
+                let stepwise = canvas.image();
+                let differ = whole
+                    .raw()
+                    .iter()
+                    .zip(stepwise.raw())
+                    .filter(|(a, b)| a != b)
+                    .count();
+                let drawn = whole.raw().iter().filter(|&&id| id != 0).count();
+                assert!(drawn > 10_000, "the picture shows the model");
+                // Only pixels whose centre lies on an edge two faces share
+                // may go to either.
+                assert!(
+                    differ * 1000 < drawn,
+                    "seed {seed}, view {view}: {differ} of {drawn} pixels differ"
+                );
+            }
         }
     }
 
@@ -323,6 +433,11 @@ mod tests {
         for drawn in [[0, 1], [1, 0]] {
             let ids = draw_ids(&layout, &drawn, &projection, 60, 80);
             assert_eq!(ids.at(x, y), Some((1, Surface::StudSide)));
+            // Added one at a time, in either order.
+            let mut canvas = IdCanvas::new(&layout, projection, 60, 80);
+            canvas.add(&layout, &drawn[..1]);
+            canvas.add(&layout, &drawn[1..]);
+            assert_eq!(canvas.image().at(x, y), Some((1, Surface::StudSide)));
         }
         // Brick 0 alone shows its sides there.
         let ids = draw_ids(&layout, &[0], &projection, 60, 80);

@@ -144,14 +144,27 @@ fn encode_png(width: u32, height: u32, pixels: &[[u8; 3]]) -> Vec<u8> {
     let mut index: HashMap<[u8; 3], u8> = HashMap::new();
     let mut palette: Vec<u8> = Vec::new();
     let mut indexed: Vec<u8> = Vec::with_capacity(pixels.len());
+    // Pictures are mostly runs of one colour: the run's index needs no
+    // look-up.
+    let mut last: Option<([u8; 3], u8)> = None;
     for p in pixels {
+        if let Some((c, i)) = last
+            && c == *p
+        {
+            indexed.push(i);
+            continue;
+        }
         let next = index.len();
         match index.get(p) {
-            Some(&i) => indexed.push(i),
+            Some(&i) => {
+                indexed.push(i);
+                last = Some((*p, i));
+            }
             None if next < 256 => {
                 index.insert(*p, next as u8);
                 palette.extend_from_slice(p);
                 indexed.push(next as u8);
+                last = Some((*p, next as u8));
             }
             None => break,
         }

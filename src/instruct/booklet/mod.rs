@@ -148,9 +148,10 @@ pub fn make_booklet(
         .collect();
 
     let all: Vec<usize> = (0..layout.bricks.len()).collect();
-    let cover = frame.draw(layout, 0, &all, None, |i| colors[i], |_| Look::Full);
+    let cover = frame.draw(layout, 0, &all, |i| colors[i]);
 
-    // What each step's picture shows: its assembly so far.
+    // What each step's picture shows: its assembly so far (kept for the
+    // subassemblies' steps only; the model's are drawn on as they go).
     let mut built: Vec<Vec<usize>> = vec![Vec::new(); order.assemblies.len()];
     let mut jobs: Vec<(usize, Vec<usize>, Vec<usize>)> = Vec::with_capacity(order.steps.len());
     for (s, step) in order.steps.iter().enumerate() {
@@ -160,7 +161,8 @@ pub fn make_booklet(
             new.extend(std::mem::take(&mut built[sub]));
         }
         built[a].extend(&new);
-        jobs.push((s, built[a].clone(), new));
+        let drawn = if a == 0 { Vec::new() } else { built[a].clone() };
+        jobs.push((s, drawn, new));
     }
     // The model's own steps go onto one canvas a view, each brick drawn
     // once; a subassembly's steps (few bricks) are drawn whole, in parallel.
@@ -172,16 +174,14 @@ pub fn make_booklet(
     let drawn_whole = parallel_map(&subs, |(_, drawn, new)| {
         let is_new = marks(layout.bricks.len(), new);
         let view = frame.best_view(layout, drawn, &is_new);
-        frame.draw(
+        let ids = draw_ids(
             layout,
-            view,
             drawn,
-            Some(new),
-            |i| colors[i],
-            |i| {
-                if is_new[i] { Look::Full } else { Look::Dimmed }
-            },
-        )
+            &frame.views[view as usize],
+            frame.width,
+            frame.height,
+        );
+        frame.compose_step(layout, view, &ids, new, |i| colors[i], &is_new)
     });
     for ((s, _, _), picture) in subs.into_iter().zip(drawn_whole) {
         pictures[*s] = Some(picture);
@@ -357,21 +357,17 @@ impl Frame {
         })
     }
 
-    /// The bricks `drawn` in view `view`, the rim of `new` (a subset)
-    /// outlined.
+    /// The bricks `drawn` in view `view`, every one in full.
     fn draw(
         &self,
         layout: &Layout,
         view: u8,
         drawn: &[usize],
-        new: Option<&[usize]>,
         color: impl Fn(usize) -> [u8; 3],
-        look: impl Fn(usize) -> Look,
     ) -> Picture {
         let projection = self.views[view as usize];
         let ids = draw_ids(layout, drawn, &projection, self.width, self.height);
-        let mask = new.map(|n| draw_ids(layout, n, &projection, self.width, self.height));
-        compose(&ids, mask.as_ref(), projection, color, look)
+        compose(&ids, None, projection, color, |_| Look::Full)
     }
 }
 

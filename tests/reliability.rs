@@ -428,20 +428,23 @@ fn a_set_with_a_file_that_cannot_be_replaced_keeps_the_old_set() {
 fn temporaries_a_killed_run_left_are_removed_by_the_next_write() {
     let dir = scratch("stale");
     let out = dir.join("m.ldr");
-    let o = legolizer(&[
-        "build",
-        "assets/models/heart.obj",
-        "-r",
-        "8",
-        "-o",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    let build = || {
+        let o = legolizer(&[
+            "build",
+            "assets/models/heart.obj",
+            "-r",
+            "8",
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+    };
+    build();
     // What the killed run left: a temporary of m.ldr under the name a
     // write of m.ldr gives its temporaries, and one of another file.
     let names: Vec<String> = std::fs::read_dir(&dir)
@@ -464,20 +467,7 @@ fn temporaries_a_killed_run_left_are_removed_by_the_next_write() {
     let other = format!(".legolizer-{:08x}-abc123", tag("other.ldr"));
     leave(&stale);
     leave(&other);
-    let o = legolizer(&[
-        "build",
-        "assets/models/heart.obj",
-        "-r",
-        "8",
-        "-o",
-        out.to_str().unwrap(),
-    ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    build();
     let mut names: Vec<String> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().to_string())

@@ -25,7 +25,7 @@
 //! force and moments the solution gives the joint.
 
 use super::body::{Body, Wrench};
-use super::certificate::{Forces, JointLoad, SidePress, TableLoad, certify};
+use super::certificate::{Certificate, Forces, JointLoad, SidePress, TableLoad, certify};
 use super::contact::{Below, Contacts, KnobJoint, Side};
 use super::tipping::convex_hull;
 use crate::config::{Physics, Support};
@@ -355,15 +355,7 @@ pub fn solve(
     let program = Built::new(bodies, contacts, support, physics, false);
     if exactness == Exactness::Bound {
         for &steps in certify_steps(bodies.len()) {
-            let Some(x) = program.iterate(steps)? else {
-                break;
-            };
-            let Some(c) = certify(
-                bodies,
-                program.forces(&x),
-                physics.plate_height(),
-                physics.capacity_grams(),
-            ) else {
+            let Some(c) = program.certificate(bodies, physics, steps)? else {
                 break;
             };
             if !over_capacity(c.bound) {
@@ -527,6 +519,25 @@ impl Built {
             _ if x.iter().all(|v| v.is_finite()) => Some(x),
             _ => None,
         })
+    }
+
+    /// The certificate repaired from the iterate after `steps` steps;
+    /// `None` where the method found the program infeasible or the repair
+    /// failed.
+    fn certificate(
+        &self,
+        bodies: &[Body],
+        physics: &Physics,
+        steps: u32,
+    ) -> Result<Option<Certificate>, SolverFailed> {
+        Ok(self.iterate(steps)?.and_then(|x| {
+            certify(
+                bodies,
+                self.forces(&x),
+                physics.plate_height(),
+                physics.capacity_grams(),
+            )
+        }))
     }
 
     /// The program's optimum; `None`: the exact program is infeasible.
@@ -723,15 +734,7 @@ mod tests {
             let contacts = super::super::contact::contacts(bodies);
             let program = Built::new(bodies, &contacts, *support, &physics, false);
             for steps in [1, 3, 5, 12] {
-                let Some(x) = program.iterate(steps).unwrap() else {
-                    continue;
-                };
-                let Some(c) = certify(
-                    bodies,
-                    program.forces(&x),
-                    physics.plate_height(),
-                    physics.capacity_grams(),
-                ) else {
+                let Some(c) = program.certificate(bodies, &physics, steps).unwrap() else {
                     continue;
                 };
                 certified += 1;

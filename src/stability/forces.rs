@@ -151,10 +151,8 @@ impl JointPresses {
     /// What the solution `x` (largest share `largest`) has the joint carry:
     /// every point pulling `largest`, the presses at the corners.
     fn load(&self, x: &[f64], largest: f64) -> JointLoad {
-        let mut vertical = -largest * self.points * DVec3::new(1.0, self.centre.x, self.centre.y);
-        for &(c, v) in &self.corners {
-            vertical += x[v].max(0.0) * DVec3::new(1.0, c.x, c.y);
-        }
+        let vertical = presses(&self.corners, x)
+            - largest * self.points * DVec3::new(1.0, self.centre.x, self.centre.y);
         JointLoad {
             below: self.below,
             upper: self.upper,
@@ -166,6 +164,15 @@ impl JointPresses {
             horizontal: DVec2::new(x[self.horizontal[0]], x[self.horizontal[1]]),
         }
     }
+}
+
+/// The sum and first moments (Σ f, Σ f x, Σ f z) of the presses at
+/// `corners` (each with its variable) in the solution `x`.
+fn presses(corners: &[(DVec2, usize)], x: &[f64]) -> DVec3 {
+    corners
+        .iter()
+        .map(|&(c, v)| x[v].max(0.0) * DVec3::new(1.0, c.x, c.y))
+        .sum()
 }
 
 /// A body on the table: its footprint, its four corner presses and its
@@ -585,18 +592,12 @@ impl Built {
             tables: self
                 .tables
                 .iter()
-                .map(|t| {
-                    let mut vertical = DVec3::ZERO;
-                    for &(c, v) in &t.corners {
-                        vertical += x[v].max(0.0) * DVec3::new(1.0, c.x, c.y);
-                    }
-                    TableLoad {
-                        body: t.body,
-                        lo: t.lo,
-                        hi: t.hi,
-                        vertical,
-                        horizontal: DVec2::new(x[t.hold[0]], x[t.hold[1]]),
-                    }
+                .map(|t| TableLoad {
+                    body: t.body,
+                    lo: t.lo,
+                    hi: t.hi,
+                    vertical: presses(&t.corners, x),
+                    horizontal: DVec2::new(x[t.hold[0]], x[t.hold[1]]),
                 })
                 .collect(),
             sides: self

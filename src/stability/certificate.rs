@@ -92,7 +92,8 @@ pub(crate) struct Certificate {
 struct Rows<'a> {
     bodies: &'a [Body],
     plate_height: f64,
-    capacity_grams: f64,
+    /// Each body's weight over a contact point's capacity.
+    weights: &'a [f64],
 }
 
 impl Rows<'_> {
@@ -132,13 +133,7 @@ impl Rows<'_> {
 
     /// What body `i`'s weight asks of its contacts.
     fn weight(&self, i: usize) -> Wrench {
-        [
-            0.0,
-            self.bodies[i].grams / self.capacity_grams,
-            0.0,
-            0.0,
-            0.0,
-        ]
+        [0.0, self.weights[i], 0.0, 0.0, 0.0]
     }
 }
 
@@ -233,21 +228,22 @@ fn wrenches(rows: &Rows, forces: &Forces) -> Vec<Wrench> {
     w
 }
 
-/// Turns `forces` into an exact certificate, or `None` where the repair
+/// Turns `forces` on `bodies` (of `weights`, in units of a contact
+/// point's capacity) into an exact certificate, or `None` where the repair
 /// cannot: a body no chain of joints ties to the ground, or a body on the
 /// table that would have to be pulled down or pressed outside its
 /// footprint. Side presses are taken as they are (clamped to pressing);
 /// joints and table loads are adjusted.
 pub(crate) fn certify(
     bodies: &[Body],
+    weights: &[f64],
     mut forces: Forces,
     plate_height: f64,
-    capacity_grams: f64,
 ) -> Option<Certificate> {
     let rows = Rows {
         bodies,
         plate_height,
-        capacity_grams,
+        weights,
     };
     for s in &mut forces.sides {
         s.press = s.press.max(0.0);

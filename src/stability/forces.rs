@@ -540,9 +540,9 @@ impl Built {
         Ok(self.iterate(steps)?.and_then(|x| {
             certify(
                 bodies,
+                &self.weights,
                 self.forces(&x),
                 physics.plate_height(),
-                physics.capacity_grams(),
             )
         }))
     }

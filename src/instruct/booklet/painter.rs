@@ -192,40 +192,42 @@ impl IdCanvas {
         list.sort_by_key(|d| d.key);
         for d in &list {
             let c = d.cell.as_vec3();
-            let quad = |corners: [Vec3; 4]| corners.map(|p| self.projection.screen(c + p));
-            match d.what {
-                Shape::Top => {
-                    let q = quad([
+            let face = |corners: [Vec3; 4], surface: Surface| {
+                let q = corners.map(|p| self.projection.screen(c + p));
+                (quad_path(q), surface)
+            };
+            let paths = match d.what {
+                Shape::Top => vec![face(
+                    [
                         Vec3::Y,
                         Vec3::new(1.0, 1.0, 0.0),
                         Vec3::ONE,
                         Vec3::new(0.0, 1.0, 1.0),
-                    ]);
-                    self.fill(&quad_path(q), encode(d.brick, Surface::Top), d.key);
-                }
-                Shape::Right => {
-                    let q = quad([
+                    ],
+                    Surface::Top,
+                )],
+                Shape::Right => vec![face(
+                    [
                         Vec3::X,
                         Vec3::new(1.0, 1.0, 0.0),
                         Vec3::ONE,
                         Vec3::new(1.0, 0.0, 1.0),
-                    ]);
-                    self.fill(&quad_path(q), encode(d.brick, Surface::Right), d.key);
-                }
-                Shape::Left => {
-                    let q = quad([
+                    ],
+                    Surface::Right,
+                )],
+                Shape::Left => vec![face(
+                    [
                         Vec3::Z,
                         Vec3::new(1.0, 0.0, 1.0),
                         Vec3::ONE,
                         Vec3::new(0.0, 1.0, 1.0),
-                    ]);
-                    self.fill(&quad_path(q), encode(d.brick, Surface::Left), d.key);
-                }
-                Shape::Stud => {
-                    for (path, surface) in stud_paths(c, &self.projection) {
-                        self.fill(&path, encode(d.brick, surface), d.key);
-                    }
-                }
+                    ],
+                    Surface::Left,
+                )],
+                Shape::Stud => stud_paths(c, &self.projection),
+            };
+            for (path, surface) in paths {
+                self.fill(&path, encode(d.brick, surface), d.key);
             }
         }
     }

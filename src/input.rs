@@ -12,8 +12,9 @@ use std::path::{Path, PathBuf};
 pub enum ModelInput {
     /// A mesh and the axis that points up by its format's convention.
     Mesh(TriangleMesh, UpAxis),
-    /// A voxel model with its grid.
-    Voxels(VoxelModel),
+    /// A voxel model with its grid, and the direction its format takes as
+    /// up (the grid as read has it at +y).
+    Voxels(VoxelModel, UpAxis),
 }
 
 /// The extensions `load` reads, for messages.
@@ -115,12 +116,10 @@ pub fn load(path: &Path, options: LoadOptions) -> Result<ModelInput, InputError>
             UpAxis::Y,
         ),
         _ => match VoxelFormat::from_path(path) {
-            Some(format) => Ok(ModelInput::Voxels(io::read(
-                path,
-                format,
-                options.max_cells,
-                options.object,
-            )?)),
+            Some(format) => Ok(ModelInput::Voxels(
+                io::read(path, format, options.max_cells, options.object)?,
+                format.native_up(),
+            )),
             None => Err(InputError::UnknownFormat { path: path.into() }),
         },
     }
@@ -154,8 +153,65 @@ pub struct InputStats {
     pub skipped_triangles: usize,
     /// Whether the input was a voxel model rather than a mesh.
     pub from_voxels: bool,
-    /// The axis taken as up (meshes), after `Auto` is resolved.
+    /// The direction of the input taken as up, after `Auto` is resolved.
     pub up: Option<UpAxis>,
+    /// Why that direction.
+    pub orientation: Orientation,
     /// The model's size in its own units, before it is turned upright.
     pub size: [f64; 3],
+}
+
+/// Why the input stands the way it does.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub enum Orientation {
+    /// `--up` (or `grid.up`) named the direction.
+    #[default]
+    Given,
+    /// The format's convention, which stands.
+    Convention,
+    /// The convention would tip: its centre of mass lies `outside` studs
+    /// beyond its footprint (or within `stance::MARGIN` of its edge), so
+    /// the side that stands on the largest base was taken.
+    Turned {
+        /// The format's convention.
+        convention: UpAxis,
+        /// How far inside the footprint the convention's centre lies, in
+        /// studs (negative: outside).
+        margin: f64,
+    },
+    /// No side stands on its own: the convention is kept, and a base is
+    /// what holds it.
+    NoSideStands,
+    /// A voxel model that would tip keeps the up of the editor it was
+    /// made in, whose floor is its base; a base is what holds it.
+    Authored,
+}
+
+impl Orientation {
+    /// What happened, in words, for the summary: "" when it was given.
+    pub fn describe(self, up: UpAxis) -> String {
+        match self {
+            Orientation::Given => String::new(),
+            Orientation::Convention => format!("{} up, the format's convention", up.name()),
+            Orientation::Turned { convention, margin } => format!(
+                "{} up: stood on {} (the format's convention) its centre of mass would lie {:.1} studs {} its footprint, so it is stood on the side that stands on the largest base",
+                up.name(),
+                convention.name(),
+                margin.abs(),
+                if margin < 0.0 {
+                    "outside"
+                } else {
+                    "only inside the edge of"
+                }
+            ),
+            Orientation::Authored => format!(
+                "{} up, as it was made: a voxel model is not turned over",
+                up.name()
+            ),
+            Orientation::NoSideStands => format!(
+                "{} up, the format's convention: no side of the model stands on its own",
+                up.name()
+            ),
+        }
+    }
 }

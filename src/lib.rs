@@ -19,6 +19,7 @@ pub(crate) mod color;
 pub mod config;
 pub mod connect;
 pub mod connectivity;
+pub(crate) mod convex_hull;
 pub(crate) mod hidden_column;
 pub mod input;
 pub mod instruct;

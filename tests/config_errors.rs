@@ -269,6 +269,14 @@ fn instruct_fields_are_checked() {
     assert!(e.message.contains("default_color 9999"), "{e}");
     assert!(e.fix.contains("71"), "{e}");
     assert_eq!(e.line, line_of(&bad, "default_color: 9999"));
+    let bad = DEFAULT.replace("base_color: 0,", "base_color: 9999,");
+    let e = config_error(&bad);
+    assert!(e.message.contains("base_color 9999"), "{e}");
+    assert_eq!(e.line, line_of(&bad, "base_color: 9999"));
+    let bad = DEFAULT.replace("base: Auto,", "base: Pedestal,");
+    let e = config_error(&bad);
+    assert!(e.fix.contains("Plinth"), "{e}");
+    assert_eq!(e.line, line_of(&bad, "Pedestal"));
 }
 
 #[test]

@@ -92,6 +92,10 @@ fn blocks_meeting_along_an_edge_are_proven_impossible() {
             out.to_str().unwrap(),
             "--config",
             config.to_str().unwrap(),
+            // The upper block would tip on its edge: no base, so the proof
+            // is about the blocks alone.
+            "--base",
+            "none",
         ])
         .output()
         .unwrap();

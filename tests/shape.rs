@@ -6,7 +6,7 @@ mod common;
 
 use common::*;
 use glam::{DVec3, IVec3};
-use legolizer::config::Isolated;
+use legolizer::config::{Base, Isolated};
 use legolizer::mesh::{TriangleMesh, shapes, to_obj};
 use legolizer::pipeline::VoxelData;
 use legolizer::voxel::fidelity::feet;
@@ -168,6 +168,9 @@ fn blocks_touching_along_an_edge_are_joined_or_removed_as_configured() {
     let input = edge_blocks(&dir);
     let mut s = settings(16, 1, &[]);
     s.config.preprocess.isolated = Isolated::Join;
+    // The joined blocks lean over their edge and would tip: no base, so
+    // the grid is the blocks alone.
+    s.config.stability.base = Base::None;
     let mut app = run(input.clone(), s.clone());
     let pre = app
         .world()

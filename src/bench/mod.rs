@@ -632,10 +632,11 @@ fn fidelity_table(
                 s.config.voxelize.method = method;
                 let input = crate::input::load(model, crate::input::LoadOptions::of(&s))?;
                 let start = std::time::Instant::now();
-                let (mut voxelized, _, source) = crate::prepare::voxelize_input(model, input, &s)?;
+                let up = crate::prepare::orient::first_up(&input, &s);
+                let (mut voxelized, _, source) =
+                    crate::prepare::voxelize_input(model, input, &s, up)?;
                 let seconds = start.elapsed().as_secs_f64();
-                let mut pre = crate::voxel::preprocess(&voxelized.solid, &s.config.preprocess);
-                crate::voxel::ground(&mut voxelized, &mut pre);
+                let pre = crate::prepare::preprocess_grounded(&mut voxelized, &s);
                 let SurfaceSource::Mesh(mesh) = source else {
                     continue;
                 };

@@ -256,6 +256,7 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, CliError> {
         let report = report_json(&ReportInput {
             input: &args.input,
             input_stats: &prepared.stats,
+            plinth: prepared.preprocessed.plinth,
             settings: &settings,
             plan: &plan,
             stats: &stats,

@@ -15,7 +15,7 @@ mod error;
 mod view;
 mod voxelize;
 
-use crate::config::{ColorSource, Settings, UpAxis, VoxelMethod, resolution_problem};
+use crate::config::{Base, ColorSource, Settings, UpAxis, VoxelMethod, resolution_problem};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 pub use error::CliError;
 use std::path::PathBuf;
@@ -114,10 +114,16 @@ pub struct Overrides {
     /// Random seed of the optimizer.
     #[arg(long)]
     pub seed: Option<u64>,
-    /// Which axis of the input points up; `auto` is each format's own
-    /// convention (Y for OBJ, PLY and glTF, Z for STL and .vox).
-    #[arg(long, value_enum, ignore_case = true)]
+    /// Which way of the input points up: `auto` is each format's own
+    /// convention (+y for OBJ, PLY and glTF, +z for STL and .vox) where the
+    /// model stands that way, and otherwise the side of a mesh that stands
+    /// on the largest base; `x`, `-z`, ... force one.
+    #[arg(long, value_enum, ignore_case = true, allow_hyphen_values = true)]
     pub up: Option<UpAxis>,
+    /// A base under the model: `auto`, a plinth only where it would tip;
+    /// `none`; `plinth`, always.
+    #[arg(long, value_enum, ignore_case = true)]
+    pub base: Option<Base>,
     /// Only the object of this name: an OBJ object or group, a glTF node,
     /// a .vox scene transform.
     #[arg(long, value_name = "NAME")]
@@ -168,6 +174,9 @@ impl Overrides {
         }
         if let Some(up) = self.up {
             grid.up = up;
+        }
+        if let Some(base) = self.base {
+            settings.config.stability.base = base;
         }
         if let Some(method) = self.method {
             settings.config.voxelize.method = method;

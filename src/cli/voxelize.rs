@@ -2,6 +2,7 @@
 
 use super::{CliError, Overrides, VoxelStage, say};
 use crate::atomic_write::write_atomic;
+use crate::input::Orientation;
 use crate::prepare::{Prepared, prepare};
 use crate::voxel::io::{self, VoxelFormat, VoxelModel};
 use std::path::Path;
@@ -67,11 +68,29 @@ pub fn summary(input: &Path, p: &Prepared) -> String {
     } else {
         let [x, y, z] = p.stats.size;
         format!(
-            "{} triangles ({} skipped), {x:.4} × {y:.4} × {z:.4} in its own units, {:?} up",
+            "{} triangles ({} skipped), {x:.4} × {y:.4} × {z:.4} in its own units, {} up",
             p.stats.triangles,
             p.stats.skipped_triangles,
-            p.stats.up.unwrap_or(crate::config::UpAxis::Y)
+            p.stats.up.unwrap_or(crate::config::UpAxis::Y).name()
         )
+    };
+    let source = match (p.stats.orientation, p.stats.up) {
+        (
+            Orientation::Turned { .. } | Orientation::NoSideStands | Orientation::Authored,
+            Some(up),
+        ) => {
+            format!("{source}; {}", p.stats.orientation.describe(up))
+        }
+        _ => source,
+    };
+    let source = match p.preprocessed.plinth {
+        Some(plinth) => format!(
+            "{source}; a base under it: a plinth {}x{} studs, {} layers high",
+            plinth.size().x,
+            plinth.size().y,
+            crate::voxel::PLINTH_LAYERS
+        ),
+        None => source,
     };
     let pre = &p.preprocessed;
     let paint = &p.paint;

@@ -19,7 +19,7 @@ pub use library::{BrickLibrary, BrickType, BrickTypeId, LibraryEntry, LibraryFil
 pub use load::{DEFAULT_CONFIG_NAME, Settings};
 pub use physics::{PartMass, Physics, PlatePart};
 pub use schema::{
-    ColorConfig, ColorSource, ConnectConfig, EnergyWeights, GridConfig, InstructConfig, Isolated,
-    LConflictFill, OptimizerConfig, PipelineConfig, PreprocessConfig, RefineConfig, ShellThickness,
-    StabilityConfig, Support, UpAxis, VoxelAspect, VoxelMethod, VoxelizeConfig,
+    Base, ColorConfig, ColorSource, ConnectConfig, EnergyWeights, GridConfig, InstructConfig,
+    Isolated, LConflictFill, OptimizerConfig, PipelineConfig, PreprocessConfig, RefineConfig,
+    ShellThickness, StabilityConfig, Support, UpAxis, VoxelAspect, VoxelMethod, VoxelizeConfig,
 };

@@ -1,6 +1,7 @@
 //! The shape of `config/default.ron`. Unknown fields are rejected so a typo
 //! never silently falls back to a default.
 
+use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -98,26 +99,91 @@ pub struct GridConfig {
     pub max_cells: u64,
 }
 
-/// The axis of the input that points up.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+/// Which way of the input points up.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
 pub enum UpAxis {
-    /// Each format's own convention: Y for OBJ, PLY and glTF (by its
-    /// specification), Z for STL and MagicaVoxel.
+    /// The format's own convention (Y for OBJ, PLY and glTF by their
+    /// specification, Z for STL and MagicaVoxel) when the model stands that
+    /// way; otherwise whichever of the six directions stands on the largest
+    /// base.
     Auto,
-    /// The input's x axis points up.
+    /// The input's +x axis points up.
     X,
-    /// The input's y axis points up.
+    /// The input's +y axis points up.
     Y,
-    /// The input's z axis points up.
+    /// The input's +z axis points up.
     Z,
+    /// The input's −x axis points up.
+    #[value(name = "-x")]
+    NegX,
+    /// The input's −y axis points up: the model stands on its head.
+    #[value(name = "-y")]
+    NegY,
+    /// The input's −z axis points up.
+    #[value(name = "-z")]
+    NegZ,
 }
 
 impl UpAxis {
-    /// This axis, or the format's own `native` one for `Auto`.
+    /// The six directions, in the order `Auto` tries them after the
+    /// convention.
+    pub const DIRECTIONS: [UpAxis; 6] = [
+        UpAxis::Y,
+        UpAxis::Z,
+        UpAxis::X,
+        UpAxis::NegY,
+        UpAxis::NegZ,
+        UpAxis::NegX,
+    ];
+
+    /// This direction, or the format's own `native` one for `Auto`.
     pub fn resolve(self, native: UpAxis) -> UpAxis {
         match self {
             UpAxis::Auto => native,
             axis => axis,
+        }
+    }
+
+    /// How it is written on the command line: `+z`, `-x`; `auto`.
+    pub fn name(self) -> &'static str {
+        match self {
+            UpAxis::Auto => "auto",
+            UpAxis::X => "+x",
+            UpAxis::Y => "+y",
+            UpAxis::Z => "+z",
+            UpAxis::NegX => "-x",
+            UpAxis::NegY => "-y",
+            UpAxis::NegZ => "-z",
+        }
+    }
+
+    /// The rotation (never a mirror) that turns this direction to +y, the
+    /// grid's layer axis, applied to `p`. `Auto` leaves `p` as it is.
+    pub fn turn(self, p: DVec3) -> DVec3 {
+        match self {
+            UpAxis::Y | UpAxis::Auto => p,
+            // 180° about x.
+            UpAxis::NegY => DVec3::new(p.x, -p.y, -p.z),
+            // −90° about x: +z → +y, +y → −z.
+            UpAxis::Z => DVec3::new(p.x, p.z, -p.y),
+            // +90° about x: −z → +y.
+            UpAxis::NegZ => DVec3::new(p.x, -p.z, p.y),
+            // +90° about z: +x → +y, +y → −x.
+            UpAxis::X => DVec3::new(-p.y, p.x, p.z),
+            // −90° about z: −x → +y.
+            UpAxis::NegX => DVec3::new(p.y, -p.x, p.z),
+        }
+    }
+
+    /// The inverse of `turn`: from the upright frame back to the input's.
+    pub fn unturn(self, p: DVec3) -> DVec3 {
+        match self {
+            UpAxis::Y | UpAxis::Auto => p,
+            UpAxis::NegY => DVec3::new(p.x, -p.y, -p.z),
+            UpAxis::Z => DVec3::new(p.x, -p.z, p.y),
+            UpAxis::NegZ => DVec3::new(p.x, p.z, -p.y),
+            UpAxis::X => DVec3::new(p.y, -p.x, p.z),
+            UpAxis::NegX => DVec3::new(-p.y, p.x, p.z),
         }
     }
 }
@@ -348,6 +414,19 @@ pub enum Support {
     Baseplate,
 }
 
+/// Whether a base is laid under the model.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+pub enum Base {
+    /// A plinth where the model would tip on the table, on whichever side
+    /// stands best; none on a baseplate, whose knobs hold it.
+    #[default]
+    Auto,
+    /// Never: a model that tips is reported as it is.
+    None,
+    /// Always a plinth: two layers of bricks under the model.
+    Plinth,
+}
+
 /// The stability stage after connect.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -370,6 +449,11 @@ pub struct StabilityConfig {
     /// Support voxels below a foot that does not reach the ground, which
     /// add bricks the model does not have (counted in the report).
     pub ground_supports: bool,
+    /// Whether a base is laid under the model: `Auto` only where it would
+    /// tip on the table as it stands.
+    pub base: Base,
+    /// The LDraw colour of the base's bricks (0: Black).
+    pub base_color: u16,
     /// The force model's constants, relative to the config file; `None`:
     /// the built-in `config/stability/stablelego.ron`.
     pub physics: Option<PathBuf>,
@@ -384,6 +468,8 @@ impl Default for StabilityConfig {
             max_repairs: 20,
             max_bricks: 100_000,
             ground_supports: false,
+            base: Base::Auto,
+            base_color: 0,
             physics: None,
         }
     }

@@ -181,6 +181,18 @@ pub fn check_pipeline(
             known(),
         ));
     }
+    let base_color = config.stability.base_color;
+    if palette.get(base_color).is_none() {
+        return Err(ConfigError::new(
+            file,
+            at("base_color"),
+            format!(
+                "base_color {base_color} is not a colour of the palette {}",
+                palette.name
+            ),
+            known(),
+        ));
+    }
     let color = &config.color;
     if let Some(code) = color.single
         && palette.get(code).is_none()

@@ -18,6 +18,8 @@ pub struct ReportInput<'a> {
     pub input: &'a Path,
     /// What reading it found.
     pub input_stats: &'a crate::input::InputStats,
+    /// The base laid under the model, if any.
+    pub plinth: Option<crate::voxel::Plinth>,
     /// The settings the build ran with.
     pub settings: &'a Settings,
     /// The finished layout, its order and its diagnosis.
@@ -73,8 +75,14 @@ pub fn report_json(r: &ReportInput) -> Value {
         .collect();
     json!({
         "input": r.input.display().to_string(),
-        "up_axis": r.input_stats.up.map(|u| format!("{u:?}")),
+        "up_axis": r.input_stats.up.map(|u| u.name()),
+        "orientation": r.input_stats.up.map(|u| r.input_stats.orientation.describe(u)),
         "model_size": r.input_stats.size,
+        "base": r.plinth.map(|p| {
+            let layers = crate::voxel::PLINTH_LAYERS;
+            let bricks = r.plan.layout.bricks.iter().filter(|b| b.pos.y < layers as i32).count();
+            json!({"kind": "plinth", "size": p.size().to_array(), "layers": layers, "bricks": bricks})
+        }),
         "buildable": d.buildable,
         "summary": d.summary(),
         "reasons": d.reasons(),

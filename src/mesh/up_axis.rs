@@ -1,43 +1,42 @@
 use super::TriangleMesh;
 use crate::config::UpAxis;
-use glam::DVec3;
 
-/// Rotates (never mirrors) the mesh so that its `up` axis becomes +Y, the
-/// grid's layer axis.
-/// `Auto` must be resolved to an axis first; it leaves the mesh as it is.
+/// Rotates (never mirrors) the mesh so that its `up` direction becomes +Y,
+/// the grid's layer axis.
+/// `Auto` must be resolved to a direction first; it leaves the mesh as it is.
 pub fn to_y_up(mesh: &mut TriangleMesh, up: UpAxis) {
-    let rotate = |p: DVec3| match up {
-        UpAxis::Y | UpAxis::Auto => p,
-        // A −90° turn about X: +Z → +Y, +Y → −Z.
-        UpAxis::Z => DVec3::new(p.x, p.z, -p.y),
-        // A +90° turn about Z: +X → +Y, +Y → −X.
-        UpAxis::X => DVec3::new(-p.y, p.x, p.z),
-    };
     for p in &mut mesh.positions {
-        *p = rotate(*p);
+        *p = up.turn(*p);
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use glam::DVec3;
 
     #[test]
-    fn rotations_keep_handedness() {
-        for up in [UpAxis::X, UpAxis::Y, UpAxis::Z] {
+    fn each_direction_turns_to_y_up_without_a_mirror() {
+        let signed = [
+            (UpAxis::X, DVec3::X),
+            (UpAxis::Y, DVec3::Y),
+            (UpAxis::Z, DVec3::Z),
+            (UpAxis::NegX, -DVec3::X),
+            (UpAxis::NegY, -DVec3::Y),
+            (UpAxis::NegZ, -DVec3::Z),
+        ];
+        for (up, axis) in signed {
             let mut mesh = TriangleMesh {
-                positions: vec![DVec3::X, DVec3::Y, DVec3::Z],
+                positions: vec![DVec3::X, DVec3::Y, DVec3::Z, axis],
                 ..Default::default()
             };
             to_y_up(&mut mesh, up);
-            let [x, y, z] = [mesh.positions[0], mesh.positions[1], mesh.positions[2]];
+            let [x, y, z, turned] = [0, 1, 2, 3].map(|i| mesh.positions[i]);
             assert_eq!(x.cross(y), z, "{up:?} must be a rotation");
+            assert_eq!(turned, DVec3::Y, "{up:?} must point up");
+            for p in [DVec3::new(1.0, 2.0, 3.0), axis] {
+                assert_eq!(up.unturn(up.turn(p)), p, "{up:?} unturns");
+            }
         }
-        let mut mesh = TriangleMesh {
-            positions: vec![DVec3::Z],
-            ..Default::default()
-        };
-        to_y_up(&mut mesh, UpAxis::Z);
-        assert_eq!(mesh.positions[0], DVec3::Y);
     }
 }

@@ -90,7 +90,9 @@ pub fn paint_model(
     pre: &Preprocessed,
     settings: &Settings,
 ) -> (VoxelColors, PaintReport) {
-    let visible = visible_cells(&pre.clean);
+    let (base, visible): (Vec<UVec3>, Vec<UVec3>) = visible_cells(&pre.clean)
+        .into_iter()
+        .partition(|&c| pre.plinth.is_some_and(|p| p.contains(c)));
     let wants_color =
         settings.config.color.source == ColorSource::Auto || settings.config.color.single.is_some();
     let (samples, what) = if !wants_color {
@@ -111,7 +113,13 @@ pub fn paint_model(
             source.describe(),
         )
     };
-    let (colors, stats) = paint_samples(&samples, settings);
+    let (mut colors, stats) = paint_samples(&samples, settings);
+    // The base is the colour the config gives it, whatever the model has.
+    let code = settings.config.stability.base_color;
+    let rgb = settings.full_palette.get(code).map_or([0; 3], |c| c.rgb);
+    for cell in base {
+        colors.paint(cell.as_ivec3(), code, rgb);
+    }
     let warnings = match source {
         SurfaceSource::Mesh(m) => m.warnings.clone(),
         _ => Vec::new(),

@@ -22,8 +22,10 @@ pub enum SurfaceSource {
     None,
     /// A mesh placed on the grid (already turned y-up).
     Mesh(TriangleMesh),
-    /// A voxel model's colour per cell.
-    Voxels(HashMap<UVec3, [u8; 3]>),
+    /// A voxel model's colour per cell of the grid `GridSpec` places (the
+    /// grid as read: grounding, a base or a turn move the model's grid
+    /// from it).
+    Voxels(HashMap<UVec3, [u8; 3]>, GridSpec),
 }
 
 impl SurfaceSource {
@@ -35,8 +37,8 @@ impl SurfaceSource {
             Self::Mesh(m) if m.materials.iter().any(|m| m.texture.is_some()) => "texture",
             Self::Mesh(m) if !m.vertex_colors.is_empty() => "vertex colours",
             Self::Mesh(_) => "materials",
-            Self::Voxels(c) if c.is_empty() => "none",
-            Self::Voxels(_) => "voxel colours",
+            Self::Voxels(c, _) if c.is_empty() => "none",
+            Self::Voxels(..) => "voxel colours",
         }
     }
 }
@@ -69,10 +71,13 @@ pub fn sample_surface(
 ) -> Vec<SurfaceSample> {
     match source {
         SurfaceSource::None => Vec::new(),
-        SurfaceSource::Voxels(colors) => visible
+        SurfaceSource::Voxels(colors, read) => visible
             .iter()
             .filter_map(|c| {
-                colors.get(c).map(|&rgb| SurfaceSample {
+                let centre = spec.origin + (c.as_dvec3() + 0.5) * spec.voxel_size;
+                let at = read.to_grid(centre).floor();
+                let cell = (at.cmpge(glam::DVec3::ZERO).all()).then(|| at.as_uvec3())?;
+                colors.get(&cell).map(|&rgb| SurfaceSample {
                     cell: c.as_ivec3(),
                     rgb,
                 })

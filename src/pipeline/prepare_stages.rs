@@ -4,13 +4,13 @@
 use super::{PipelineFailure, PipelineRequest, PipelineState, RunTimes, VoxelData};
 use crate::input::{self, ModelInput};
 use crate::paint::PaintSource;
-use crate::prepare::voxelize_input;
+use crate::prepare::{orient, preprocess_grounded, stand, voxelize_input};
 use crate::run_state::StageError;
-use crate::voxel;
 use bevy::prelude::*;
 use std::time::Instant;
 
-/// The loaded input, between the load and voxelize stages.
+/// The loaded input, from the load stage to the preprocess stage (which
+/// voxelizes it again on another side when it would tip).
 #[derive(Resource)]
 struct Loaded(ModelInput);
 
@@ -59,9 +59,8 @@ fn voxelize(
         return;
     };
     let start = Instant::now();
-    let input = loaded.0.clone();
-    commands.remove_resource::<Loaded>();
-    match voxelize_input(&request.input, input, &request.settings) {
+    let up = orient::first_up(&loaded.0, &request.settings);
+    match voxelize_input(&request.input, loaded.0.clone(), &request.settings, up) {
         Ok((voxelized, stats, source)) => {
             data.voxelized = Some(voxelized);
             data.stats = stats;
@@ -74,20 +73,38 @@ fn voxelize(
 }
 
 fn preprocess(
+    mut commands: Commands,
     request: Res<PipelineRequest>,
+    loaded: Option<Res<Loaded>>,
     mut data: ResMut<VoxelData>,
     mut times: ResMut<RunTimes>,
     mut next: ResMut<NextState<PipelineState>>,
 ) {
+    let Some(loaded) = loaded else {
+        return;
+    };
     let start = Instant::now();
     let data = &mut *data;
     let voxelized = data
         .voxelized
         .as_mut()
         .expect("voxelized before preprocessing");
-    let mut pre = voxel::preprocess(&voxelized.solid, &request.settings.config.preprocess);
-    voxel::ground(voxelized, &mut pre);
-    data.preprocessed = Some(pre);
+    let mut pre = preprocess_grounded(voxelized, &request.settings);
     times.0.record("preprocess", start.elapsed());
+    let start = Instant::now();
+    let turned = stand(
+        &request.input,
+        &loaded.0,
+        &request.settings,
+        &mut data.stats,
+        voxelized,
+        &mut pre,
+    );
+    data.preprocessed = Some(pre);
+    if let Some(source) = turned {
+        commands.insert_resource(PaintSource(source));
+    }
+    commands.remove_resource::<Loaded>();
+    times.0.record("orient", start.elapsed());
     next.set(PipelineState::Paint);
 }

@@ -27,8 +27,8 @@
 use super::body::{Body, Wrench};
 use super::certificate::{Certificate, Forces, JointLoad, SidePress, TableLoad, certify};
 use super::contact::{Below, Contacts, KnobJoint, Side};
-use super::tipping::convex_hull;
 use crate::config::{Physics, Support};
+use crate::convex_hull::convex_hull;
 use bevy::platform::collections::HashMap;
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{

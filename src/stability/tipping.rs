@@ -2,6 +2,7 @@
 //! mass lies over the convex hull of what touches the table.
 
 use super::body::Body;
+use crate::convex_hull::{convex_hull, depth_inside};
 use glam::DVec2;
 
 /// Where a piece's weight acts and the hull it must fall within.
@@ -70,48 +71,13 @@ impl Balance {
 
     /// Whether the centre lies inside the hull or on its edge.
     pub fn stands(&self) -> bool {
-        let h = &self.hull;
-        !h.is_empty()
-            && (0..h.len()).all(|i| {
-                let (a, b) = (h[i], h[(i + 1) % h.len()]);
-                (b - a).perp_dot(self.centre - a) >= -1e-9
-            })
+        depth_inside(&self.hull, self.centre) >= -1e-9
     }
 }
 
 /// Whether a body touches the table.
 fn on_table(body: &Body) -> bool {
     body.min.y == 0
-}
-
-/// Andrew's monotone chain: the hull counter-clockwise, without collinear
-/// points.
-pub(super) fn convex_hull(mut points: Vec<DVec2>) -> Vec<DVec2> {
-    points.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
-    points.dedup();
-    if points.len() < 3 {
-        return points;
-    }
-    let mut hull: Vec<DVec2> = Vec::with_capacity(points.len() * 2);
-    for pass in 0..2 {
-        let start = hull.len();
-        let ordered: Box<dyn Iterator<Item = &DVec2>> = if pass == 0 {
-            Box::new(points.iter())
-        } else {
-            Box::new(points.iter().rev())
-        };
-        for &p in ordered {
-            while hull.len() >= start + 2
-                && (hull[hull.len() - 1] - hull[hull.len() - 2]).perp_dot(p - hull[hull.len() - 2])
-                    <= 0.0
-            {
-                hull.pop();
-            }
-            hull.push(p);
-        }
-        hull.pop();
-    }
-    hull
 }
 
 #[cfg(test)]

@@ -48,6 +48,11 @@ pub fn export(world: &World, plan: &BuildPlan) -> String {
     let report = report_json(&ReportInput {
         input: &request.input,
         input_stats: &world.resource::<VoxelData>().stats,
+        plinth: world
+            .resource::<VoxelData>()
+            .preprocessed
+            .as_ref()
+            .and_then(|p| p.plinth),
         settings,
         plan,
         stats: &stats,

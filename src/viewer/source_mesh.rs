@@ -48,7 +48,7 @@ fn show_source(
     else {
         return;
     };
-    to_y_up(&mut mesh, request.settings.config.grid.up.resolve(native));
+    to_y_up(&mut mesh, data.stats.up.unwrap_or(native));
     let a = aspect(&request);
     let positions: Vec<[f32; 3]> = (0..mesh.triangles.len())
         .flat_map(|i| mesh.triangle(i))

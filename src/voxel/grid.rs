@@ -223,6 +223,17 @@ impl VoxelGrid {
         }
     }
 
+    /// The grid with `k` empty layers put under it.
+    pub fn raised(&self, k: u32) -> Self {
+        let layer = self.dims.x as usize * self.dims.z as usize;
+        let mut cells = vec![false; k as usize * layer];
+        cells.extend_from_slice(&self.cells);
+        Self {
+            dims: UVec3::new(self.dims.x, self.dims.y + k, self.dims.z),
+            cells,
+        }
+    }
+
     /// Occupied cells in index order (layer by layer).
     pub fn occupied(&self) -> impl Iterator<Item = UVec3> + '_ {
         self.cells

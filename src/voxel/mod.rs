@@ -14,10 +14,12 @@ pub mod grid;
 pub mod hollow;
 pub mod io;
 pub mod isolated;
+mod plinth;
 pub mod ray_parity;
 pub mod repair;
 pub mod solidify;
 mod stages;
 
 pub use grid::{GridError, GridSpec, VoxelGrid};
+pub use plinth::{PLINTH_LAYERS, Plinth, lay_plinth};
 pub use stages::{Preprocessed, Voxelized, ground, preprocess, repair_voxel_input, voxelize_mesh};

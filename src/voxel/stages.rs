@@ -5,6 +5,7 @@ use super::collar::add_collars;
 use super::components::components;
 use super::grid::{GridSpec, VoxelGrid};
 use super::isolated::{self, Cleaning};
+use super::plinth::Plinth;
 use super::{box_sat, hollow, ray_parity, repair, solidify};
 use crate::config::{Isolated, PreprocessConfig, VoxelMethod};
 use crate::mesh::TriangleMesh;
@@ -135,6 +136,8 @@ pub struct Preprocessed {
     pub hollow_rejoined: usize,
     /// Voxels of cut-off parts dropped: shards, and parts no brick holds.
     pub hollow_cut_off: usize,
+    /// The base laid under a model that would tip, if any.
+    pub plinth: Option<Plinth>,
 }
 
 /// Cleans and hollows `solid` as `config` says.
@@ -163,6 +166,7 @@ pub fn preprocess(solid: &VoxelGrid, config: &PreprocessConfig) -> Preprocessed 
         hollow_collars: collars,
         hollow_rejoined: rejoined,
         hollow_cut_off: cut_off,
+        plinth: None,
     }
 }
 

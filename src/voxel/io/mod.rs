@@ -6,8 +6,9 @@ mod json;
 mod magica;
 
 use super::grid::{GridError, GridSpec, VoxelGrid};
+use crate::config::UpAxis;
 use bevy::platform::collections::HashMap;
-use glam::UVec3;
+use glam::{DVec3, UVec3};
 use std::path::{Path, PathBuf};
 
 /// A grid with its placement and, where the file has them, the sRGB
@@ -31,6 +32,31 @@ impl VoxelModel {
             colors: HashMap::new(),
         }
     }
+
+    /// The model stood on another side: read with its format's `native`
+    /// up direction, turned so that the file's `up` points up instead.
+    /// Every cell keeps its colour; nothing is mirrored.
+    pub fn turned(&self, native: UpAxis, up: UpAxis) -> Self {
+        let turn = |p: DVec3| up.turn(native.unturn(p));
+        let d = self.grid.dims().as_dvec3();
+        let far = turn(d);
+        let lo = turn(DVec3::ZERO).min(far);
+        let dims = (turn(d) - turn(DVec3::ZERO)).abs().round().as_uvec3();
+        let cell = |c: UVec3| (turn(c.as_dvec3() + 0.5) - lo).floor().as_uvec3();
+        let grid = VoxelGrid::from_cells(dims, self.grid.occupied().map(cell));
+        let colors = self
+            .colors
+            .iter()
+            .map(|(&c, &rgb)| (cell(c), rgb))
+            .collect();
+        let size = turn(self.spec.voxel_size).abs();
+        let spec = GridSpec {
+            dims,
+            origin: self.spec.origin,
+            voxel_size: size,
+        };
+        Self { spec, grid, colors }
+    }
 }
 
 /// A voxel file format.
@@ -45,6 +71,15 @@ pub enum VoxelFormat {
 }
 
 impl VoxelFormat {
+    /// The direction the format's grid, as read, takes as up: MagicaVoxel
+    /// is z-up and read turned to y-up; JSON and binvox are y-up.
+    pub fn native_up(self) -> UpAxis {
+        match self {
+            Self::MagicaVoxel => UpAxis::Z,
+            Self::Json | Self::Binvox => UpAxis::Y,
+        }
+    }
+
     /// The format a file's extension names; `None` for others.
     pub fn from_path(path: &Path) -> Option<Self> {
         let ext = path.extension()?.to_str()?.to_ascii_lowercase();

@@ -4,7 +4,7 @@
 //! per stage.
 
 use crate::brick::VoxelColors;
-use crate::config::Settings;
+use crate::config::{Settings, UpAxis};
 use crate::input::{self, InputError, InputStats, ModelInput};
 use crate::mesh;
 use crate::paint::{PaintReport, SurfaceSource, paint_model};
@@ -12,6 +12,10 @@ use crate::stage_times::StageTimes;
 use crate::voxel::{self, GridError, GridSpec, Preprocessed, Voxelized};
 use glam::DVec3;
 use std::path::Path;
+
+mod base;
+pub(crate) mod orient;
+mod stance;
 
 /// Every grid from input to hollow shell and the colours painted on it,
 /// with what each step did.
@@ -75,12 +79,14 @@ impl PrepareError {
     }
 }
 
-/// Places the input on the grid and voxelizes it (or repairs voxel input);
-/// returns what the model says about its surface colour, for painting.
+/// Places the input on the grid with its `up` direction (resolved, never
+/// `Auto`) pointing up and voxelizes it (or repairs voxel input); returns
+/// what the model says about its surface colour, for painting.
 pub fn voxelize_input(
     path: &Path,
     input: ModelInput,
     settings: &Settings,
+    up: UpAxis,
 ) -> Result<(Voxelized, InputStats, SurfaceSource), PrepareError> {
     let grid_err = |source| PrepareError::Grid {
         path: path.display().to_string(),
@@ -88,8 +94,7 @@ pub fn voxelize_input(
     };
     let grid = &settings.config.grid;
     match input {
-        ModelInput::Mesh(mut mesh, native) => {
-            let up = grid.up.resolve(native);
+        ModelInput::Mesh(mut mesh, _) => {
             let size = mesh.bounds().map_or(DVec3::ZERO, |(lo, hi)| hi - lo);
             mesh::to_y_up(&mut mesh, up);
             let (lo, hi) = mesh.bounds().ok_or(GridError::NoExtent).map_err(grid_err)?;
@@ -112,14 +117,21 @@ pub fn voxelize_input(
                 from_voxels: false,
                 up: Some(up),
                 size: size.to_array(),
+                ..Default::default()
             };
             Ok((v, stats, SurfaceSource::Mesh(mesh)))
         }
-        ModelInput::Voxels(model) => {
+        ModelInput::Voxels(model, native) => {
+            let model = if up == native {
+                model
+            } else {
+                model.turned(native, up)
+            };
             // The reader checked the budget before it allocated the grid.
             let d = model.grid.dims().as_u64vec3();
             let stats = InputStats {
                 from_voxels: true,
+                up: Some(up),
                 ..Default::default()
             };
             if model.grid.count() == 0 {
@@ -132,7 +144,7 @@ pub fn voxelize_input(
                     fix: "give a model with at least one voxel",
                 });
             }
-            let colors = SurfaceSource::Voxels(model.colors);
+            let colors = SurfaceSource::Voxels(model.colors, model.spec);
             Ok((
                 voxel::repair_voxel_input(model.spec, model.grid),
                 stats,
@@ -142,19 +154,62 @@ pub fn voxelize_input(
     }
 }
 
-/// All four steps, timed.
+/// Cleans and hollows the voxelized model and puts it on the ground.
+pub fn preprocess_grounded(voxelized: &mut Voxelized, settings: &Settings) -> Preprocessed {
+    let mut pre = voxel::preprocess(&voxelized.solid, &settings.config.preprocess);
+    voxel::ground(voxelized, &mut pre);
+    pre
+}
+
+/// After preprocessing, how the model stands: a mesh that would tip is
+/// turned onto a side that stands (`orient`), and a model that still
+/// would gets a base (`base`). Returns where colours come from when the
+/// model was turned, as its grids were voxelized again.
+pub fn stand(
+    path: &Path,
+    input: &ModelInput,
+    settings: &Settings,
+    stats: &mut InputStats,
+    voxelized: &mut Voxelized,
+    pre: &mut Preprocessed,
+) -> Option<SurfaceSource> {
+    let turned = orient::stand_up(path, input, settings, stats, pre).map(|upright| {
+        let source;
+        (*voxelized, *pre, *stats, source) = upright.into_parts();
+        source
+    });
+    if let Some(plinth) = base::plinth_for(settings, pre) {
+        voxel::lay_plinth(voxelized, pre, plinth);
+    }
+    turned
+}
+
+/// All four steps, timed; with `up: Auto` a model that would tip is
+/// stood on a side that stands (`orient::stand_up`).
 pub fn prepare(path: &Path, settings: &Settings) -> Result<Prepared, PrepareError> {
     let mut times = StageTimes::default();
     let input = times.time("load", || {
         input::load(path, input::LoadOptions::of(settings))
     })?;
-    let (mut voxelized, stats, source) =
-        times.time("voxelize", || voxelize_input(path, input, settings))?;
-    let preprocessed = times.time("preprocess", || {
-        let mut pre = voxel::preprocess(&voxelized.solid, &settings.config.preprocess);
-        voxel::ground(&mut voxelized, &mut pre);
-        pre
+    let first = orient::first_up(&input, settings);
+    let (mut voxelized, mut stats, mut source) = times.time("voxelize", || {
+        voxelize_input(path, input.clone(), settings, first)
+    })?;
+    let mut preprocessed = times.time("preprocess", || {
+        preprocess_grounded(&mut voxelized, settings)
     });
+    if let Some(turned) = times.time("orient", || {
+        stand(
+            path,
+            &input,
+            settings,
+            &mut stats,
+            &mut voxelized,
+            &mut preprocessed,
+        )
+    }) {
+        source = turned;
+    }
     let (colors, paint) = times.time("paint", || {
         paint_model(&source, &voxelized, &preprocessed, settings)
     });

@@ -1,0 +1,110 @@
+//! A base under a model that would tip: two layers of voxels under a
+//! rectangle of its footprint, laid before the automaton so that it is
+//! tiled, joined and weighed like the rest. Two layers, because one layer
+//! of bricks side by side is no piece: the upper layer's bricks tie the
+//! lower's together across their seams.
+
+use super::grid::VoxelGrid;
+use super::stages::{Preprocessed, Voxelized};
+use glam::{UVec2, UVec3};
+
+/// Layers of the base.
+pub const PLINTH_LAYERS: u32 = 2;
+
+/// A base laid under the model: layers `0..PLINTH_LAYERS` over the
+/// rectangle `min..max` (x, z; `max` exclusive), with the model on top.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Plinth {
+    /// The rectangle's lowest corner (x, z).
+    pub min: UVec2,
+    /// Past its highest corner (x, z).
+    pub max: UVec2,
+}
+
+impl Plinth {
+    /// Its size in studs (x, z).
+    pub fn size(&self) -> UVec2 {
+        self.max - self.min
+    }
+
+    /// Whether the voxel `cell` is part of it.
+    pub fn contains(&self, cell: UVec3) -> bool {
+        cell.y < PLINTH_LAYERS
+            && (self.min.x..self.max.x).contains(&cell.x)
+            && (self.min.y..self.max.y).contains(&cell.z)
+    }
+
+    /// Its voxels.
+    pub fn cells(&self) -> impl Iterator<Item = UVec3> + '_ {
+        (0..PLINTH_LAYERS).flat_map(move |y| {
+            (self.min.y..self.max.y)
+                .flat_map(move |z| (self.min.x..self.max.x).map(move |x| UVec3::new(x, y, z)))
+        })
+    }
+}
+
+/// Raises the model `PLINTH_LAYERS` layers, grids and placement alike,
+/// and fills `plinth` below it in the solid, clean and hollow grids. The
+/// rectangle must lie within the grid's columns.
+pub fn lay_plinth(voxelized: &mut Voxelized, pre: &mut Preprocessed, plinth: Plinth) {
+    let v = voxelized;
+    let raise = |grid: &mut VoxelGrid| *grid = grid.raised(PLINTH_LAYERS);
+    for grid in [&mut v.raw, &mut v.solid, &mut pre.clean, &mut pre.hollow]
+        .into_iter()
+        .chain(v.ray.as_mut())
+        .chain(v.box_shell.as_mut())
+        .chain(v.solid_box.as_mut())
+    {
+        raise(grid);
+    }
+    v.spec.dims.y += PLINTH_LAYERS;
+    v.spec.origin.y -= PLINTH_LAYERS as f64 * v.spec.voxel_size.y;
+    for cell in plinth.cells() {
+        for grid in [&mut v.solid, &mut pre.clean, &mut pre.hollow] {
+            grid.set(cell, true);
+        }
+    }
+    pre.plinth = Some(plinth);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::{PreprocessConfig, ShellThickness};
+    use crate::voxel::{GridSpec, preprocess, repair_voxel_input};
+
+    #[test]
+    fn a_plinth_lifts_the_model_and_fills_its_rectangle_below() {
+        // A 1x1 column three voxels high at (1, 1) in a 3x3 footprint.
+        let dims = UVec3::new(3, 3, 3);
+        let column = VoxelGrid::from_cells(dims, (0..3).map(|y| UVec3::new(1, y, 1)));
+        let mut v = repair_voxel_input(GridSpec::unit(dims), column);
+        let config = PreprocessConfig {
+            isolated: Default::default(),
+            remove_isolated: None,
+            hollow: false,
+            shell: ShellThickness {
+                neg_x: 1,
+                pos_x: 1,
+                bottom: 1,
+                top: 1,
+                neg_z: 1,
+                pos_z: 1,
+            },
+        };
+        let mut pre = preprocess(&v.solid, &config);
+        let plinth = Plinth {
+            min: UVec2::new(0, 1),
+            max: UVec2::new(3, 3),
+        };
+        lay_plinth(&mut v, &mut pre, plinth);
+        assert_eq!(v.spec.dims, UVec3::new(3, 5, 3));
+        assert_eq!(v.spec.origin.y, -2.0);
+        // 3 × 2 cells in each of two layers, and the column on top.
+        assert_eq!(pre.hollow.count(), 12 + 3);
+        assert_eq!(plinth.cells().count(), 12);
+        assert!(pre.clean.get(UVec3::new(1, 4, 1)) && !pre.clean.get(UVec3::new(1, 1, 0)));
+        assert!(plinth.contains(UVec3::new(2, 1, 2)) && !plinth.contains(UVec3::new(2, 2, 2)));
+        assert_eq!(v.raw.count(), 3, "the voxelizer's own result gets no base");
+    }
+}

@@ -667,8 +667,7 @@ fn the_booklet_has_a_picture_a_step_outlining_its_new_bricks() {
     let layout = layout(&mut app);
     let s = Settings::embedded_default();
     let p = default_plan(&layout, 6);
-    let booklet = make_booklet(&layout, &p.order, &library(), &s.full_palette, 71, "figure")
-        .expect("a booklet");
+    let booklet = make_booklet(&p, &library(), &s.full_palette, 71, "figure").expect("a booklet");
     assert_eq!(booklet.pages.len(), p.order.steps.len());
     let html = to_html(&booklet);
     assert!(html.starts_with("<!DOCTYPE html>"));

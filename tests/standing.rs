@@ -148,7 +148,11 @@ fn a_figure_on_two_small_feet_gets_a_plinth_and_stands() {
     // A voxel model keeps its up.
     assert_eq!(data.stats.orientation, Orientation::Authored);
     let pre = data.preprocessed.as_ref().unwrap();
-    let plinth = pre.plinth.expect("a plinth under a figure that tips");
+    let plinth = pre
+        .plinth
+        .as_ref()
+        .expect("a plinth under a figure that tips");
+    assert!(plinth.posts.is_empty(), "both feet reach the table");
     // It holds the feet (x = 4, z = 1 and 4) and the centre (3, 3) with a
     // stud and the margin around it: x from floor(1.75) to 5, z from 1 to
     // ceil(4.25).
@@ -160,8 +164,19 @@ fn a_figure_on_two_small_feet_gets_a_plinth_and_stands() {
     assert!(pre.hollow.get(glam::UVec3::new(4, 2, 1)));
     assert!(!pre.hollow.get(glam::UVec3::new(0, 0, 0)));
     let ldr = dir.join("figure.ldr");
-    let o = legolizer(&["build", path.to_str().unwrap(), "-o", ldr.to_str().unwrap()]);
+    let html = dir.join("figure.html");
+    let o = legolizer(&[
+        "build",
+        path.to_str().unwrap(),
+        "-o",
+        ldr.to_str().unwrap(),
+        "--instructions",
+        html.to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", said(&o));
+    // The cover says so.
+    let booklet = std::fs::read_to_string(&html).unwrap();
+    assert!(booklet.contains("<div class=\"verdict builds\"><strong>Builds and stands"));
     assert!(said(&o).contains("a plinth 4x4 studs"), "{}", said(&o));
     let o = legolizer(&["analyze", ldr.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(0), "{}", said(&o));
@@ -197,6 +212,7 @@ fn base_none_leaves_the_figure_to_tip_with_exit_3() {
     let data = app.world().resource::<VoxelData>();
     assert!(data.preprocessed.as_ref().unwrap().plinth.is_none());
     let ldr = dir.join("figure.ldr");
+    let html = dir.join("figure.html");
     let o = legolizer(&[
         "build",
         path.to_str().unwrap(),
@@ -204,7 +220,21 @@ fn base_none_leaves_the_figure_to_tip_with_exit_3() {
         "none",
         "-o",
         ldr.to_str().unwrap(),
+        "--instructions",
+        html.to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(3), "{}", said(&o));
     assert!(said(&o).contains("it tips over"), "{}", said(&o));
+    // The cover says why, and the steps that tip say to hold them.
+    let booklet = std::fs::read_to_string(&html).unwrap();
+    let cover = &booklet[booklet
+        .find("class=\"verdict fails\"")
+        .expect("a failing verdict")..];
+    assert!(cover.contains("Does not build as it is"));
+    let reason = &cover[..cover.find("</div>").unwrap()];
+    assert!(
+        reason.contains("it tips over: the centre of mass"),
+        "{reason}"
+    );
+    assert!(booklet.contains("would tip over on its own: hold it until it is finished"));
 }

@@ -474,8 +474,7 @@ fn instructions_table(
         let plan = app.world().resource::<BuildPlan>().clone();
         let start = std::time::Instant::now();
         let booklet = make_booklet(
-            &plan.layout,
-            &plan.order,
+            &plan,
             &s.library,
             &s.full_palette,
             s.config.instruct.default_color,

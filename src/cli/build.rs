@@ -238,8 +238,7 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, CliError> {
     if let Some(p) = &args.instructions {
         let start = std::time::Instant::now();
         let booklet = make_booklet(
-            &plan.layout,
-            &plan.order,
+            &plan,
             &settings.library,
             &settings.full_palette,
             default_color,
@@ -256,7 +255,7 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, CliError> {
         let report = report_json(&ReportInput {
             input: &args.input,
             input_stats: &prepared.stats,
-            plinth: prepared.preprocessed.plinth,
+            plinth: prepared.preprocessed.plinth.as_ref(),
             settings: &settings,
             plan: &plan,
             stats: &stats,
@@ -340,7 +339,7 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, CliError> {
         match connect.recolored.len() {
             0 => String::new(),
             n => format!(
-                ", {n} voxels of loose parts in the colour of the piece they join, since no brick of their own colour joins them"
+                ", {n} voxels in the colour of the part they join across a colour boundary, since no brick of their own colour joins them"
             ),
         },
         plan.diagnosis.weak_points.len()

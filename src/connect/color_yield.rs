@@ -22,16 +22,30 @@ pub(super) struct Yield {
     pub to: u16,
 }
 
-/// The painted voxels of loose parts that lie side by side with a painted
-/// voxel of the main piece in another colour, each yielding to that
-/// colour (the first neighbour's, in the order of `NEIGHBOURS_IN_LAYER`), and with
-/// them the part's voxels of the same colour up to `depth` − 1 steps
-/// farther in within the layer (a brick across the boundary must reach
-/// the part's bricks above or below it), in layout order.
+/// Which side of a boundary between a loose part and the main piece gives
+/// way.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Yielding {
+    /// The loose part's voxels take the main piece's colour: a sleeve at
+    /// an arm's end.
+    LoosePart,
+    /// The main piece's voxels take the loose part's colour: a blade held
+    /// in a hand becomes one brick with the voxel of the hand it crosses,
+    /// which has bricks above and below it.
+    MainPiece,
+}
+
+/// The painted voxels of the `side` that lie side by side with a painted
+/// voxel of the other side in another colour, each yielding to that
+/// colour (the first neighbour's, in the order of `NEIGHBOURS_IN_LAYER`),
+/// and with them that side's voxels of the same colour up to `depth` − 1
+/// steps farther in within the layer (a brick across the boundary must
+/// reach the bricks above or below it), in layout order.
 pub(super) fn yielding_voxels(
     index: &LayoutIndex,
     colors: &VoxelColors,
     depth: usize,
+    side: Yielding,
 ) -> Vec<Yield> {
     let (labels, count) = labels(index);
     if count <= 1 {
@@ -40,6 +54,10 @@ pub(super) fn yielding_voxels(
     let main = largest_piece(index, &labels, count);
     let loose = |v: IVec3| index.key_at(v).is_some_and(|k| labels[k as usize] != main);
     let in_main = |v: IVec3| index.key_at(v).is_some_and(|k| labels[k as usize] == main);
+    let gives_way = |v: IVec3| match side {
+        Yielding::LoosePart => loose(v),
+        Yielding::MainPiece => in_main(v),
+    };
     let painted = |v: IVec3| match colors.color_at(v) {
         BrickColor::Ldraw(code) => Some(code),
         BrickColor::Wildcard => None,
@@ -50,17 +68,31 @@ pub(super) fn yielding_voxels(
         .flat_map(|k| index.brick(k).cells().collect::<Vec<_>>())
         .collect();
     cells.sort_unstable_by_key(|c| (c.y, c.z, c.x));
-    let mut yields: HashMap<IVec3, Yield> = HashMap::new();
-    let mut front: Vec<Yield> = cells
-        .iter()
-        .filter_map(|&c| {
-            let from = painted(c)?;
-            NEIGHBOURS_IN_LAYER.iter().find_map(|&d| {
-                let to = painted(c + d).filter(|&to| to != from && in_main(c + d))?;
-                Some(Yield { cell: c, from, to })
-            })
+    // Across each boundary: the voxel that gives way and the one it meets.
+    let across = |c: IVec3| {
+        NEIGHBOURS_IN_LAYER.iter().filter_map(move |&d| {
+            let n = c + d;
+            match side {
+                Yielding::LoosePart => in_main(n).then_some((c, n)),
+                Yielding::MainPiece => in_main(n).then_some((n, c)),
+            }
         })
-        .collect();
+    };
+    let mut yields: HashMap<IVec3, Yield> = HashMap::new();
+    let mut front: Vec<Yield> = Vec::new();
+    for &c in &cells {
+        for (cell, meets) in across(c) {
+            let (Some(from), Some(to)) = (painted(cell), painted(meets)) else {
+                continue;
+            };
+            if from != to && !front.iter().any(|y: &Yield| y.cell == cell) {
+                front.push(Yield { cell, from, to });
+                if side == Yielding::LoosePart {
+                    break;
+                }
+            }
+        }
+    }
     for _ in 0..depth {
         let mut next = Vec::new();
         for y in front {
@@ -70,7 +102,7 @@ pub(super) fn yielding_voxels(
             yields.insert(y.cell, y);
             for d in NEIGHBOURS_IN_LAYER {
                 let cell = y.cell + d;
-                if loose(cell) && painted(cell) == Some(y.from) && !yields.contains_key(&cell) {
+                if gives_way(cell) && painted(cell) == Some(y.from) && !yields.contains_key(&cell) {
                     next.push(Yield { cell, ..y });
                 }
             }
@@ -128,7 +160,7 @@ mod tests {
         };
         let index = LayoutIndex::new(layout.clone());
         // Only the arm's voxel at x 2 touches the tower; it takes red.
-        let yielded = yielding_voxels(&index, &colors, 1);
+        let yielded = yielding_voxels(&index, &colors, 1, Yielding::LoosePart);
         let arm_end = Yield {
             cell: IVec3::new(2, 1, 0),
             from: 1,
@@ -149,7 +181,7 @@ mod tests {
             .push(brick(IVec3::new(3, 1, 0), UVec3::ONE, 1));
         assert!(!unused(&LayoutIndex::new(joined), &arm_end));
         // Two deep: the arm's next voxel too, in the tower's colour.
-        let two = yielding_voxels(&index, &colors, 2);
+        let two = yielding_voxels(&index, &colors, 2, Yielding::LoosePart);
         let next = Yield {
             cell: IVec3::new(3, 1, 0),
             ..arm_end
@@ -160,6 +192,23 @@ mod tests {
             dims: layout.dims,
             bricks: layout.bricks[..2].to_vec(),
         };
-        assert!(yielding_voxels(&LayoutIndex::new(one), &colors, 2).is_empty());
+        assert!(
+            yielding_voxels(&LayoutIndex::new(one), &colors, 2, Yielding::LoosePart).is_empty()
+        );
+        // The tower gives way instead: its voxel beside the arm's end takes
+        // blue, and one deeper the voxel behind it too.
+        let tower = |cell: [i32; 3]| Yield {
+            cell: IVec3::from_array(cell),
+            from: 4,
+            to: 1,
+        };
+        assert_eq!(
+            yielding_voxels(&index, &colors, 1, Yielding::MainPiece),
+            vec![tower([1, 1, 0])]
+        );
+        assert_eq!(
+            yielding_voxels(&index, &colors, 2, Yielding::MainPiece),
+            vec![tower([0, 1, 0]), tower([1, 1, 0]), tower([1, 1, 1])]
+        );
     }
 }

@@ -12,7 +12,7 @@ mod reinforce;
 mod relayout;
 mod weak_points;
 
-use color_yield::{unused, yielding_voxels};
+use color_yield::{Yielding, unused, yielding_voxels};
 pub use feasibility::{Obstacle, ObstacleKind, Proof, Prover, obstacles};
 use relayout::largest_piece;
 pub use relayout::{RelayoutOutcome, labels, relayout_round};
@@ -50,8 +50,9 @@ pub struct ConnectReport {
     pub obstacles: Vec<Obstacle>,
     /// Hidden voxels added to hold up parts that could not join otherwise.
     pub bridging_voxels: Vec<IVec3>,
-    /// Visible voxels of loose parts that took the colour of the main
-    /// piece beside them, since no brick in their own colour joins them.
+    /// Visible voxels that took the colour across a boundary between a
+    /// loose part and the main piece (the part's side or the piece's),
+    /// since no brick in their own colours joins them.
     pub recolored: Vec<IVec3>,
 }
 
@@ -177,24 +178,31 @@ fn join_with_yields(
     prover: &Prover,
     recolored: &mut Vec<IVec3>,
 ) -> bool {
+    let mut tried = false;
     for depth in 1..=MAX_YIELD_DEPTH {
-        let yields = yielding_voxels(index, colors, depth);
-        if yields.is_empty() {
-            return false;
-        }
-        for y in &yields {
-            colors.recolor(y.cell, y.to);
-        }
-        let joined = relayout_round(index, library, colors, outcome, searches, prover);
-        for y in &yields {
-            if unused(index, y) {
-                colors.recolor(y.cell, y.from);
-            } else {
-                recolored.push(y.cell);
+        for side in [Yielding::LoosePart, Yielding::MainPiece] {
+            let yields = yielding_voxels(index, colors, depth, side);
+            if yields.is_empty() {
+                continue;
+            }
+            tried = true;
+            for y in &yields {
+                colors.recolor(y.cell, y.to);
+            }
+            let joined = relayout_round(index, library, colors, outcome, searches, prover);
+            for y in &yields {
+                if unused(index, y) {
+                    colors.recolor(y.cell, y.from);
+                } else {
+                    recolored.push(y.cell);
+                }
+            }
+            if joined {
+                return true;
             }
         }
-        if joined {
-            return true;
+        if !tried {
+            return false;
         }
     }
     false

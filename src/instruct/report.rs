@@ -19,7 +19,7 @@ pub struct ReportInput<'a> {
     /// What reading it found.
     pub input_stats: &'a crate::input::InputStats,
     /// The base laid under the model, if any.
-    pub plinth: Option<crate::voxel::Plinth>,
+    pub plinth: Option<&'a crate::voxel::Plinth>,
     /// The settings the build ran with.
     pub settings: &'a Settings,
     /// The finished layout, its order and its diagnosis.
@@ -81,7 +81,13 @@ pub fn report_json(r: &ReportInput) -> Value {
         "base": r.plinth.map(|p| {
             let layers = crate::voxel::PLINTH_LAYERS;
             let bricks = r.plan.layout.bricks.iter().filter(|b| b.pos.y < layers as i32).count();
-            json!({"kind": "plinth", "size": p.size().to_array(), "layers": layers, "bricks": bricks})
+            json!({
+                "kind": "plinth",
+                "size": p.size().to_array(),
+                "layers": layers,
+                "posts": p.posts.len(),
+                "bricks": bricks,
+            })
         }),
         "buildable": d.buildable,
         "summary": d.summary(),

@@ -92,7 +92,7 @@ pub fn paint_model(
 ) -> (VoxelColors, PaintReport) {
     let (base, visible): (Vec<UVec3>, Vec<UVec3>) = visible_cells(&pre.clean)
         .into_iter()
-        .partition(|&c| pre.plinth.is_some_and(|p| p.contains(c)));
+        .partition(|&c| pre.plinth.as_ref().is_some_and(|p| p.contains(c)));
     let wants_color =
         settings.config.color.source == ColorSource::Auto || settings.config.color.single.is_some();
     let (samples, what) = if !wants_color {

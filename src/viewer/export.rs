@@ -52,7 +52,7 @@ pub fn export(world: &World, plan: &BuildPlan) -> String {
             .resource::<VoxelData>()
             .preprocessed
             .as_ref()
-            .and_then(|p| p.plinth),
+            .and_then(|p| p.plinth.as_ref()),
         settings,
         plan,
         stats: &stats,
@@ -65,8 +65,7 @@ pub fn export(world: &World, plan: &BuildPlan) -> String {
         times: &world.resource::<RunTimes>().0,
     });
     let booklet = match make_booklet(
-        &plan.layout,
-        &plan.order,
+        plan,
         &settings.library,
         &settings.full_palette,
         default_color,

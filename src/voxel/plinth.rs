@@ -12,13 +12,18 @@ use glam::{UVec2, UVec3};
 pub const PLINTH_LAYERS: u32 = 2;
 
 /// A base laid under the model: layers `0..PLINTH_LAYERS` over the
-/// rectangle `min..max` (x, z; `max` exclusive), with the model on top.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// rectangle `min..max` (x, z; `max` exclusive), with the model on top,
+/// and posts from it up to feet that end above the table.
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Plinth {
     /// The rectangle's lowest corner (x, z).
     pub min: UVec2,
     /// Past its highest corner (x, z).
     pub max: UVec2,
+    /// Columns (x, z) under a foot that hangs above the table, each with
+    /// the model's layer its foot starts at: the post fills the layers
+    /// below it.
+    pub posts: Vec<(UVec2, u32)>,
 }
 
 impl Plinth {
@@ -27,19 +32,28 @@ impl Plinth {
         self.max - self.min
     }
 
-    /// Whether the voxel `cell` is part of it.
+    /// Whether the voxel `cell` (of the raised grid) is part of it.
     pub fn contains(&self, cell: UVec3) -> bool {
-        cell.y < PLINTH_LAYERS
+        let column = UVec2::new(cell.x, cell.z);
+        (cell.y < PLINTH_LAYERS
             && (self.min.x..self.max.x).contains(&cell.x)
-            && (self.min.y..self.max.y).contains(&cell.z)
+            && (self.min.y..self.max.y).contains(&cell.z))
+            || self
+                .posts
+                .iter()
+                .any(|&(c, foot)| c == column && cell.y < PLINTH_LAYERS + foot)
     }
 
-    /// Its voxels.
+    /// Its voxels, in the raised grid.
     pub fn cells(&self) -> impl Iterator<Item = UVec3> + '_ {
-        (0..PLINTH_LAYERS).flat_map(move |y| {
+        let slab = (0..PLINTH_LAYERS).flat_map(move |y| {
             (self.min.y..self.max.y)
                 .flat_map(move |z| (self.min.x..self.max.x).map(move |x| UVec3::new(x, y, z)))
-        })
+        });
+        let posts = self.posts.iter().flat_map(|&(c, foot)| {
+            (PLINTH_LAYERS..PLINTH_LAYERS + foot).map(move |y| UVec3::new(c.x, y, c.y))
+        });
+        slab.chain(posts)
     }
 }
 
@@ -96,8 +110,9 @@ mod tests {
         let plinth = Plinth {
             min: UVec2::new(0, 1),
             max: UVec2::new(3, 3),
+            posts: Vec::new(),
         };
-        lay_plinth(&mut v, &mut pre, plinth);
+        lay_plinth(&mut v, &mut pre, plinth.clone());
         assert_eq!(v.spec.dims, UVec3::new(3, 5, 3));
         assert_eq!(v.spec.origin.y, -2.0);
         // 3 × 2 cells in each of two layers, and the column on top.

@@ -17,6 +17,11 @@ h2 { font-size: 14pt; margin: 16px 0 6px 0; }
 .number { font-size: 40pt; font-weight: bold; }
 .layer, .assembly { font-size: 13pt; color: #555; }
 .note { font-size: 12pt; background: #fff3cd; border-radius: 6px; padding: 4px 10px; display: inline-block; margin: 4px 0; }
+.note.tips { background: #fde2cf; }
+.verdict { font-size: 13pt; border-radius: 6px; padding: 6px 12px; margin: 8px 0; }
+.verdict.builds { background: #d8f0d8; }
+.verdict.fails { background: #f8d7da; }
+.verdict ul { margin: 4px 0 0 0; padding-left: 20px; font-size: 11pt; }
 .parts { display: flex; flex-wrap: wrap; gap: 10px; align-items: flex-end; border: 2px solid #7aa7d6; border-radius: 8px; padding: 8px; background: #eef5fc; margin: 8px 0; }
 .part { text-align: center; font-size: 9pt; max-width: 110px; }
 .part .count { font-size: 13pt; font-weight: bold; }
@@ -46,6 +51,29 @@ fn img(picture: &Picture, class: &str, alt: &str) -> String {
     )
 }
 
+/// The verdict box of the cover: the headline, and every reason it does
+/// not build.
+fn verdict(booklet: &Booklet) -> String {
+    let (headline, rest) = booklet
+        .verdict
+        .split_first()
+        .map_or(("", &[][..]), |(h, r)| (h.as_str(), r));
+    let reasons: String = rest
+        .iter()
+        .map(|r| format!("<li>{}</li>", escape(r)))
+        .collect();
+    format!(
+        "<div class=\"verdict {}\"><strong>{}</strong>{}</div>",
+        if booklet.builds { "builds" } else { "fails" },
+        escape(headline),
+        if reasons.is_empty() {
+            String::new()
+        } else {
+            format!("<ul>{reasons}</ul>")
+        }
+    )
+}
+
 /// The booklet as HTML.
 pub fn to_html(booklet: &Booklet) -> String {
     let mut out = String::new();
@@ -57,12 +85,13 @@ pub fn to_html(booklet: &Booklet) -> String {
     let bricks: usize = booklet.parts.iter().map(|(_, n)| n).sum();
     let _ = writeln!(
         out,
-        "<section class=\"page cover\">\n<h1>{title}</h1>\n{}\n<h2>Parts: {bricks} bricks, {} steps</h2>\n<div class=\"parts\">",
+        "<section class=\"page cover\">\n<h1>{title}</h1>\n{}\n{}\n<h2>Parts: {bricks} bricks, {} steps</h2>\n<div class=\"parts\">",
         img(
             &booklet.cover,
             "model",
             &format!("{} finished", booklet.title)
         ),
+        verdict(booklet),
         booklet.pages.len()
     );
     let icon = |k: usize, count: usize| -> String {
@@ -94,6 +123,16 @@ pub fn to_html(booklet: &Booklet) -> String {
                 out,
                 "<div class=\"note\">Attach {} (built in the steps before) with these bricks.</div>",
                 escape(&booklet.assemblies[a])
+            );
+        }
+        if let Some(until) = page.hold_until {
+            let _ = writeln!(
+                out,
+                "<div class=\"note tips\">What stands after this step would tip over on its own: hold it {}.</div>",
+                match until {
+                    Some(t) => format!("until step {} balances it", t + 1),
+                    None => "until it is finished".to_string(),
+                }
             );
         }
         if page.placed_below {

@@ -13,7 +13,7 @@ pub use html::to_html;
 pub use picture::{OUTLINE, Picture};
 pub use projection::{LAYER_HEIGHT, Projection};
 
-use super::BuildOrder;
+use super::BuildPlan;
 use crate::brick::{Brick, BrickColor, Layout};
 use crate::color::LegoPalette;
 use crate::config::BrickLibrary;
@@ -83,6 +83,10 @@ pub struct StepPage {
     pub parts: Vec<(usize, usize)>,
     /// The model so far, the step's bricks outlined.
     pub picture: Picture,
+    /// When what stands on the table after this step would tip over on
+    /// its own: the step after which it balances again (`None`: only the
+    /// finished model, or never).
+    pub hold_until: Option<Option<usize>>,
 }
 
 /// The whole booklet, before it is written as HTML.
@@ -98,18 +102,23 @@ pub struct Booklet {
     pub pages: Vec<StepPage>,
     /// The assemblies' names, by index: the model, subassemblies, parts.
     pub assemblies: Vec<String>,
+    /// Whether it builds and stands.
+    pub builds: bool,
+    /// The verdict in words: the headline, then every reason it does not
+    /// build.
+    pub verdict: Vec<String>,
 }
 
 /// Draws the booklet of a layout built in `order`. Steps are drawn in parallel; each picture
 /// depends only on its step, so the bytes are the same every run.
 pub fn make_booklet(
-    layout: &Layout,
-    order: &BuildOrder,
+    plan: &BuildPlan,
     library: &BrickLibrary,
     palette: &LegoPalette,
     default_color: u16,
     title: &str,
 ) -> Result<Booklet, BookletError> {
+    let (layout, order) = (&plan.layout, &plan.order);
     if layout.bricks.len() > MAX_BRICKS {
         return Err(BookletError::TooManyBricks {
             bricks: layout.bricks.len(),
@@ -217,29 +226,32 @@ pub fn make_booklet(
         .into_iter()
         .map(|p| p.expect("every step is drawn"));
     let below: std::collections::HashSet<usize> = order.placed_below.iter().copied().collect();
-    let pages = jobs
-        .into_iter()
-        .zip(pictures)
-        .map(|((s, _, new), picture)| {
-            let step = &order.steps[s];
-            let mut counts: BTreeMap<usize, usize> = BTreeMap::new();
-            for &i in &step.bricks {
-                let b = &layout.bricks[i];
-                let ty = library.find(b.dims).expect("library size");
-                *counts.entry(part_index[&(ty, code(b))]).or_default() += 1;
-            }
-            StepPage {
-                step: s,
-                assembly: step.assembly,
-                layer: step.layer,
-                new_bricks: new,
-                attaches: step.attaches.clone(),
-                placed_below: step.bricks.iter().all(|i| below.contains(i)),
-                parts: counts.into_iter().collect(),
-                picture,
-            }
-        })
-        .collect();
+    let pages =
+        jobs.into_iter()
+            .zip(pictures)
+            .map(|((s, _, new), picture)| {
+                let step = &order.steps[s];
+                let mut counts: BTreeMap<usize, usize> = BTreeMap::new();
+                for &i in &step.bricks {
+                    let b = &layout.bricks[i];
+                    let ty = library.find(b.dims).expect("library size");
+                    *counts.entry(part_index[&(ty, code(b))]).or_default() += 1;
+                }
+                StepPage {
+                    step: s,
+                    assembly: step.assembly,
+                    layer: step.layer,
+                    new_bricks: new,
+                    attaches: step.attaches.clone(),
+                    placed_below: step.bricks.iter().all(|i| below.contains(i)),
+                    parts: counts.into_iter().collect(),
+                    picture,
+                    hold_until: plan.tipping_steps.contains(&s).then(|| {
+                        (s + 1..order.steps.len()).find(|t| !plan.tipping_steps.contains(t))
+                    }),
+                }
+            })
+            .collect();
     let mut sub = 0;
     let mut loose = 0;
     let assemblies = order
@@ -258,12 +270,26 @@ pub fn make_booklet(
             }
         })
         .collect();
+    let d = &plan.diagnosis;
+    let headline = if d.buildable {
+        match &d.stability {
+            Some(_) => "Builds and stands: one piece that stands on its own",
+            None => "Builds: one piece (not weighed for standing)",
+        }
+    } else {
+        "Does not build as it is"
+    };
+    let verdict = std::iter::once(headline.to_string())
+        .chain(if d.buildable { Vec::new() } else { d.reasons() })
+        .collect();
     Ok(Booklet {
         title: title.to_string(),
         cover,
         parts,
         pages,
         assemblies,
+        builds: d.buildable,
+        verdict,
     })
 }
 

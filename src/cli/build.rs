@@ -295,12 +295,13 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, CliError> {
         );
     }
     say!(
-        "{} bricks for {} voxels ({:.2} voxels per brick; {} added by refinement, {} hidden ones for bridging)",
+        "{} bricks for {} voxels ({:.2} voxels per brick; {} added by refinement, {} hidden ones for bridging, {} under or over flaps that touch the rest only side by side)",
         stats.bricks,
         stats.voxels,
         stats.voxels as f64 / stats.bricks.max(1) as f64,
         refine.voxels_added.len(),
         connect.bridging_voxels.len(),
+        connect.anchor_voxels.len(),
     );
     let sizes = plan.order.step_sizes();
     say!(

@@ -8,12 +8,14 @@ mod bare_cover;
 mod bridge_brick;
 mod color_yield;
 mod feasibility;
+mod flap_anchor;
 mod reinforce;
 mod relayout;
 mod weak_points;
 
 use color_yield::{Yielding, unused, yielding_voxels};
 pub use feasibility::{Obstacle, ObstacleKind, Proof, Prover, obstacles};
+use flap_anchor::flap_anchor;
 use relayout::largest_piece;
 pub use relayout::{RelayoutOutcome, labels, relayout_round};
 pub use weak_points::weak_points;
@@ -22,7 +24,7 @@ use weak_points::weak_points_in;
 use crate::brick::{
     Brick, BrickColor, BrickGrid, LayoutIndex, TypeCounts, VoxelColors, sync_world, world_layout,
 };
-use crate::config::BrickLibrary;
+use crate::config::{BrickLibrary, Isolated};
 use crate::hidden_column::hidden_column;
 use crate::run_state::{PipelineRequest, PipelineState, RunTimes, VoxelData, not_held, reset};
 use crate::voxel::VoxelGrid;
@@ -50,6 +52,9 @@ pub struct ConnectReport {
     pub obstacles: Vec<Obstacle>,
     /// Hidden voxels added to hold up parts that could not join otherwise.
     pub bridging_voxels: Vec<IVec3>,
+    /// Voxels added on the surface where no hidden column holds a part
+    /// that provably cannot join: one under or over a flap.
+    pub anchor_voxels: Vec<IVec3>,
     /// Visible voxels that took the colour across a boundary between a
     /// loose part and the main piece (the part's side or the piece's),
     /// since no brick in their own colours joins them.
@@ -130,13 +135,17 @@ fn drop_joined_parts(
 }
 
 /// Adds the first bridge column that one of the proven parts has, as 1x1
-/// bricks, when the library has enough of them to spare.
+/// bricks, when the library has enough of them to spare; with `anchors`
+/// (parts are not to be kept as they are, `isolated` is not `Keep`), where
+/// none has one, a voxel on the surface that ties a flap in
+/// (`flap_anchor`).
 fn bridge(
     index: &mut LayoutIndex,
     proofs: &[Proof],
     solid: &VoxelGrid,
     library: &BrickLibrary,
     report: &mut ConnectReport,
+    anchors: bool,
 ) -> bool {
     if library.find(UVec3::ONE).is_none() {
         return false;
@@ -150,17 +159,31 @@ fn bridge(
             .map(|&v| Brick::unit(v, BrickColor::Wildcard))
             .collect()
     };
-    let Some(column) = proofs
+    let column = proofs
         .iter()
         .filter_map(|p| hidden_column(&p.part, index, solid, settled))
-        .find(|c| counts.fits(&units(c)))
+        .find(|c| counts.fits(&units(c)));
+    if let Some(column) = column {
+        for &v in &column {
+            index.insert(Brick::unit(v, BrickColor::Wildcard));
+        }
+        report.bridging_voxels.extend(column);
+        return true;
+    }
+    // No hidden column: a flap gets one voxel on the surface.
+    if !anchors {
+        return false;
+    }
+    let Some(anchor) = proofs
+        .iter()
+        .filter(|p| p.obstacle.kind == ObstacleKind::SideBySide)
+        .filter_map(|p| flap_anchor(&p.part, index, settled))
+        .find(|&v| counts.fits(&units(&vec![v])))
     else {
         return false;
     };
-    for &v in &column {
-        index.insert(Brick::unit(v, BrickColor::Wildcard));
-    }
-    report.bridging_voxels.extend(column);
+    index.insert(Brick::unit(anchor, BrickColor::Wildcard));
+    report.anchor_voxels.push(anchor);
     true
 }
 
@@ -236,7 +259,17 @@ fn connect_round(world: &mut World) {
             .resource::<VoxelData>()
             .preprocessed
             .as_ref()
-            .is_some_and(|p| bridge(&mut index, &found, &p.clean, &settings.library, &mut report));
+            .is_some_and(|p| {
+                let anchors = settings.config.preprocess.isolated() != Isolated::Keep;
+                bridge(
+                    &mut index,
+                    &found,
+                    &p.clean,
+                    &settings.library,
+                    &mut report,
+                    anchors,
+                )
+            });
     if bridged {
         // The voxels changed: every proof starts over.
         work.prover = Prover::new(&voxels_of(&index), &settings.library);

@@ -101,6 +101,7 @@ pub fn report_json(r: &ReportInput) -> Value {
         "model_voxels": r.model_voxels,
         "voxels_added_by_refinement": r.refine.voxels_added.len(),
         "voxels_added_for_bridging": r.connect.bridging_voxels.len(),
+        "voxels_added_under_flaps": r.connect.anchor_voxels.len(),
         "voxels_recolored_to_join": r.connect.recolored.len(),
         "bricks_per_voxel": r.stats.bricks as f64 / r.stats.voxels.max(1) as f64,
         "per_type": per_type,

@@ -60,13 +60,9 @@ pub fn covered_voxels(world: &World) -> Option<Vec<IVec3>> {
             .iter()
             .copied(),
     );
-    voxels.extend(
-        world
-            .resource::<ConnectReport>()
-            .bridging_voxels
-            .iter()
-            .copied(),
-    );
+    let connect = world.resource::<ConnectReport>();
+    voxels.extend(connect.bridging_voxels.iter().copied());
+    voxels.extend(connect.anchor_voxels.iter().copied());
     voxels.extend(world.resource::<StabilityReport>().added_cells());
     Some(voxels)
 }

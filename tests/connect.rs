@@ -195,28 +195,54 @@ fn hidden_bridging_voxels_hold_up_a_lid_that_cannot_join_otherwise() {
     }
 }
 
+/// A red body 4 × 6 × 4 with a yellow arm at its front edge: a shoulder
+/// four voxels long and one layer thick at layer 4 (x 4..8, z 0), and the
+/// arm hanging from its end at x 8..10, z 0..2, layers 1–4. The shoulder
+/// touches the body only side by side, at a red voxel on the body's front
+/// (a hidden one would be the wildcard and join anything), so only a yield
+/// joins them: the shoulder's voxels turning red, even three deep, leave a
+/// yellow brick between them and the arm with nothing above or below it;
+/// the body's voxel turning yellow lets one 1x6 run from the body to the
+/// arm.
+fn armed_body() -> std::path::PathBuf {
+    let body = block([0, 0, 0], [4, 6, 4]);
+    let mut arm = block([4, 4, 0], [8, 5, 1]);
+    arm.extend(block([8, 1, 0], [10, 5, 2]));
+    let (red, yellow) = ([201, 26, 9], [242, 205, 55]);
+    let colors: Vec<[u8; 3]> = body
+        .iter()
+        .map(|_| red)
+        .chain(arm.iter().map(|_| yellow))
+        .collect();
+    let dir = std::env::temp_dir().join("legolizer-connect-armed");
+    std::fs::create_dir_all(&dir).unwrap();
+    let model = dir.join("armed.json");
+    let cells: Vec<[i32; 3]> = body.into_iter().chain(arm).collect();
+    let doc = serde_json::json!({
+        "dims": [10, 6, 4], "origin": [0, 0, 0], "voxel_size": [1, 1, 1],
+        "cells": cells, "colors": colors,
+    });
+    std::fs::write(&model, doc.to_string()).unwrap();
+    model
+}
+
 #[test]
-fn a_coloured_figures_arms_join_where_their_colour_yields_at_the_shoulder() {
-    // The figure at 24: yellow arms one layer thick where they meet the
-    // red shirt, and no brick of one colour joins them. Each seed joins
-    // them by letting a few arm voxels beside the shirt turn red.
+fn an_arm_in_another_colour_joins_where_the_body_yields_at_the_shoulder() {
     for seed in 1..=3 {
-        let s = settings(24, seed, &[]);
+        let s = settings(16, seed, &[]);
         let library = s.library.clone();
-        let mut app = run(asset("figure.obj"), s);
+        let mut app = run(armed_body(), s);
         let voxels = final_voxels(app.world());
         let recolored = app.world().resource::<ConnectReport>().recolored.clone();
         let colors = app.world().resource::<VoxelColors>().clone();
         let layout = layout(&mut app);
         assert_exact_cover(&layout, &voxels, &library);
         assert_eq!(brick_components(&layout).count(), 1, "seed {seed}");
-        assert!(
-            (1..=12).contains(&recolored.len()),
-            "seed {seed}: {} voxels recoloured",
-            recolored.len()
-        );
+        // The body's one voxel beside the shoulder gives way.
+        assert_eq!(recolored, [IVec3::new(3, 4, 0)], "seed {seed}");
         // Every brick has the colour its voxels keep, the yielded ones
-        // included, and each yielded voxel has a shirt voxel beside it.
+        // included, and each yielded voxel has a voxel of its new colour
+        // beside it, across the boundary it yielded at.
         let at: HashMap<IVec3, BrickColor> = layout
             .bricks
             .iter()
@@ -228,6 +254,7 @@ fn a_coloured_figures_arms_join_where_their_colour_yields_at_the_shoulder() {
             }
         }
         for c in &recolored {
+            assert_eq!(c.y, 4, "seed {seed}: {c} is not at the shoulder's layer");
             let beside = [IVec3::X, IVec3::NEG_X, IVec3::Z, IVec3::NEG_Z]
                 .iter()
                 .any(|&d| at.get(&(*c + d)) == Some(&colors.color_at(*c)));

@@ -121,7 +121,7 @@ fn rectangle(pre: &Preprocessed, centre: DVec2, posts: Vec<(UVec2, u32)>) -> Pli
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::config::{PreprocessConfig, ShellThickness};
+    use crate::config::Settings;
     use crate::voxel::preprocess;
     use glam::UVec3;
 
@@ -132,19 +132,8 @@ mod tests {
         let dims = UVec3::new(8, 2, 5);
         let bar = (0..8).map(|x| UVec3::new(x, 1, 2));
         let grid = VoxelGrid::from_cells(dims, bar.chain([UVec3::new(6, 0, 2)]));
-        let config = PreprocessConfig {
-            isolated: Default::default(),
-            remove_isolated: None,
-            hollow: false,
-            shell: ShellThickness {
-                neg_x: 1,
-                pos_x: 1,
-                bottom: 1,
-                top: 1,
-                neg_z: 1,
-                pos_z: 1,
-            },
-        };
+        let mut config = Settings::embedded_default().config.preprocess;
+        config.hollow = false;
         let pre = preprocess(&grid, &config);
         let stance = Stance::of(&pre.hollow, 1.2);
         // Centre x = (8 · 4 + 6.5) / 9, z = 2.5.

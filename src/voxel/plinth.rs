@@ -84,7 +84,7 @@ pub fn lay_plinth(voxelized: &mut Voxelized, pre: &mut Preprocessed, plinth: Pli
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::config::{PreprocessConfig, ShellThickness};
+    use crate::config::Settings;
     use crate::voxel::{GridSpec, preprocess, repair_voxel_input};
 
     #[test]
@@ -93,19 +93,8 @@ mod tests {
         let dims = UVec3::new(3, 3, 3);
         let column = VoxelGrid::from_cells(dims, (0..3).map(|y| UVec3::new(1, y, 1)));
         let mut v = repair_voxel_input(GridSpec::unit(dims), column);
-        let config = PreprocessConfig {
-            isolated: Default::default(),
-            remove_isolated: None,
-            hollow: false,
-            shell: ShellThickness {
-                neg_x: 1,
-                pos_x: 1,
-                bottom: 1,
-                top: 1,
-                neg_z: 1,
-                pos_z: 1,
-            },
-        };
+        let mut config = Settings::embedded_default().config.preprocess;
+        config.hollow = false;
         let mut pre = preprocess(&v.solid, &config);
         let plinth = Plinth {
             min: UVec2::new(0, 1),

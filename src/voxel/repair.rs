@@ -29,6 +29,32 @@ pub fn add_thin_parts(solid: &mut VoxelGrid, ray: &VoxelGrid, shell: &VoxelGrid)
     added
 }
 
+/// Adds every voxel of the solid box result that lies in a part of it at
+/// most two voxels thick: one with no voxel within one step (of the 26
+/// around it, or itself) whose six neighbours all lie in the solid box.
+/// There the box result is the shape: a thin slanted leg crosses voxel
+/// centres only here and there, so the ray result has a voxel in one layer
+/// and none in the next, and the layers meet at an edge (no brick joins
+/// them) or not at all, where the box result is a staircase of faces.
+/// Thicker parts keep the ray result's boundary. Returns voxels added.
+pub fn add_thin_box_parts(solid: &mut VoxelGrid, solid_box: &VoxelGrid) -> usize {
+    let core = |c: IVec3| {
+        solid_box.get_signed(c) && NEIGHBOURS_6.iter().all(|o| solid_box.get_signed(c + *o))
+    };
+    let mut added = 0;
+    for i in 0..solid_box.len() {
+        if !solid_box.get_index(i) || solid.get_index(i) {
+            continue;
+        }
+        let c = solid_box.coord(i).as_ivec3();
+        if !CUBE_OFFSETS.iter().any(|o| core(c + *o)) {
+            solid.set_index(i, true);
+            added += 1;
+        }
+    }
+    added
+}
+
 /// Algorithm 3: add a reference voxel to `ray` wherever doing so lowers the
 /// number of 6-connected components in its 3×3×3 neighbourhood, i.e. where
 /// it bridges pieces the ray method broke apart. Returns voxels added.

@@ -77,6 +77,7 @@ pub fn voxelize_mesh(mesh: &TriangleMesh, spec: GridSpec, method: VoxelMethod) -
             let mut solid = ray.clone();
             let thin_added = if method == VoxelMethod::Hybrid {
                 repair::add_thin_parts(&mut solid, &ray, &shell)
+                    + repair::add_thin_box_parts(&mut solid, &solid_box)
             } else {
                 0
             };

@@ -35,6 +35,16 @@ fn the_quick_benchmark_produces_every_row() {
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(doc["runs"].as_array().unwrap().len(), 5);
     assert_eq!(doc["pressure"].as_array().unwrap().len(), 8);
+    // Every sample model gets a buildability row, whose verdicts add up.
+    let rows = doc["buildability"]["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 5);
+    for row in rows {
+        let verdicts: u64 = ["builds", "tips", "tears", "proven", "loose"]
+            .iter()
+            .map(|k| row[k].as_u64().unwrap())
+            .sum();
+        assert_eq!(verdicts, row["runs"].as_u64().unwrap(), "{row}");
+    }
     for row in doc["pressure"].as_array().unwrap() {
         assert_eq!(row["one_piece"], row["seeds"], "{row}");
     }

@@ -96,6 +96,60 @@ fn legs_half_a_voxel_thick_all_reach_the_ground() {
     }
 }
 
+/// The table with its legs splayed: each leaves the top at its corner
+/// and reaches the floor `out` farther out in x and z.
+fn splayed_table(leg: f64, out: f64) -> TriangleMesh {
+    let mut mesh = shapes::cuboid(
+        DVec3::new(0.0, 8.0, 0.0),
+        DVec3::new(16.0, 9.0, 12.0),
+        false,
+    );
+    for (x, z, dx, dz) in [
+        (1.55, 1.55, -1.0, -1.0),
+        (13.55, 1.55, 1.0, -1.0),
+        (1.55, 9.55, -1.0, 1.0),
+        (13.55, 9.55, 1.0, 1.0),
+    ] {
+        let mut l = shapes::cuboid(
+            DVec3::new(x, 0.0, z),
+            DVec3::new(x + leg, 8.0, z + leg),
+            false,
+        );
+        for p in &mut l.positions {
+            let t = (8.0 - p.y) / 8.0;
+            p.x += dx * out * t;
+            p.z += dz * out * t;
+        }
+        mesh.append(&l);
+    }
+    mesh
+}
+
+#[test]
+fn slanted_legs_half_a_voxel_thick_all_reach_the_ground_and_join() {
+    let dir = scratch("splayed");
+    let path = dir.join("table.obj");
+    // Voxels 1 wide (16 along the top), legs 0.5 thick leaning 1.5 out in
+    // both x and z: a leg moves by a fifth of a voxel a layer each way.
+    std::fs::write(&path, to_obj(&splayed_table(0.5, 1.5), "a splayed table")).unwrap();
+    for seed in 1..=3 {
+        let mut app = run(path.clone(), settings(16, seed, &[]));
+        let pre = app
+            .world()
+            .resource::<VoxelData>()
+            .preprocessed
+            .clone()
+            .unwrap();
+        assert_eq!(feet(&pre.clean), (4, Some(0)), "four feet on layer 0");
+        let layout = layout(&mut app);
+        assert_eq!(
+            legolizer::connectivity::brick_components(&layout).count(),
+            1,
+            "seed {seed}: every leg joins the top"
+        );
+    }
+}
+
 #[test]
 fn the_heart_stands_on_layer_0_and_ldraw_on_y_0() {
     let mut app = run(asset("heart.obj"), settings(32, 1, &[]));

@@ -58,6 +58,12 @@ pub struct Run {
     pub stands_before: Option<bool>,
     pub stands: Option<bool>,
     pub repairs: usize,
+    /// The input's direction taken as up, and why.
+    pub up: Option<crate::config::UpAxis>,
+    #[serde(skip)]
+    pub orientation: crate::input::Orientation,
+    /// Whether a plinth was laid under it.
+    pub plinth: bool,
     #[serde(skip)]
     pub stats: LayoutStats,
     /// The finished layout.
@@ -147,6 +153,12 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, BenchError> {
         stands_before: stability.before.map(|b| b.stands),
         stands: stability.analysis.as_ref().map(|a| a.stands),
         repairs: stability.repairs.len(),
+        up: data.stats.up,
+        orientation: data.stats.orientation,
+        plinth: data
+            .preprocessed
+            .as_ref()
+            .is_some_and(|p| p.plinth.is_some()),
         stats,
         layout,
     })

@@ -1,6 +1,7 @@
 //! `legolizer bench`: the seed's evaluation with our numbers beside its,
 //! speed and scaling, as Markdown, JSON and a plot.
 
+mod buildability;
 mod error;
 mod measure;
 mod memory;
@@ -219,6 +220,12 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, BenchError> {
     let formats = formats_table(&mut md, &options.model_dirs)?;
     let instructions = instructions_table(&mut md, &models, options.quick)?;
     let stability = stability_table(&mut md, &runs)?;
+    let buildability = buildability::buildability_table(
+        &mut md,
+        &sample_models(),
+        &options.model_dirs,
+        options.quick,
+    )?;
     if !options.quick {
         seed_tables(&mut md, &options.model_dirs)?;
     }
@@ -240,6 +247,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, BenchError> {
         "formats": formats,
         "instructions": instructions,
         "stability": stability,
+        "buildability": buildability,
         "scaling": scaling,
     });
     Ok(BenchReport {

@@ -2,6 +2,7 @@
 //! zoom. It frames each new model, and while the automaton runs with
 //! "follow the active layer" on, rises to each new layer.
 
+use super::panel_rects::{PanelRects, pointer_over_ui};
 use super::view::ShownSlice;
 use crate::brick::Occupancy;
 use crate::pipeline::PipelineRequest;
@@ -85,11 +86,12 @@ fn orbit(
     motion: Res<AccumulatedMouseMotion>,
     scroll: Res<AccumulatedMouseScroll>,
     mut egui: bevy_egui::EguiContexts,
+    panels: Res<PanelRects>,
     mut cams: Query<(&mut OrbitCamera, &mut Transform)>,
 ) {
     let over_ui = egui
         .ctx_mut()
-        .is_ok_and(|ctx| ctx.egui_wants_pointer_input() || ctx.is_pointer_over_egui());
+        .is_ok_and(|ctx| pointer_over_ui(ctx, &panels));
     for (mut cam, mut transform) in &mut cams {
         if !over_ui {
             let d = motion.delta;

@@ -13,6 +13,7 @@ mod history;
 mod hot_reload;
 mod info;
 mod overlays;
+mod panel_rects;
 mod panels;
 mod picking;
 mod playback;

@@ -5,6 +5,7 @@ use super::color_mode::ColorMode;
 use super::config_edit::{ConfigEditor, save};
 use super::history::History;
 use super::hot_reload::WatchedConfig;
+use super::panel_rects::PanelRects;
 use super::playback::{PlayCommand, Playback, SHORTCUTS};
 use super::run_summary::RunSummaries;
 use super::view::{Selected, Slice, ViewSettings, VoxelStageView};
@@ -24,6 +25,7 @@ use bevy_egui::{EguiContext, EguiPrimaryContextPass, PrimaryEguiContext, egui};
 
 pub(super) fn plugin(app: &mut App) {
     app.init_resource::<MeasuredRate>()
+        .init_resource::<PanelRects>()
         .add_systems(EguiPrimaryContextPass, ui);
 }
 
@@ -72,8 +74,8 @@ fn ui(world: &mut World) {
             .layer_id(egui::LayerId::background())
             .max_rect(ctx.viewport_rect()),
     );
-    egui::Panel::bottom("status").show(&mut root, |ui| status_line(world, ui));
-    egui::Panel::left("run")
+    let status = egui::Panel::bottom("status").show(&mut root, |ui| status_line(world, ui));
+    let run = egui::Panel::left("run")
         .default_size(290.0)
         .show(&mut root, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
@@ -87,7 +89,7 @@ fn ui(world: &mut World) {
                 inspector_panel(world, ui);
             });
         });
-    egui::Panel::right("charts")
+    let charts = egui::Panel::right("charts")
         .default_size(320.0)
         .show(&mut root, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
@@ -98,6 +100,11 @@ fn ui(world: &mut World) {
                 build_panel(world, ui);
             });
         });
+    world.resource_mut::<PanelRects>().0 = vec![
+        status.response.rect,
+        run.response.rect,
+        charts.response.rect,
+    ];
 }
 
 /// Always in view: a config that failed to load or save, where the last

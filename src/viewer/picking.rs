@@ -2,6 +2,7 @@
 //! grid cell by cell (Amanatides & Woo) until it meets a voxel the pointer
 //! matrix knows. No mesh picking needed: the grid is the truth.
 
+use super::panel_rects::{PanelRects, pointer_over_ui};
 use super::render::aspect;
 use super::view::Selected;
 use crate::brick::{GridPos, Occupancy};
@@ -75,6 +76,7 @@ fn pick(
     bricks: Query<&Visibility, With<GridPos>>,
     request: Res<PipelineRequest>,
     mut egui: bevy_egui::EguiContexts,
+    panels: Res<PanelRects>,
     mut selected: ResMut<Selected>,
     mut press: Local<Option<Vec2>>,
 ) {
@@ -89,7 +91,7 @@ fn pick(
     let (Some(start), Some(end)) = (press.take(), cursor) else {
         return;
     };
-    if start.distance(end) > 4.0 || egui.ctx_mut().is_ok_and(|c| c.is_pointer_over_egui()) {
+    if start.distance(end) > 4.0 || egui.ctx_mut().is_ok_and(|c| pointer_over_ui(c, &panels)) {
         return; // a drag rotates, it does not select
     }
     let (Some(occupancy), Ok((camera, transform))) = (occupancy, cameras.single()) else {

@@ -70,11 +70,19 @@ pub type StageError = Box<dyn std::error::Error + Send + Sync>;
 #[derive(Resource, Debug, Default)]
 pub struct PipelineFailure(pub Option<StageError>);
 
-/// How many time steps the optimizer may run per frame: `None` runs to the
-/// end of the active layer in one frame (headless), `Some(n)` is what a
-/// viewer or a step-by-step test asks for.
-#[derive(Resource, Debug, Clone, Copy, Default)]
-pub struct StepBudget(pub Option<u32>);
+/// How many time steps the optimizer may run in a frame.
+#[derive(Resource, Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum StepBudget {
+    /// Headless: whole layers until a tenth of a second is spent.
+    #[default]
+    Headless,
+    /// At most this many steps, across layer changes: a viewer's rate, or
+    /// a test that steps by hand.
+    Steps(u32),
+    /// The rest of the active layer and not a step of the next: the
+    /// viewer's "to the end of the layer".
+    ToLayerEnd,
+}
 
 /// Holds the stages that run one pass per frame (refine, connect) while a
 /// viewer is paused; headless runs never hold.

@@ -23,7 +23,7 @@ fn every_time_step_keeps_an_exact_cover_and_a_true_pointer_matrix() {
         input: asset("heart.obj"),
         settings,
     });
-    app.insert_resource(StepBudget(Some(1)));
+    app.insert_resource(StepBudget::Steps(1));
     let mut steps = 0;
     let mut layers_seen = std::collections::BTreeSet::new();
     loop {
@@ -209,13 +209,13 @@ fn the_phase_summaries_of_a_step_are_what_the_rules_give() {
         input: asset("block-6x2x6.vox"),
         settings: s,
     });
-    app.insert_resource(StepBudget(Some(0)));
+    app.insert_resource(StepBudget::Steps(0));
     while *app.world().resource::<State<PipelineState>>().get() != PipelineState::Optimize {
         app.update();
     }
     let before = layout(&mut app);
     let colors = app.world().resource::<VoxelColors>().clone();
-    app.insert_resource(StepBudget(Some(1)));
+    app.insert_resource(StepBudget::Steps(1));
     app.update();
     let stats = app.world().resource::<StepStats>().clone();
 
@@ -293,4 +293,56 @@ fn the_phase_summaries_of_a_step_are_what_the_rules_give() {
     assert_eq!(said, expected);
     // The numbers are not trivial: merges happened, and lowered the cost.
     assert!(merges > 0 && cost < start_cost, "{said:?}");
+}
+
+/// The heart at 10 with 37 steps a layer, stopped at its first optimize
+/// frame with no step run.
+fn heart_at_its_first_step() -> App {
+    let mut s = settings(10, 7, &[]);
+    s.config.optimizer.max_iterations = 37;
+    let mut app = headless_app(PipelineRequest {
+        input: asset("heart.obj"),
+        settings: s,
+    });
+    app.insert_resource(StepBudget::Steps(0));
+    while *app.world().resource::<State<PipelineState>>().get() != PipelineState::Optimize {
+        app.update();
+    }
+    app.update();
+    app
+}
+
+#[test]
+fn to_the_layer_end_stops_at_the_next_layers_first_step() {
+    let mut app = heart_at_its_first_step();
+    let clock = |app: &App| {
+        let c = app.world().resource::<CaClock>();
+        (c.layer, c.step, c.total_steps)
+    };
+    assert_eq!(clock(&app), (0, 0, 0));
+    // From a step in the middle of layer 0, and again from layer 1's first.
+    app.insert_resource(StepBudget::Steps(5));
+    app.update();
+    assert_eq!(clock(&app), (0, 5, 5));
+    for layer in 1..=2 {
+        app.insert_resource(StepBudget::ToLayerEnd);
+        app.update();
+        assert_eq!(clock(&app), (layer, 0, 37 * layer as u64));
+        assert_eq!(
+            *app.world().resource::<State<PipelineState>>().get(),
+            PipelineState::Optimize
+        );
+    }
+}
+
+#[test]
+fn a_frames_step_budget_runs_on_across_a_layer_change() {
+    let mut app = heart_at_its_first_step();
+    // 30 steps of layer 0's 37, then 20 more: 7 to its end, 13 into layer 1.
+    app.insert_resource(StepBudget::Steps(30));
+    app.update();
+    app.insert_resource(StepBudget::Steps(20));
+    app.update();
+    let c = app.world().resource::<CaClock>();
+    assert_eq!((c.layer, c.step, c.total_steps), (1, 13, 50));
 }

@@ -74,23 +74,26 @@ fn spawn_unit_bricks(
 const HEADLESS_SLICE: Duration = Duration::from_millis(100);
 
 /// Runs time steps: headless, whole layers until the slice is spent; in a
-/// viewer, the budget's number of steps. Only this system runs in the
-/// stage, so where frames end never changes the layout.
+/// viewer, the budget's number of steps (a layer change does not end the
+/// frame's budget, so the rate holds) or the rest of the active layer.
+/// Only this system runs in the stage, so where frames end never changes
+/// the layout.
 fn drive(world: &mut World) {
     let start = Instant::now();
-    let budget = world.resource::<StepBudget>().0;
+    let budget = *world.resource::<StepBudget>();
     let mut layer = world.resource::<CaClock>().layer;
     let mut steps = 0;
     loop {
         let clock = world.resource::<CaClock>();
-        if clock.finished || budget.is_some_and(|b| steps >= b) {
+        if clock.finished || matches!(budget, StepBudget::Steps(b) if steps >= b) {
             break;
         }
         if clock.layer != layer {
-            if budget.is_some() || start.elapsed() >= HEADLESS_SLICE {
-                break;
+            match budget {
+                StepBudget::ToLayerEnd => break,
+                StepBudget::Headless if start.elapsed() >= HEADLESS_SLICE => break,
+                _ => layer = clock.layer,
             }
-            layer = clock.layer;
         }
         world.run_schedule(CaStep);
         steps += 1;

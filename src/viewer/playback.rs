@@ -230,11 +230,11 @@ fn carry_out(world: &mut World) {
 
 /// Runs what `advance` asks for, after the history is kept or cleared.
 fn carry_out_rest(world: &mut World, advance: Advance, optimizing: bool) {
-    let mut budget = StepBudget(Some(0));
+    let mut budget = StepBudget::Steps(0);
     match advance {
         Advance::Nothing => {}
-        Advance::Steps(n) => budget = StepBudget(Some(n)),
-        Advance::Layer => budget = StepBudget(None),
+        Advance::Steps(n) => budget = StepBudget::Steps(n),
+        Advance::Layer => budget = StepBudget::ToLayerEnd,
         Advance::For(limit) => {
             if optimizing {
                 run_for(world, limit);

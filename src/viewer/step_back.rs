@@ -133,14 +133,14 @@ mod tests {
             input: super::super::samples_dir().join("block-6x2x6.vox"),
             settings,
         });
-        app.insert_resource(StepBudget(Some(0)));
+        app.insert_resource(StepBudget::Steps(0));
         while *app.world().resource::<State<PipelineState>>().get() != PipelineState::Optimize {
             app.update();
         }
         let step = |app: &mut App| {
-            app.insert_resource(StepBudget(Some(1)));
+            app.insert_resource(StepBudget::Steps(1));
             app.update();
-            app.insert_resource(StepBudget(Some(0)));
+            app.insert_resource(StepBudget::Steps(0));
         };
         // Two steps, keeping the world before the second.
         step(&mut app);

@@ -22,12 +22,32 @@ pub(super) fn plugin(app: &mut App) {
 }
 
 /// The bricks the last step made, kept until the next step (or pass, or
-/// round) makes others, so they stay outlined while the run is paused.
+/// round) makes others, so they stay outlined while the run is paused,
+/// whether the step ran whole (S) or phase by phase (P), its bricks made
+/// in one frame and its count advanced in a later one.
 #[derive(Resource, Debug, Default)]
 struct LastChanges {
     bricks: Vec<Entity>,
-    /// The automaton's step count when they were made.
+    /// The automaton's step that made them (the step count before it).
     step: u64,
+    /// The step count at the end of the last frame.
+    seen: u64,
+}
+
+impl LastChanges {
+    /// This frame: `new` bricks were made, and the step count went from
+    /// `self.seen` to `step`. Bricks belong to the step in progress when
+    /// the frame began; a step that ends having made none clears them.
+    fn update(&mut self, new: Vec<Entity>, step: u64) {
+        if !new.is_empty() {
+            self.bricks = new;
+            self.step = self.seen;
+        } else if step != self.seen && self.seen != self.step {
+            self.bricks.clear();
+            self.step = self.seen;
+        }
+        self.seen = step;
+    }
 }
 
 fn track_changes(
@@ -36,15 +56,7 @@ fn track_changes(
     mut last: ResMut<LastChanges>,
 ) {
     let step = clock.map_or(0, |c| c.total_steps);
-    let new: Vec<Entity> = placed.iter().collect();
-    if !new.is_empty() {
-        last.bricks = new;
-        last.step = step;
-    } else if step != last.step {
-        // A step that made nothing.
-        last.bricks.clear();
-        last.step = step;
-    }
+    last.update(placed.iter().collect(), step);
 }
 
 /// Whether a brick is in the layers shown.
@@ -152,5 +164,31 @@ fn outlines(
             let b = plan.layout.bricks[i];
             outline(&mut gizmos, b.pos, b.dims, a, Color::srgb(1.0, 0.6, 0.0));
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_steps_bricks_stay_outlined_whether_it_ran_whole_or_phase_by_phase() {
+        let brick = Entity::from_raw_u32(7).unwrap();
+        // S: the step makes a brick and ends in one frame.
+        let mut whole = LastChanges::default();
+        whole.update(vec![brick], 1);
+        whole.update(Vec::new(), 1);
+        assert_eq!(whole.bricks, [brick]);
+        // P: the merge phase makes it, the advance phase ends the step a
+        // frame later; the outline stays.
+        let mut phases = LastChanges::default();
+        phases.update(vec![brick], 0);
+        phases.update(Vec::new(), 0);
+        phases.update(Vec::new(), 1);
+        assert_eq!(phases.bricks, [brick]);
+        // The next step makes nothing: the outline goes, either way.
+        whole.update(Vec::new(), 2);
+        phases.update(Vec::new(), 2);
+        assert!(whole.bricks.is_empty() && phases.bricks.is_empty());
     }
 }

@@ -346,3 +346,21 @@ fn a_frames_step_budget_runs_on_across_a_layer_change() {
     let c = app.world().resource::<CaClock>();
     assert_eq!((c.layer, c.step, c.total_steps), (1, 13, 50));
 }
+
+#[test]
+fn layer_start_says_it_did_nothing_past_a_layers_first_step() {
+    use legolizer::automaton::{CaPhase, StepStats};
+    let mut app = heart_at_its_first_step();
+    app.insert_resource(StepBudget::Steps(1));
+    app.update();
+    let first = app.world().resource::<StepStats>().clone();
+    assert!(first.started_layer);
+    assert!(first.did(CaPhase::LayerStart).contains("bricks active"));
+    app.update();
+    let second = app.world().resource::<StepStats>().clone();
+    assert!(!second.started_layer);
+    assert_eq!(
+        second.did(CaPhase::LayerStart),
+        "layer start: nothing to do, not the layer's first step"
+    );
+}

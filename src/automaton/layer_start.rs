@@ -9,8 +9,17 @@ use bevy::prelude::*;
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(
         CaStep,
-        start_layer.in_set(CaPhase::LayerStart).run_if(first_step),
+        (
+            start_layer.run_if(first_step),
+            skip_layer_start.run_if(not(first_step)),
+        )
+            .in_set(CaPhase::LayerStart),
     );
+}
+
+/// A step past a layer's first: the phase has nothing to do, and says so.
+fn skip_layer_start(mut stats: ResMut<StepStats>) {
+    stats.started_layer = false;
 }
 
 fn first_step(clock: Res<CaClock>) -> bool {
@@ -41,6 +50,7 @@ fn start_layer(
             .insert((ActiveLayer, BrickEnergy(Some(energy))));
     }
     known.0.iter_mut().for_each(|k| k.clear());
+    stats.started_layer = true;
     stats.start_bricks = layer.len();
     stats.start_cost = cost;
     let mut snapshot = LayerBest {

@@ -9,6 +9,9 @@ use bevy::prelude::*;
 /// The counts of the last time step, phase by phase.
 #[derive(Resource, Debug, Clone, Default)]
 pub struct StepStats {
+    /// Whether the last step was its layer's first, the only one whose
+    /// layer start does anything.
+    pub started_layer: bool,
     /// Layer start: the layer's bricks and their cost as the layer began.
     pub start_bricks: usize,
     /// The layer's cost as it began.
@@ -55,6 +58,9 @@ impl StepStats {
     pub fn did(&self, phase: CaPhase) -> String {
         let o = &self.outcome;
         match phase {
+            CaPhase::LayerStart if !self.started_layer => {
+                "layer start: nothing to do, not the layer's first step".into()
+            }
             CaPhase::LayerStart => format!(
                 "layer start: {} bricks active, layer cost {:.0}",
                 self.start_bricks, self.start_cost
@@ -87,6 +93,18 @@ impl StepStats {
 }
 
 impl CaPhase {
+    /// The phase's name in plain words, as the viewer and the docs say it.
+    pub fn name(self) -> &'static str {
+        match self {
+            CaPhase::LayerStart => "layer start",
+            CaPhase::Probe => "probe",
+            CaPhase::Cluster => "cluster",
+            CaPhase::MergeSplit => "merge/split",
+            CaPhase::Score => "score",
+            CaPhase::Advance => "advance",
+        }
+    }
+
     /// What the phase does, in one sentence for someone new to the
     /// automaton (the seed's section 3.4).
     pub fn explanation(self) -> &'static str {

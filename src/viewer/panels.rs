@@ -319,8 +319,13 @@ fn phases_panel(world: &World, ui: &mut egui::Ui, next: CaPhase, mid_step: bool)
     } else {
         ui.label("no step yet: press step or phase");
     }
-    ui.label(egui::RichText::new(format!("next phase: {next:?}")).strong());
-    ui.label(next.explanation());
+    let first_step = world.resource::<CaClock>().step == 0;
+    ui.label(egui::RichText::new(format!("next phase: {}", next.name())).strong());
+    if next == CaPhase::LayerStart && !first_step {
+        ui.label("Nothing to do on this step: only a layer's first step starts it.");
+    } else {
+        ui.label(next.explanation());
+    }
 }
 
 fn view_panel(world: &mut World, ui: &mut egui::Ui) {

@@ -5,11 +5,11 @@
 //! loose part, with the orientation and the base used.
 
 use super::measure::{Run, measure};
-use super::{BenchError, with_stability};
+use super::{BenchError, files_in, with_stability};
 use crate::input::Orientation;
 use serde_json::json;
 use std::fmt::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// Resolutions and seeds of the full table; `--quick` takes the first of
 /// each.
@@ -43,24 +43,8 @@ impl Verdict {
     }
 }
 
-/// Every model file `input` reads in `dirs` (meshes and voxel models).
-fn models_in(dirs: &[PathBuf]) -> Vec<PathBuf> {
-    let readable = |p: &Path| {
-        p.extension().and_then(|e| e.to_str()).is_some_and(|e| {
-            ["obj", "stl", "ply", "gltf", "glb", "vox", "binvox"]
-                .contains(&e.to_ascii_lowercase().as_str())
-        })
-    };
-    let mut out: Vec<PathBuf> = dirs
-        .iter()
-        .filter_map(|d| std::fs::read_dir(d).ok())
-        .flatten()
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| readable(p))
-        .collect();
-    out.sort();
-    out
-}
+/// The extensions `input` reads: meshes and voxel models.
+const MODEL_FILES: [&str; 7] = ["obj", "stl", "ply", "gltf", "glb", "vox", "binvox"];
 
 /// The table: a row per model and resolution (voxel models have their own
 /// grid, so one row), the runs of each verdict over the seeds.
@@ -85,7 +69,7 @@ pub(super) fn buildability_table(
     );
     let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---:|---:|---|---:|");
     let mut models = samples.to_vec();
-    models.extend(models_in(dirs));
+    models.extend(files_in(dirs, &MODEL_FILES));
     let (mut all, mut built) = (0u32, 0u32);
     let mut out = Vec::new();
     for model in &models {

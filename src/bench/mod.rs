@@ -50,12 +50,21 @@ fn sample_models() -> Vec<PathBuf> {
 }
 
 fn meshes_in(dirs: &[PathBuf]) -> Vec<PathBuf> {
+    files_in(dirs, &["obj"])
+}
+
+/// The files in `dirs` whose extension is one of `extensions` (any case),
+/// sorted.
+fn files_in(dirs: &[PathBuf], extensions: &[&str]) -> Vec<PathBuf> {
     let mut out: Vec<PathBuf> = dirs
         .iter()
         .filter_map(|d| std::fs::read_dir(d).ok())
         .flatten()
         .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|e| e.eq_ignore_ascii_case("obj")))
+        .filter(|p| {
+            p.extension()
+                .is_some_and(|e| extensions.iter().any(|x| e.eq_ignore_ascii_case(x)))
+        })
         .collect();
     out.sort();
     out

@@ -38,10 +38,11 @@ impl VoxelModel {
     /// Every cell keeps its colour; nothing is mirrored.
     pub fn turned(&self, native: UpAxis, up: UpAxis) -> Self {
         let turn = |p: DVec3| up.turn(native.unturn(p));
-        let d = self.grid.dims().as_dvec3();
-        let far = turn(d);
-        let lo = turn(DVec3::ZERO).min(far);
-        let dims = (turn(d) - turn(DVec3::ZERO)).abs().round().as_uvec3();
+        // A turn is linear: the grid's far corner goes to `far`, its near
+        // one stays at the origin.
+        let far = turn(self.grid.dims().as_dvec3());
+        let lo = far.min(DVec3::ZERO);
+        let dims = far.abs().round().as_uvec3();
         let cell = |c: UVec3| (turn(c.as_dvec3() + 0.5) - lo).floor().as_uvec3();
         let grid = VoxelGrid::from_cells(dims, self.grid.occupied().map(cell));
         let colors = self
@@ -241,5 +242,28 @@ impl VoxelFormat {
                 "the file must start with `#binvox 1` and a `dim`, `translate`, `scale` and `data` header"
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_model_stood_on_its_end_keeps_each_cell_colour_and_turns_back() {
+        // A y-up bar of two cells along x: red at x 0, blue at x 1.
+        let dims = UVec3::new(2, 1, 1);
+        let grid = VoxelGrid::from_cells(dims, [UVec3::ZERO, UVec3::X]);
+        let mut model = VoxelModel::uncolored(GridSpec::unit(dims), grid);
+        model.colors.insert(UVec3::ZERO, [255, 0, 0]);
+        model.colors.insert(UVec3::X, [0, 0, 255]);
+        // Its +x end up: one column two cells high, red below, blue above.
+        let up = model.turned(UpAxis::Y, UpAxis::X);
+        assert_eq!(up.grid.dims(), UVec3::new(1, 2, 1));
+        assert_eq!(up.colors[&UVec3::ZERO], [255, 0, 0]);
+        assert_eq!(up.colors[&UVec3::Y], [0, 0, 255]);
+        assert_eq!(up.grid.count(), 2);
+        // Turned back from +x to the y-up it was read with, it is the same.
+        assert_eq!(up.turned(UpAxis::X, UpAxis::Y), model);
     }
 }

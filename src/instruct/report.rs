@@ -80,7 +80,14 @@ pub fn report_json(r: &ReportInput) -> Value {
         "model_size": r.input_stats.size,
         "base": r.plinth.map(|p| {
             let layers = crate::voxel::PLINTH_LAYERS;
-            let bricks = r.plan.layout.bricks.iter().filter(|b| b.pos.y < layers as i32).count();
+            // Its slab and its posts: the bricks every voxel of which it holds.
+            let bricks = r
+                .plan
+                .layout
+                .bricks
+                .iter()
+                .filter(|b| b.cells().all(|c| p.contains(c.as_uvec3())))
+                .count();
             json!({
                 "kind": "plinth",
                 "size": p.size().to_array(),

@@ -238,3 +238,27 @@ fn base_none_leaves_the_figure_to_tip_with_exit_3() {
     );
     assert!(booklet.contains("would tip over on its own: hold it until it is finished"));
 }
+
+#[test]
+fn an_unknown_base_or_up_is_refused_naming_the_values() {
+    let dir = scratch("bad-flags");
+    let path = figure(&dir);
+    let out = dir.join("figure.ldr");
+    for (flag, value, known) in [("--base", "pedestal", "plinth"), ("--up", "-w", "-z")] {
+        let o = legolizer(&[
+            "build",
+            path.to_str().unwrap(),
+            flag,
+            value,
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{}", said(&o));
+        assert!(
+            said(&o).contains(value) && said(&o).contains(known),
+            "{}",
+            said(&o)
+        );
+        assert!(!out.exists(), "nothing written");
+    }
+}

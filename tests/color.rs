@@ -499,3 +499,74 @@ fn one_colour_paints_every_visible_voxel() {
     assert_eq!(visible, colors.len());
     let _ = IVec3::ZERO;
 }
+
+/// The LDraw colour table's value (`0 !COLOUR … CODE c VALUE #RRGGBB`) of
+/// every colour of `config/colors/lego-solid.ron`, from LDraw.org's
+/// `LDConfig.ldr` as it stands since its colours were revised to LEGO's
+/// own values (the revision that made Reddish Brown #5F3109 and Yellow
+/// #FAC80A). The table before it had Light Bluish Gray #A0A5A9, Dark
+/// Bluish Gray #6C6E68, Medium Blue #5A93DB, Light Nougat #F6D7B3 and
+/// Nougat #D09168; tools still shipping that older file show those.
+const LDCONFIG: [(u16, u32); 42] = [
+    (0, 0x1B2A34),
+    (1, 0x1E5AA8),
+    (2, 0x00852B),
+    (3, 0x069D9F),
+    (4, 0xB40000),
+    (5, 0xD3359D),
+    (10, 0x58AB41),
+    (14, 0xFAC80A),
+    (15, 0xF4F4F4),
+    (19, 0xD7BA8C),
+    (22, 0x671F81),
+    (25, 0xD67923),
+    (26, 0x901F76),
+    (27, 0xA5CA18),
+    (28, 0x897D62),
+    (29, 0xFF9ECD),
+    (30, 0xA06EB9),
+    (31, 0xCDA4DE),
+    (70, 0x5F3109),
+    (71, 0x969696),
+    (72, 0x646464),
+    (73, 0x7396C8),
+    (78, 0xFFC995),
+    (84, 0xAA7D55),
+    (85, 0x441A91),
+    (92, 0xBB805A),
+    (191, 0xFCAC00),
+    (212, 0x9DC3F7),
+    (226, 0xFFEC6C),
+    (272, 0x19325A),
+    (288, 0x00451A),
+    (308, 0x352100),
+    (320, 0x720012),
+    (321, 0x469BC3),
+    (322, 0x68C3E2),
+    (323, 0xD3F2EA),
+    (326, 0xE2F99A),
+    (330, 0x77774E),
+    (353, 0xFF6D77),
+    (378, 0x708E7C),
+    (379, 0x70819A),
+    (484, 0x91501C),
+];
+
+#[test]
+fn every_palette_colour_is_the_ldraw_tables() {
+    let s: Settings = settings(16, 1, &[]);
+    let palette = &s.full_palette;
+    assert_eq!(palette.colors.len(), LDCONFIG.len(), "one value per colour");
+    for (code, value) in LDCONFIG {
+        let c = palette
+            .get(code)
+            .unwrap_or_else(|| panic!("colour {code} is in the palette"));
+        let [r, g, b] = c.rgb;
+        assert_eq!(
+            (u32::from(r) << 16) | (u32::from(g) << 8) | u32::from(b),
+            value,
+            "{} ({code}): #{r:02X}{g:02X}{b:02X}, the table's #{value:06X}",
+            c.name
+        );
+    }
+}

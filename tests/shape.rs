@@ -307,3 +307,69 @@ fn a_flat_model_is_refused_with_its_extents_and_a_fix() {
     );
     assert!(out.exists(), "the sculpture is written");
 }
+
+/// A ball of radius 6 with a horn half a voxel thick (at resolution 16)
+/// standing out 4 to the side, between voxel centres.
+fn horned_ball(dir: &std::path::Path) -> PathBuf {
+    let mut mesh = shapes::sphere(DVec3::splat(8.0), 6.0, 64);
+    mesh.append(&shapes::cuboid(
+        DVec3::new(13.0, 7.6, 7.6),
+        DVec3::new(18.0, 8.1, 8.1),
+        false,
+    ));
+    let path = dir.join("horned.obj");
+    std::fs::write(&path, to_obj(&mesh, "a ball with a horn")).unwrap();
+    path
+}
+
+#[test]
+fn a_horn_half_a_voxel_thick_keeps_its_bricks_and_is_named_when_keeping_is_off() {
+    let dir = scratch("horn");
+    let model = horned_ball(&dir);
+    let build = |extra: &[&str]| {
+        let (out, report) = (dir.join("h.ldr"), dir.join("h.json"));
+        let o = Command::new(env!("CARGO_BIN_EXE_legolizer"))
+            .args(["build", model.to_str().unwrap(), "-r", "16", "-o"])
+            .arg(&out)
+            .arg("--report")
+            .arg(&report)
+            .args(extra)
+            .output()
+            .unwrap();
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let report: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(report).unwrap()).unwrap();
+        (String::from_utf8_lossy(&o.stdout).to_string(), report)
+    };
+    // The default (hybrid) keeps the horn: bricks reach past the ball's
+    // voxels (x 2 to 14 of the model, grid x 0 to 12) and nothing is lost.
+    let (said, report) = build(&[]);
+    assert!(said.contains("shape: no small feature lost"), "{said}");
+    assert_eq!(report["shape"]["lost"], serde_json::json!([]));
+    let reach = |report: &serde_json::Value| report["shape"]["hausdorff_mm"].as_f64().unwrap();
+    assert!(reach(&report) < 8.0, "{}", reach(&report));
+    // The seed's hybrid keeps no voxel of it: named, a part of about
+    // 4 studs (32 mm) from the ball's surface to its tip.
+    let (said, report) = build(&["--method", "seed-hybrid"]);
+    let lost = report["shape"]["lost"].as_array().unwrap();
+    assert_eq!(lost.len(), 1, "{said}");
+    let size = lost[0]["size_mm"].as_f64().unwrap();
+    assert!(size > 28.0 && size <= 40.0, "{size}");
+    assert!(
+        said.contains(&format!(
+            "shape: 1 small feature lost: a part of {size:.0} mm at (x"
+        )),
+        "{said}"
+    );
+    assert!(said.contains("has no brick"), "{said}");
+    assert!(
+        reach(&report) > 24.0,
+        "its tip is 3 studs or more from a brick: {}",
+        reach(&report)
+    );
+}

@@ -5,7 +5,7 @@
 //! loose part, with the orientation and the base used.
 
 use super::measure::{Run, measure};
-use super::{BenchError, files_in, with_stability};
+use super::{BenchError, MESH_FILES, files_in, with_stability};
 use crate::input::Orientation;
 use serde_json::json;
 use std::fmt::Write;
@@ -43,8 +43,9 @@ impl Verdict {
     }
 }
 
-/// The extensions `input` reads: meshes and voxel models.
-const MODEL_FILES: [&str; 7] = ["obj", "stl", "ply", "gltf", "glb", "vox", "binvox"];
+/// The voxel formats, by extension; with `MESH_FILES`, what `input`
+/// reads.
+const VOXEL_FILES: [&str; 2] = ["vox", "binvox"];
 
 /// The table: a row per model and resolution (voxel models have their own
 /// grid, so one row), the runs of each verdict over the seeds.
@@ -69,7 +70,7 @@ pub(super) fn buildability_table(
     );
     let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---:|---:|---|---:|");
     let mut models = samples.to_vec();
-    models.extend(files_in(dirs, &MODEL_FILES));
+    models.extend(files_in(dirs, &[&MESH_FILES[..], &VOXEL_FILES].concat()));
     let (mut all, mut built) = (0u32, 0u32);
     let mut out = Vec::new();
     for model in &models {

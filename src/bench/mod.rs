@@ -53,6 +53,9 @@ fn meshes_in(dirs: &[PathBuf]) -> Vec<PathBuf> {
     files_in(dirs, &["obj"])
 }
 
+/// The mesh formats, by extension.
+const MESH_FILES: [&str; 5] = ["obj", "stl", "ply", "gltf", "glb"];
+
 /// The files in `dirs` whose extension is one of `extensions` (any case),
 /// sorted.
 fn files_in(dirs: &[PathBuf], extensions: &[&str]) -> Vec<PathBuf> {
@@ -225,7 +228,11 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, BenchError> {
     let one_piece = one_piece_table(&mut md, &models, seeds, options.quick)?;
     let pressure = pressure_table(&mut md, seeds)?;
     let color = color_table(&mut md, seeds, options.quick)?;
-    let fidelity = fidelity_table(&mut md, &models, options.quick)?;
+    let fidelity = fidelity_table(
+        &mut md,
+        &files_in(&options.model_dirs, &MESH_FILES),
+        options.quick,
+    )?;
     let formats = formats_table(&mut md, &options.model_dirs)?;
     let instructions = instructions_table(&mut md, &models, options.quick)?;
     let stability = stability_table(&mut md, &runs)?;
@@ -293,10 +300,7 @@ fn connectivity_table(
         _ => "—",
     };
     let mut out = Vec::new();
-    for model in models
-        .iter()
-        .filter(|m| m.extension().is_some_and(|e| e == "obj"))
-    {
+    for model in models {
         let (mut a, mut b, mut c, mut improved, mut weak) = (0, 0, 0, 0, 0usize);
         let mut weak_before = 0usize;
         let mut name = String::new();
@@ -343,10 +347,7 @@ fn one_piece_table(
     );
     let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     let mut out = Vec::new();
-    for model in models
-        .iter()
-        .filter(|m| m.extension().is_some_and(|e| e == "obj"))
-    {
+    for model in models {
         for &r in resolutions {
             let (mut one, mut proven, mut optimize, mut connect) = (0, 0, 0.0, 0.0);
             let (mut weak_before, mut weak) = (0.0, 0.0);
@@ -618,16 +619,20 @@ fn fidelity_table(
     use crate::config::VoxelMethod;
     use crate::paint::SurfaceSource;
     use crate::voxel::fidelity::{feet, shape_fidelity};
+    use crate::voxel::lost_features::feature_fidelity;
     let resolutions: &[u32] = if quick { &[16] } else { &[16, 32, 64] };
     let _ = writeln!(
         md,
-        "\n## Shape fidelity per voxelization method\n\nSurface kept: points sampled uniformly on the triangles (20,000, fixed seed) with a solid voxel within one voxel. Excess: solid voxels whose centre lies outside the mesh and more than one voxel from it. IoU: against each voxel's share of 4 × 4 × 4 sub-samples inside the mesh. Feet: separate footprints in the lowest layer, and that layer's number. All on the cleaned solid the sculpture is built from. Targets for the default (`Hybrid`): surface kept ≥ 0.995, excess ≤ 2%.\n"
+        "\n## Shape fidelity per voxelization method\n\nSurface kept: points sampled uniformly on the triangles (20,000, fixed seed) with a solid voxel within one voxel. Excess: solid voxels whose centre lies outside the mesh and more than one voxel from it. IoU: against each voxel's share of 4 × 4 × 4 sub-samples inside the mesh. Feet: separate footprints in the lowest layer, and that layer's number. Thin kept: of the surface points where the model is less than two voxels thick along its normal, the share with a voxel within one voxel; lost: the groups of those that are not, a stud long or more (features lost); Hausdorff: the largest distance from a surface point to a voxel, in mm of the built model. All on the cleaned solid the sculpture is built from. Targets for the default (`Hybrid`): surface kept ≥ 0.995, excess ≤ 2%.\n"
     );
     let _ = writeln!(
         md,
-        "| model | res | method | voxels | surface kept | excess | IoU | feet | lowest layer | voxelize (ms) |"
+        "| model | res | method | voxels | surface kept | excess | IoU | thin points | thin kept | lost | Hausdorff (mm) | feet | lowest layer | voxelize (ms) |"
     );
-    let _ = writeln!(md, "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(
+        md,
+        "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    );
     let methods = [
         VoxelMethod::Ray,
         VoxelMethod::Box,
@@ -635,10 +640,7 @@ fn fidelity_table(
         VoxelMethod::Hybrid,
     ];
     let mut out = Vec::new();
-    for model in models
-        .iter()
-        .filter(|m| m.extension().is_some_and(|e| e == "obj"))
-    {
+    for model in models {
         let name = model
             .file_stem()
             .map_or("?".into(), |s| s.to_string_lossy().to_string());
@@ -657,18 +659,23 @@ fn fidelity_table(
                     continue;
                 };
                 let f = shape_fidelity(&mesh, &voxelized.spec, &pre.clean);
+                let features = feature_fidelity(&mesh, &voxelized.spec, &pre.clean);
                 let (n_feet, lowest) = feet(&pre.clean);
                 let _ = writeln!(
                     md,
-                    "| {name} | {r} | {method:?} | {} | {:.4} | {:.2}% | {:.3} | {n_feet} | {} | {} |",
+                    "| {name} | {r} | {method:?} | {} | {:.4} | {:.2}% | {:.3} | {} | {:.3} | {} | {:.0} | {n_feet} | {} | {} |",
                     pre.clean.count(),
                     f.surface_kept,
                     f.excess * 100.0,
                     f.iou,
+                    features.thin_samples,
+                    features.thin_kept,
+                    features.lost.len(),
+                    features.hausdorff_mm,
                     lowest.map_or("—".into(), |l| l.to_string()),
                     ms(seconds)
                 );
-                out.push(json!({"model": name, "resolution": r, "method": format!("{method:?}"), "voxels": pre.clean.count(), "fidelity": f, "feet": n_feet, "lowest_layer": lowest, "voxelize_s": seconds}));
+                out.push(json!({"model": name, "resolution": r, "method": format!("{method:?}"), "voxels": pre.clean.count(), "fidelity": f, "features": features, "feet": n_feet, "lowest_layer": lowest, "voxelize_s": seconds}));
             }
         }
     }

@@ -11,9 +11,9 @@ use crate::instruct::BuildPlan;
 use crate::instruct::booklet::{make_booklet, to_html};
 use crate::instruct::ldraw::plan_to_ldraw;
 use crate::instruct::parts::{part_counts, to_bricklink_xml, to_csv};
-use crate::instruct::report::{ReportInput, report_json};
+use crate::instruct::report::{ReportInput, report_json, shape_of};
 use crate::layout_stats::{LayoutStats, layout_stats};
-use crate::paint::{PaintReport, color_fidelity};
+use crate::paint::{PaintReport, PaintSource, color_fidelity};
 use crate::pipeline::{
     PipelineRequest, PipelineState, RunTimes, VoxelData, headless_app, run_to_end,
 };
@@ -197,6 +197,11 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, CliError> {
     let spec = voxelized.spec;
     let default_color = settings.config.instruct.default_color;
     let fidelity = color_fidelity(&plan.layout, &colors, &settings.full_palette, default_color);
+    let shape_start = std::time::Instant::now();
+    let shape = world
+        .get_resource::<PaintSource>()
+        .and_then(|source| shape_of(&source.0, &spec, &plan.layout));
+    times.record("shape", shape_start.elapsed());
     let prepared = Prepared {
         voxelized,
         preprocessed,
@@ -264,6 +269,7 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, CliError> {
             stability: &stability,
             paint: &paint,
             fidelity: &fidelity,
+            shape: shape.as_ref(),
             model_voxels,
             times: &times,
         });
@@ -293,6 +299,9 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, CliError> {
             fidelity.mean_delta_e,
             fidelity.p95_delta_e
         );
+    }
+    if let Some(shape) = &shape {
+        say!("{}", shape.summary());
     }
     say!(
         "{} bricks for {} voxels ({:.2} voxels per brick; {} added by refinement, {} hidden ones for bridging, {} under or over flaps that touch the rest only side by side)",

@@ -2,13 +2,18 @@
 //! owned, the energy, connectivity, voxels, time per stage, seed and config.
 
 use super::BuildPlan;
+use crate::brick::Layout;
 use crate::config::Settings;
 use crate::connect::ConnectReport;
 use crate::layout_stats::LayoutStats;
-use crate::paint::{ColorFidelity, PaintReport};
+use crate::paint::{ColorFidelity, PaintReport, SurfaceSource};
 use crate::refine::RefineReport;
 use crate::stability::{Repair, StabilityReport};
 use crate::stage_times::StageTimes;
+use crate::voxel::GridSpec;
+use crate::voxel::VoxelGrid;
+use crate::voxel::lost_features::{FeatureFidelity, feature_fidelity};
+use glam::IVec3;
 use serde_json::{Value, json};
 use std::path::Path;
 
@@ -36,10 +41,37 @@ pub struct ReportInput<'a> {
     pub paint: &'a PaintReport,
     /// How close the bricks' colours are to the model's.
     pub fidelity: &'a ColorFidelity,
+    /// What the bricks keep of a mesh's small features (`None` for a
+    /// voxel model, whose every voxel is a brick's).
+    pub shape: Option<&'a FeatureFidelity>,
     /// Voxels of the hollow model before refinement.
     pub model_voxels: usize,
     /// Each stage's time.
     pub times: &'a StageTimes,
+}
+
+/// What the finished layout keeps of the mesh it was built from: the
+/// small features it lost and how far its bricks are from the surface.
+/// `None` where the model is voxels.
+pub fn shape_of(
+    source: &SurfaceSource,
+    spec: &GridSpec,
+    layout: &Layout,
+) -> Option<FeatureFidelity> {
+    let SurfaceSource::Mesh(mesh) = source else {
+        return None;
+    };
+    let cells = layout
+        .bricks
+        .iter()
+        .flat_map(|b| b.cells())
+        .filter(|c| c.cmpge(IVec3::ZERO).all() && c.as_uvec3().cmplt(spec.dims).all())
+        .map(|c| c.as_uvec3());
+    Some(feature_fidelity(
+        mesh,
+        spec,
+        &VoxelGrid::from_cells(spec.dims, cells),
+    ))
 }
 
 /// The report as JSON, as `build --report` writes it.
@@ -154,6 +186,7 @@ pub fn report_json(r: &ReportInput) -> Value {
             "delta_e_mean": r.fidelity.mean_delta_e,
             "delta_e_p95": r.fidelity.p95_delta_e,
         },
+        "shape": r.shape,
         "stability": {
             "verdict": d.stability,
             "before_repair": r.stability.before,

@@ -143,7 +143,8 @@ pub(crate) fn plugin(app: &mut App) {
         .add_systems(Update, paint.run_if(in_state(PipelineState::Paint)));
 }
 
-/// The surface the stage paints from, left by the voxelize stage.
+/// The surface the stage paints from, left by the voxelize stage; the
+/// model's own surface, which the finished sculpture is measured against.
 #[derive(Resource, Debug, Clone, Default)]
 pub struct PaintSource(pub SurfaceSource);
 
@@ -163,6 +164,8 @@ fn paint(world: &mut World) {
     };
     world.insert_resource(colors);
     world.insert_resource(report);
+    // Kept for what the finished sculpture is measured against.
+    world.insert_resource(PaintSource(source));
     world
         .resource_mut::<RunTimes>()
         .0

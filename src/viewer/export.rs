@@ -9,9 +9,9 @@ use crate::instruct::BuildPlan;
 use crate::instruct::booklet::{make_booklet, to_html};
 use crate::instruct::ldraw::plan_to_ldraw;
 use crate::instruct::parts::{part_counts, to_bricklink_xml, to_csv};
-use crate::instruct::report::{ReportInput, report_json};
+use crate::instruct::report::{ReportInput, report_json, shape_of};
 use crate::layout_stats::layout_stats;
-use crate::paint::{PaintReport, color_fidelity};
+use crate::paint::{PaintReport, PaintSource, color_fidelity};
 use crate::pipeline::{PipelineRequest, RunTimes, VoxelData};
 use crate::refine::RefineReport;
 use bevy::prelude::*;
@@ -45,6 +45,10 @@ pub fn export(world: &World, plan: &BuildPlan) -> String {
         .preprocessed
         .as_ref()
         .map_or(0, |p| p.hollow.count());
+    let shape = world
+        .get_resource::<PaintSource>()
+        .zip(world.resource::<VoxelData>().voxelized.as_ref())
+        .and_then(|(source, v)| shape_of(&source.0, &v.spec, &plan.layout));
     let report = report_json(&ReportInput {
         input: &request.input,
         input_stats: &world.resource::<VoxelData>().stats,
@@ -61,6 +65,7 @@ pub fn export(world: &World, plan: &BuildPlan) -> String {
         stability: world.resource::<crate::stability::StabilityReport>(),
         paint: world.resource::<PaintReport>(),
         fidelity: &fidelity,
+        shape: shape.as_ref(),
         model_voxels,
         times: &world.resource::<RunTimes>().0,
     });

@@ -43,8 +43,9 @@ fn unit(seed: u64, n: u64) -> f64 {
     (splitmix(seed ^ splitmix(n)) >> 11) as f64 / (1u64 << 53) as f64
 }
 
-/// The share of surface samples with a solid voxel within one voxel.
-pub fn surface_kept(mesh: &TriangleMesh, spec: &GridSpec, solid: &VoxelGrid) -> f64 {
+/// `SAMPLES` points uniformly on the surface (by area, a fixed seed),
+/// each with its triangle: the same points for every solid measured.
+pub(crate) fn surface_samples(mesh: &TriangleMesh) -> Vec<(DVec3, usize)> {
     let areas: Vec<f64> = (0..mesh.triangles.len())
         .map(|t| {
             let [a, b, c] = mesh.triangle(t);
@@ -52,8 +53,8 @@ pub fn surface_kept(mesh: &TriangleMesh, spec: &GridSpec, solid: &VoxelGrid) -> 
         })
         .collect();
     let total: f64 = areas.iter().sum();
-    if total <= 0.0 {
-        return 0.0;
+    if total <= 0.0 || !total.is_finite() {
+        return Vec::new();
     }
     let mut cumulative = Vec::with_capacity(areas.len());
     let mut acc = 0.0;
@@ -61,21 +62,33 @@ pub fn surface_kept(mesh: &TriangleMesh, spec: &GridSpec, solid: &VoxelGrid) -> 
         acc += a / total;
         cumulative.push(acc);
     }
-    let mut kept = 0;
-    for n in 0..SAMPLES as u64 {
-        let pick = unit(1, 3 * n);
-        let t = cumulative
-            .partition_point(|&c| c < pick)
-            .min(areas.len() - 1);
-        let (mut u, mut v) = (unit(2, 3 * n + 1), unit(3, 3 * n + 2));
-        if u + v > 1.0 {
-            (u, v) = (1.0 - u, 1.0 - v);
-        }
-        let [a, b, c] = mesh.triangle(t);
-        let p = spec.to_grid(a + (b - a) * u + (c - a) * v);
-        kept += within_one_voxel(solid, p) as usize;
+    (0..SAMPLES as u64)
+        .map(|n| {
+            let pick = unit(1, 3 * n);
+            let t = cumulative
+                .partition_point(|&c| c < pick)
+                .min(areas.len() - 1);
+            let (mut u, mut v) = (unit(2, 3 * n + 1), unit(3, 3 * n + 2));
+            if u + v > 1.0 {
+                (u, v) = (1.0 - u, 1.0 - v);
+            }
+            let [a, b, c] = mesh.triangle(t);
+            (a + (b - a) * u + (c - a) * v, t)
+        })
+        .collect()
+}
+
+/// The share of surface samples with a solid voxel within one voxel.
+pub fn surface_kept(mesh: &TriangleMesh, spec: &GridSpec, solid: &VoxelGrid) -> f64 {
+    let samples = surface_samples(mesh);
+    if samples.is_empty() {
+        return 0.0;
     }
-    kept as f64 / SAMPLES as f64
+    let kept = samples
+        .iter()
+        .filter(|(p, _)| within_one_voxel(solid, spec.to_grid(*p)))
+        .count();
+    kept as f64 / samples.len() as f64
 }
 
 /// Whether a solid voxel's box lies within one voxel (grid units) of `p`.

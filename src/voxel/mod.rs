@@ -14,6 +14,7 @@ pub mod grid;
 pub mod hollow;
 pub mod io;
 pub mod isolated;
+pub mod lost_features;
 mod plinth;
 pub mod ray_parity;
 pub mod repair;

@@ -9,7 +9,7 @@ use glam::{DVec3, IVec3, UVec3};
 use legolizer::brick::{BrickColor, BrickGrid, Layout, TypeCounts, VoxelColors};
 use legolizer::config::{Settings, load_inventory};
 use legolizer::mesh::{Material, References, Texture, TriangleMesh, load_obj, shapes};
-use legolizer::paint::{SurfaceSource, sample_surface, visible_cells};
+use legolizer::paint::{SurfaceSource, paint_samples, sample_surface, visible_cells};
 use legolizer::pipeline::VoxelData;
 use legolizer::voxel::{GridSpec, VoxelGrid};
 use std::path::{Path, PathBuf};
@@ -569,4 +569,45 @@ fn every_palette_colour_is_the_ldraw_tables() {
             c.name
         );
     }
+}
+
+#[test]
+fn a_head_textured_in_dark_skin_tones_is_painted_in_browns_and_tans_not_greys() {
+    // Four skin tones from dark brown to tan, one a quadrant, on the box
+    // whose top shows the whole texture and whose sides its edges.
+    let tones = [
+        [0x5A, 0x38, 0x25],
+        [0x7A, 0x4E, 0x33],
+        [0xA0, 0x69, 0x4A],
+        [0xC5, 0x8C, 0x68],
+    ];
+    let mut mesh = textured_box();
+    mesh.materials[0].texture = Some(Arc::new(Texture {
+        width: 2,
+        height: 2,
+        pixels: tones.to_vec(),
+    }));
+    let spec = GridSpec::unit(UVec3::splat(8));
+    let solid = VoxelGrid::from_cells(
+        UVec3::splat(8),
+        (0..512).map(|i| UVec3::new(i % 8, i / 64, (i / 8) % 8)),
+    );
+    let samples = sample_surface(&SurfaceSource::Mesh(mesh), &spec, &visible_cells(&solid));
+    let s = settings(16, 1, &[]);
+    let (colors, _) = paint_samples(&samples, &s);
+    assert_eq!(
+        colors.len(),
+        samples.len(),
+        "every visible voxel is painted"
+    );
+    // Reddish Brown, Dark Brown, Medium Nougat, Nougat, Dark Tan, Tan,
+    // Light Nougat and Dark Orange (the browns and tans of the palette).
+    const BROWNS: [u16; 8] = [70, 308, 84, 92, 28, 19, 78, 484];
+    let mut used: Vec<u16> = colors.iter().map(|(_, c)| c).collect();
+    used.sort_unstable();
+    used.dedup();
+    let names: Vec<&str> = used.iter().map(|&c| s.full_palette.name_of(c)).collect();
+    assert!(used.iter().all(|c| BROWNS.contains(c)), "{names:?}");
+    // The four tones are told apart: at least three colours.
+    assert!(used.len() >= 3, "{names:?}");
 }

@@ -64,13 +64,16 @@ fn files_in(dirs: &[PathBuf], extensions: &[&str]) -> Vec<PathBuf> {
         .filter_map(|d| std::fs::read_dir(d).ok())
         .flatten()
         .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| {
-            p.extension()
-                .is_some_and(|e| extensions.iter().any(|x| e.eq_ignore_ascii_case(x)))
-        })
+        .filter(|p| has_extension(p, extensions))
         .collect();
     out.sort();
     out
+}
+
+/// Whether `path`'s extension is one of `extensions` (any case).
+fn has_extension(path: &std::path::Path, extensions: &[&str]) -> bool {
+    path.extension()
+        .is_some_and(|e| extensions.iter().any(|x| e.eq_ignore_ascii_case(x)))
 }
 
 /// The default settings at `resolution` and `seed`, without the
@@ -110,6 +113,7 @@ fn colored_models() -> Vec<PathBuf> {
         "figure.obj",
         "color-cube.obj",
         "rainbow-sphere.obj",
+        "head.obj",
         "toadstool.vox",
     ]
     .iter()
@@ -230,7 +234,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, BenchError> {
     let color = color_table(&mut md, seeds, options.quick)?;
     let fidelity = fidelity_table(
         &mut md,
-        &files_in(&options.model_dirs, &MESH_FILES),
+        &[sample_models(), files_in(&options.model_dirs, &MESH_FILES)].concat(),
         options.quick,
     )?;
     let formats = formats_table(&mut md, &options.model_dirs)?;
@@ -476,7 +480,7 @@ fn instructions_table(
         "| model | bricks | steps | bricks/step | subassemblies | placed below | with nothing beneath | booklet (s) | booklet (MiB) |\n|---|---:|---:|---|---:|---:|---:|---:|---:|"
     );
     let mut out = Vec::new();
-    for model in models {
+    for model in models.iter().filter(|m| has_extension(m, &MESH_FILES)) {
         let name = model
             .file_stem()
             .map_or("?".into(), |s| s.to_string_lossy().to_string());
@@ -623,7 +627,7 @@ fn fidelity_table(
     let resolutions: &[u32] = if quick { &[16] } else { &[16, 32, 64] };
     let _ = writeln!(
         md,
-        "\n## Shape fidelity per voxelization method\n\nSurface kept: points sampled uniformly on the triangles (20,000, fixed seed) with a solid voxel within one voxel. Excess: solid voxels whose centre lies outside the mesh and more than one voxel from it. IoU: against each voxel's share of 4 × 4 × 4 sub-samples inside the mesh. Feet: separate footprints in the lowest layer, and that layer's number. Thin kept: of the surface points where the model is less than two voxels thick along its normal, the share with a voxel within one voxel; lost: the groups of those that are not, a stud long or more (features lost); Hausdorff: the largest distance from a surface point to a voxel, in mm of the built model. All on the cleaned solid the sculpture is built from. Targets for the default (`Hybrid`): surface kept ≥ 0.995, excess ≤ 2%.\n"
+        "\n## Shape fidelity per voxelization method\n\nSurface kept: points sampled uniformly on the triangles (20,000, fixed seed) with a solid voxel within one voxel. Excess: solid voxels whose centre lies outside the mesh and more than one voxel from it. IoU: against each voxel's share of 4 × 4 × 4 sub-samples inside the mesh. Feet: separate footprints in the lowest layer, and that layer's number. Thin points: surface points where the model is less than two voxels thick along its normal; thin kept: the share of them with a voxel within half a voxel. Lost: features lost (`voxel/lost_features.rs`), each a part of the mesh none of whose points touches a voxel, or a group of surface points farther than a voxel from every voxel, a stud long or more. Hausdorff: the largest distance from a surface point to a voxel, in mm of the built model. Faces inside the solid count for none of these. All on the cleaned solid the sculpture is built from. Targets for the default (`Hybrid`): surface kept ≥ 0.995, excess ≤ 2%.\n"
     );
     let _ = writeln!(
         md,
@@ -640,7 +644,7 @@ fn fidelity_table(
         VoxelMethod::Hybrid,
     ];
     let mut out = Vec::new();
-    for model in models {
+    for model in models.iter().filter(|m| has_extension(m, &MESH_FILES)) {
         let name = model
             .file_stem()
             .map_or("?".into(), |s| s.to_string_lossy().to_string());

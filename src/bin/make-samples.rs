@@ -86,14 +86,53 @@ fn cube_atlas() -> Texture {
     }
 }
 
-fn png_bytes(t: &Texture) -> Result<Vec<u8>, String> {
+/// The texture as a file of `format` (PNG, or TGA, which `image` writes
+/// run-length encoded).
+fn image_bytes(t: &Texture, format: image::ImageFormat) -> Result<Vec<u8>, String> {
     let flat: Vec<u8> = t.pixels.iter().flatten().copied().collect();
     let image = image::RgbImage::from_raw(t.width, t.height, flat).ok_or("texture size")?;
     let mut out = std::io::Cursor::new(Vec::new());
     image
-        .write_to(&mut out, image::ImageFormat::Png)
+        .write_to(&mut out, format)
         .map_err(|e| e.to_string())?;
     Ok(out.into_inner())
+}
+
+/// A head: a sphere whose texture (wrapped around it, v from the bottom)
+/// is dark brown skin with a lighter band at the cheeks and dark hair on
+/// top, as textured heads of OBJ model sets often are; its texture is an
+/// RLE TGA, as theirs often is.
+fn head() -> TriangleMesh {
+    const SKIN: [u8; 3] = [0x7A, 0x4E, 0x33];
+    const CHEEKS: [u8; 3] = [0xA0, 0x69, 0x4A];
+    const HAIR: [u8; 3] = [0x3B, 0x22, 0x19];
+    let (width, height) = (64u32, 32u32);
+    let pixels = (0..width * height)
+        .map(|i| match i / width {
+            // Rows from the image's top, which is v = 1: the hair.
+            0..=9 => HAIR,
+            16..=19 => CHEEKS,
+            _ => SKIN,
+        })
+        .collect();
+    let texture = Arc::new(Texture {
+        width,
+        height,
+        pixels,
+    });
+    let (centre, radius) = (DVec3::ZERO, 1.0);
+    let mut mesh =
+        shapes::sphere(centre, radius, 48).painted(material("head", [1.0; 3], Some(texture)));
+    mesh.texcoords = mesh
+        .positions
+        .iter()
+        .map(|p| {
+            let d = (*p - centre) / radius;
+            let u = d.z.atan2(d.x) / std::f64::consts::TAU + 0.5;
+            Some([u as f32, ((d.y + 1.0) / 2.0) as f32])
+        })
+        .collect();
+    mesh
 }
 
 /// A sphere whose vertex colours run through the hues from bottom to top.
@@ -208,33 +247,51 @@ fn run(dir: &Path) -> Result<(), String> {
             "heart-red",
             shapes::heart(2.0, 48).painted(material("red", [0.71, 0.0, 0.0], None)),
             "A heart, point down, in red (an MTL material).",
+            image::ImageFormat::Png,
         ),
         (
             "figure",
             stick_figure(true),
             "A stick figure in three colours (MTL materials).",
+            image::ImageFormat::Png,
         ),
         (
             "color-cube",
             cube,
             "A cube textured from a 3 x 2 atlas: a colour per face.",
+            image::ImageFormat::Png,
         ),
         (
             "rainbow-sphere",
             rainbow_sphere(),
             "A sphere with vertex colours, red at the bottom to magenta at the top.",
+            image::ImageFormat::Png,
+        ),
+        (
+            "head",
+            head(),
+            "A head textured in dark brown skin tones with dark hair, from an RLE TGA.",
+            image::ImageFormat::Tga,
         ),
     ];
-    for (stem, mesh, what) in painted {
-        let files =
-            to_obj_with_materials(&mesh, &format!("{what}\n{note}"), &format!("{stem}.mtl"));
+    for (stem, mesh, what, format) in painted {
+        let ext = format.extensions_str()[0];
+        let files = to_obj_with_materials(
+            &mesh,
+            &format!("{what}\n{note}"),
+            &format!("{stem}.mtl"),
+            ext,
+        );
         write(&dir.join(format!("{stem}.obj")), files.obj.as_bytes())?;
         if let Some(mtl) = files.mtl {
             write(&dir.join(format!("{stem}.mtl")), mtl.as_bytes())?;
         }
         for m in &mesh.materials {
             if let Some(t) = &m.texture {
-                write(&dir.join(format!("{}.png", m.name)), &png_bytes(t)?)?;
+                write(
+                    &dir.join(format!("{}.{ext}", m.name)),
+                    &image_bytes(t, format)?,
+                )?;
             }
         }
     }

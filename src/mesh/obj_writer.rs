@@ -13,13 +13,19 @@ pub struct ObjFiles {
 
 /// The mesh's geometry alone.
 pub fn to_obj(mesh: &TriangleMesh, comment: &str) -> String {
-    to_obj_with_materials(mesh, comment, "unused.mtl").obj
+    to_obj_with_materials(mesh, comment, "unused.mtl", "png").obj
 }
 
 /// The mesh with its vertex colours (`v x y z r g b`), texture coordinates
 /// and materials. The OBJ names `mtl_name` as its material file; a material
-/// with a texture names it `NAME.png`, which the caller writes beside it.
-pub fn to_obj_with_materials(mesh: &TriangleMesh, comment: &str, mtl_name: &str) -> ObjFiles {
+/// with a texture names it `NAME.EXT` (`texture_ext`: `png`, `tga`, …),
+/// which the caller writes beside it.
+pub fn to_obj_with_materials(
+    mesh: &TriangleMesh,
+    comment: &str,
+    mtl_name: &str,
+    texture_ext: &str,
+) -> ObjFiles {
     let mut out = String::new();
     for line in comment.lines() {
         let _ = writeln!(out, "# {line}");
@@ -74,7 +80,7 @@ pub fn to_obj_with_materials(mesh: &TriangleMesh, comment: &str, mtl_name: &str)
             let [r, g, b] = m.diffuse;
             let _ = writeln!(mtl, "newmtl {}\nKd {r:.4} {g:.4} {b:.4}", m.name);
             if m.texture.is_some() {
-                let _ = writeln!(mtl, "map_Kd {}.png", m.name);
+                let _ = writeln!(mtl, "map_Kd {}.{texture_ext}", m.name);
             }
         }
         mtl

@@ -156,7 +156,8 @@ fn a_chiral_model_keeps_its_handedness() {
     assert_eq!(det, 1, "a rotation, not a reflection");
 }
 
-/// Walks the flat steps as a person builds them: after each step, the
+/// Walks the flat steps as a person builds them (each step of one layer
+/// or of two adjacent ones): after each step, the
 /// assembly it builds (with the subassemblies it has attached, each
 /// finished before) is one piece, but for feet: a step of bricks on the
 /// table may leave it in pieces when the next step of the same assembly
@@ -173,7 +174,11 @@ fn walk_steps(layout: &Layout, p: &BuildPlan) -> Vec<usize> {
         for &i in &step.bricks {
             seen[i] += 1;
             let b = layout.bricks[i];
-            assert_eq!(b.pos.y, step.layer, "step {s} has more than one layer");
+            assert!(
+                (step.layer..=step.top_layer).contains(&b.pos.y)
+                    && step.top_layer - step.layer <= 1,
+                "step {s} spans more than two adjacent layers"
+            );
             let covered = built[a].iter().any(|&j| {
                 let o = layout.bricks[j];
                 o.pos.y == b.end().y
@@ -286,21 +291,25 @@ fn a_second_leg_is_a_subassembly_built_up_from_the_table() {
         .iter()
         .map(|s| (s.assembly, at(s), s.attaches.clone()))
         .collect();
+    // A step takes in the next layer's bricks while it has room, within
+    // two adjacent layers: each leg in two steps.
     assert_eq!(
         steps,
         vec![
-            (0, vec![(0, 0)], vec![]),
-            (0, vec![(0, 1)], vec![]),
+            (0, vec![(0, 0), (0, 1)], vec![]),
             (0, vec![(0, 2)], vec![]),
-            (1, vec![(3, 0)], vec![]),
-            (1, vec![(3, 1)], vec![]),
+            (1, vec![(3, 0), (3, 1)], vec![]),
             (1, vec![(3, 2)], vec![]),
-            (0, vec![(0, 3)], vec![1]),
-            (0, vec![(0, 4)], vec![]),
+            (0, vec![(0, 3), (0, 4)], vec![1]),
             (0, vec![(0, 5)], vec![]),
         ]
     );
-    assert_eq!(p.assemblies[1].attached_to, Some((0, 6)));
+    assert_eq!(p.assemblies[1].attached_to, Some((0, 4)));
+    // One brick a step: a step a layer.
+    let one = build_order(&layout, 1, None);
+    assert_eq!(one.steps.len(), 9);
+    assert!(one.steps.iter().all(|s| s.bricks.len() == 1));
+    assert_eq!(one.assemblies[1].attached_to, Some((0, 6)));
     assert!(p.placed_below.is_empty());
 }
 
@@ -310,7 +319,7 @@ fn a_foot_goes_down_on_the_table_before_the_brick_standing_on_it() {
     // left foot, the bar would go on second and tip over that foot: the
     // centre of mass of foot and bar is at x = (0.43 g × 0.5 + 1.19 g × 1.5)
     // / 1.62 g = 1.23, past the foot's edge at 1. So the right foot goes
-    // down first, in a step of its own, and nothing tips.
+    // down first, and nothing tips.
     let layout = Layout {
         dims: UVec3::new(3, 2, 1),
         bricks: vec![
@@ -326,19 +335,24 @@ fn a_foot_goes_down_on_the_table_before_the_brick_standing_on_it() {
         .iter()
         .map(|s| s.bricks.iter().map(|&i| layout.bricks[i].pos).collect())
         .collect();
+    // The feet, then the bar: one step of three bricks.
     assert_eq!(
         steps,
-        vec![
-            vec![IVec3::new(0, 0, 0)],
-            vec![IVec3::new(2, 0, 0)],
-            vec![IVec3::new(0, 1, 0)],
-        ]
+        vec![vec![
+            IVec3::new(0, 0, 0),
+            IVec3::new(2, 0, 0),
+            IVec3::new(0, 1, 0)
+        ]]
     );
+    assert_eq!((p.steps[0].layer, p.steps[0].top_layer), (0, 1));
     assert!(p.placed_below.is_empty());
     let s = Settings::embedded_default();
     assert!(tipping_steps(&layout, &p, &s.library, &s.physics).is_empty());
-    // The order the connected prefixes alone would give: the bar tips.
-    let mut one_piece_first = p.clone();
+    // A brick a step: foot, foot, bar, and nothing tips; the order the
+    // connected prefixes alone would give, foot, bar, foot: the bar tips.
+    let mut one_piece_first = build_order(&layout, 1, None);
+    assert_eq!(one_piece_first.steps.len(), 3);
+    assert!(tipping_steps(&layout, &one_piece_first, &s.library, &s.physics).is_empty());
     one_piece_first.steps.swap(1, 2);
     assert_eq!(
         tipping_steps(&layout, &one_piece_first, &s.library, &s.physics),
@@ -425,7 +439,11 @@ fn a_brick_with_nothing_under_it_goes_in_after_the_brick_holding_it() {
         .position(|b| b.pos == IVec3::new(3, 1, 0))
         .unwrap();
     assert_eq!(p.placed_below, vec![hanging]);
-    assert_eq!(p.steps.len(), 4, "the hanging brick is a step of its own");
+    assert_eq!(
+        p.steps.last().map(|s| s.bricks.clone()),
+        Some(vec![hanging]),
+        "the hanging brick is a step of its own"
+    );
 }
 
 #[test]
@@ -455,7 +473,7 @@ fn the_stick_figure_is_built_upward() {
 }
 
 #[test]
-fn steps_hold_at_most_the_configured_bricks_of_one_layer() {
+fn steps_hold_at_most_the_configured_bricks_of_two_adjacent_layers() {
     let mut app = run(asset("sphere.obj"), settings(16, 1, &[]));
     let layout = layout(&mut app);
     let p = plan(
@@ -467,7 +485,12 @@ fn steps_hold_at_most_the_configured_bricks_of_one_layer() {
     let mut seen = 0;
     for s in &p.order.steps {
         assert!(!s.bricks.is_empty() && s.bricks.len() <= 3);
-        assert!(s.bricks.iter().all(|&i| layout.bricks[i].pos.y == s.layer));
+        assert!(s.top_layer - s.layer <= 1);
+        assert!(
+            s.bricks
+                .iter()
+                .all(|&i| (s.layer..=s.top_layer).contains(&layout.bricks[i].pos.y))
+        );
         seen += s.bricks.len();
     }
     assert_eq!(seen, layout.bricks.len());
@@ -713,4 +736,21 @@ fn the_booklet_has_a_picture_a_step_outlining_its_new_bricks() {
         }
         assert!(lit > 0, "step {} outlines nothing", page.step);
     }
+}
+
+#[test]
+fn thin_limbs_still_get_steps_of_a_handful_of_bricks() {
+    // The stick figure at 32 (294 bricks): its legs and arms are a brick
+    // or two a layer, so steps of one layer held a median of 2; a step
+    // that takes in the next layer's bricks holds 4 or more.
+    let mut app = run(asset("stick-figure.obj"), settings(32, 1, &[]));
+    let layout = layout(&mut app);
+    assert!(layout.bricks.len() > 150, "{}", layout.bricks.len());
+    let p = default_plan(&layout, 6);
+    let sizes = p.order.step_sizes();
+    assert!(sizes.median >= 4, "{sizes:?}");
+    assert!(sizes.max <= 6, "{sizes:?}");
+    // Every step within two adjacent layers and joined to what is built.
+    walk_steps(&layout, &p);
+    assert_eq!(p.order.steps[0].layer, 0, "it starts on the table");
 }

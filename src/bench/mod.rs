@@ -304,7 +304,7 @@ fn connectivity_table(
         _ => "—",
     };
     let mut out = Vec::new();
-    for model in models {
+    for model in models.iter().filter(|m| has_extension(m, &["obj"])) {
         let (mut a, mut b, mut c, mut improved, mut weak) = (0, 0, 0, 0, 0usize);
         let mut weak_before = 0usize;
         let mut name = String::new();
@@ -351,7 +351,7 @@ fn one_piece_table(
     );
     let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     let mut out = Vec::new();
-    for model in models {
+    for model in models.iter().filter(|m| has_extension(m, &["obj"])) {
         for &r in resolutions {
             let (mut one, mut proven, mut optimize, mut connect) = (0, 0, 0.0, 0.0);
             let (mut weak_before, mut weak) = (0.0, 0.0);
@@ -480,7 +480,7 @@ fn instructions_table(
         "| model | bricks | steps | bricks/step | subassemblies | placed below | with nothing beneath | booklet (s) | booklet (MiB) |\n|---|---:|---:|---|---:|---:|---:|---:|---:|"
     );
     let mut out = Vec::new();
-    for model in models.iter().filter(|m| has_extension(m, &MESH_FILES)) {
+    for model in models {
         let name = model
             .file_stem()
             .map_or("?".into(), |s| s.to_string_lossy().to_string());

@@ -25,16 +25,20 @@ use crate::stability::{Balance, Body};
 use crate::union_find::UnionFind;
 use serde::Serialize;
 
-/// One building step: a few bricks of one layer, placed together, and the
-/// subassemblies this step attaches.
+/// One building step: a few bricks of one layer (or two adjacent ones),
+/// placed together, and the subassemblies this step attaches.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 pub struct Step {
     /// Indices into the layout's bricks, in placing order.
     pub bricks: Vec<usize>,
     /// The assembly the step builds (0 is the main model).
     pub assembly: usize,
-    /// The layer the step's bricks lie in (voxel y).
+    /// The layer the step's bricks lie in (voxel y); the lower one where
+    /// a small step takes in the next layer's first bricks.
     pub layer: i32,
+    /// The highest layer the step's bricks lie in: `layer` or the one
+    /// above it.
+    pub top_layer: i32,
     /// Subassemblies put on in this step, with its bricks.
     pub attaches: Vec<usize>,
 }
@@ -211,7 +215,60 @@ pub fn build_order(layout: &Layout, per_step: usize, weights: Option<TableWeight
     for root in roots {
         emit(layout, &pieces, root, None, per_step, &mut built, &mut out);
     }
+    merge_small_steps(&mut out, per_step, built.table);
     out
+}
+
+/// Joins each step with the next while both are of one assembly, follow
+/// each other in the file, attach nothing between them and hold at most
+/// `per_step` bricks together, within two adjacent layers: a layer of a
+/// thin leg has a brick or two, and a person places a handful at once.
+/// A step of bricks that go in under one already there stays on its own,
+/// as the move it asks for is another; and feet (a step all on the `table`
+/// layer, which may stand apart until the next step joins them) are not
+/// added to a step above the table, whose model must be one piece.
+/// Every step stays joined to what its assembly has built (the later
+/// bricks touch the earlier ones or what was there), and the model after
+/// a joined step is the model after the later one, so no step tips that
+/// did not before.
+fn merge_small_steps(order: &mut BuildOrder, per_step: usize, table: i32) {
+    let mut merged: Vec<Step> = Vec::with_capacity(order.steps.len());
+    // Each old step's new index.
+    let mut new_index = Vec::with_capacity(order.steps.len());
+    let below: std::collections::HashSet<usize> = order.placed_below.iter().copied().collect();
+    let from_below = |s: &Step| s.bricks.iter().any(|i| below.contains(i));
+    let feet_after_more =
+        |last: &Step, step: &Step| step.top_layer == table && last.top_layer > table;
+    for step in std::mem::take(&mut order.steps) {
+        let joins = merged.last().is_some_and(|last: &Step| {
+            last.assembly == step.assembly
+                && !from_below(last)
+                && !from_below(&step)
+                && !feet_after_more(last, &step)
+                && step.attaches.is_empty()
+                && last.bricks.len() + step.bricks.len() <= per_step
+                && step.top_layer.max(last.top_layer) - step.layer.min(last.layer) <= 1
+        });
+        if joins {
+            let last = merged.last_mut().expect("a step to join");
+            last.bricks.extend(step.bricks);
+            last.layer = last.layer.min(step.layer);
+            last.top_layer = last.top_layer.max(step.top_layer);
+        } else {
+            merged.push(step);
+        }
+        new_index.push(merged.len() - 1);
+    }
+    order.steps = merged;
+    for a in &mut order.assemblies {
+        for s in &mut a.steps {
+            *s = new_index[*s];
+        }
+        a.steps.dedup();
+        if let Some((_, s)) = &mut a.attached_to {
+            *s = new_index[*s];
+        }
+    }
 }
 
 impl Piece {
@@ -432,6 +489,7 @@ fn push_step(
         bricks,
         assembly: a,
         layer,
+        top_layer: layer,
         attaches,
     });
     out.assemblies[a].steps.push(s);

@@ -719,12 +719,18 @@ fn build_panel(world: &mut World, ui: &mut egui::Ui) {
         let last = plan.order.steps.len().saturating_sub(1);
         let mut s = view.build_step.unwrap_or(last).min(last);
         ui.add(egui::Slider::new(&mut s, 0..=last).text("step"));
+        let step = &plan.order.steps[s];
         ui.label(format!(
-            "step {} of {}: {} bricks on layer {}",
+            "step {} of {}: {} bricks on layer {}{}",
             s + 1,
             plan.order.steps.len(),
-            plan.order.steps[s].bricks.len(),
-            plan.order.steps[s].layer
+            step.bricks.len(),
+            step.layer,
+            if step.top_layer > step.layer {
+                format!(" and {}", step.top_layer)
+            } else {
+                String::new()
+            }
         ));
         view.build_step = Some(s);
     } else {

@@ -112,10 +112,10 @@ pub fn to_html(booklet: &Booklet) -> String {
     for (n, page) in booklet.pages.iter().enumerate() {
         let _ = writeln!(
             out,
-            "<section class=\"page step\" id=\"step-{}\">\n<div class=\"head\"><span class=\"number\">{}</span><span class=\"layer\">of {total} · layer {}</span><span class=\"assembly\">{}</span></div>",
+            "<section class=\"page step\" id=\"step-{}\">\n<div class=\"head\"><span class=\"number\">{}</span><span class=\"layer\">of {total} · {}</span><span class=\"assembly\">{}</span></div>",
             n + 1,
             n + 1,
-            page.layer + 1,
+            layers(page.layer, page.top_layer),
             escape(&booklet.assemblies[page.assembly])
         );
         for &a in &page.attaches {
@@ -153,4 +153,14 @@ pub fn to_html(booklet: &Booklet) -> String {
     }
     out.push_str("</body>\n</html>\n");
     out
+}
+
+/// A step's layers as the booklet names them, from 1 at the bottom:
+/// "layer 3", or "layers 3–4".
+fn layers(low: i32, high: i32) -> String {
+    if high > low {
+        format!("layers {}–{}", low + 1, high + 1)
+    } else {
+        format!("layer {}", low + 1)
+    }
 }

@@ -69,8 +69,11 @@ pub struct StepPage {
     pub step: usize,
     /// The assembly the step builds (0 is the main model).
     pub assembly: usize,
-    /// The layer the step's bricks lie in (voxel y), from 0 at the bottom.
+    /// The layers the step's bricks lie in (voxel y), from 0 at the
+    /// bottom: one, or two adjacent ones.
     pub layer: i32,
+    /// The highest of them.
+    pub top_layer: i32,
     /// Bricks the picture outlines: the step's own and those of the
     /// subassemblies it attaches.
     pub new_bricks: Vec<usize>,
@@ -241,6 +244,7 @@ pub fn make_booklet(
                     step: s,
                     assembly: step.assembly,
                     layer: step.layer,
+                    top_layer: step.top_layer,
                     new_bricks: new,
                     attaches: step.attaches.clone(),
                     placed_below: step.bricks.iter().all(|i| below.contains(i)),

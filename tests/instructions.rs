@@ -754,3 +754,56 @@ fn thin_limbs_still_get_steps_of_a_handful_of_bricks() {
     walk_steps(&layout, &p);
     assert_eq!(p.order.steps[0].layer, 0, "it starts on the table");
 }
+
+#[test]
+fn the_cover_shows_the_side_with_the_face_whichever_side_it_is() {
+    // A white block of 1x1 bricks, 6 wide, 4 high, 6 deep, with a face (a
+    // red and black checker, two eyes and a mouth's worth) on one of its
+    // four sides. A fixed corner view shows two of the four sides; the
+    // cover must show the face on every one.
+    const RED: [u8; 3] = [180, 0, 0];
+    let side_cells = |side: usize, a: i32, y: i32| -> IVec3 {
+        match side {
+            0 => IVec3::new(a, y, 0),
+            1 => IVec3::new(5, y, a),
+            2 => IVec3::new(a, y, 5),
+            _ => IVec3::new(0, y, a),
+        }
+    };
+    for side in 0..4 {
+        let mut face = std::collections::HashMap::new();
+        for a in 1..5 {
+            for y in 1..3 {
+                face.insert(side_cells(side, a, y), if (a + y) % 2 == 0 { 4 } else { 0 });
+            }
+        }
+        let mut bricks = Vec::new();
+        for x in 0..6 {
+            for y in 0..4 {
+                for z in 0..6 {
+                    let c = IVec3::new(x, y, z);
+                    let color = face.get(&c).copied().unwrap_or(15);
+                    bricks.push(Brick::unit(c, BrickColor::Ldraw(color)));
+                }
+            }
+        }
+        let layout = Layout {
+            dims: UVec3::new(6, 4, 6),
+            bricks,
+        }
+        .sorted();
+        let s = Settings::embedded_default();
+        let p = default_plan(&layout, 6);
+        let booklet =
+            make_booklet(&p, &library(), &s.full_palette, 71, "block").expect("a booklet");
+        let cover = pixels(&booklet.cover.png);
+        // The face's red, lit or shaded, is a pixel with far more red than
+        // green: none of the white block's.
+        let red = cover
+            .pixels()
+            .filter(|p| p.0[3] > 0 && p.0[0] > 60 && u32::from(p.0[0]) > 3 * u32::from(p.0[1]))
+            .count();
+        assert!(red > 50, "side {side}: {red} red pixels on the cover");
+        assert!(s.full_palette.get(4).is_some_and(|c| c.rgb == RED));
+    }
+}

@@ -160,7 +160,14 @@ pub fn make_booklet(
         .collect();
 
     let all: Vec<usize> = (0..layout.bricks.len()).collect();
-    let cover = frame.draw(layout, 0, &all, |i| colors[i]);
+    let (cover_view, cover_ids) = frame.cover_view(layout, &all, &colors);
+    let cover = compose(
+        &cover_ids,
+        None,
+        frame.views[cover_view as usize],
+        |i| colors[i],
+        |_| Look::Full,
+    );
 
     // What each step's picture shows: its assembly so far (kept for the
     // subassemblies' steps only; the model's are drawn on as they go).
@@ -364,6 +371,47 @@ impl Frame {
         }))
     }
 
+    /// The view the cover shows, its front: the one with the most colour
+    /// detail (neighbouring pixels of bricks of two colours: a face's eyes
+    /// and mouth, a shield's emblem), then the most of the model seen; the
+    /// first of equals. With its image.
+    fn cover_view(&self, layout: &Layout, all: &[usize], colors: &[[u8; 3]]) -> (u8, IdImage) {
+        let scored: Vec<((usize, usize), IdImage)> = (0..4u8)
+            .map(|v| {
+                let ids = draw_ids(
+                    layout,
+                    all,
+                    &self.views[v as usize],
+                    self.width,
+                    self.height,
+                );
+                let brick = |id: u32| painter::decode(id).map(|(b, _)| b);
+                let raw = ids.raw();
+                let w = self.width as usize;
+                let (mut edges, mut seen) = (0, 0);
+                for (k, &id) in raw.iter().enumerate() {
+                    let Some(b) = brick(id) else { continue };
+                    seen += 1;
+                    let right = (k % w + 1 < w).then(|| raw[k + 1]);
+                    let down = raw.get(k + w).copied();
+                    for n in [right, down].into_iter().flatten().filter_map(brick) {
+                        edges += usize::from(colors[n] != colors[b]);
+                    }
+                }
+                ((edges, seen), ids)
+            })
+            .collect();
+        let best = (0..4).fold(0, |best, v| {
+            if scored[v].0 > scored[best].0 {
+                v
+            } else {
+                best
+            }
+        });
+        let mut scored = scored;
+        (best as u8, scored.swap_remove(best).1)
+    }
+
     /// An empty canvas for each view.
     fn canvases(&self, layout: &Layout) -> [IdCanvas; 4] {
         std::array::from_fn(|v| IdCanvas::new(layout, self.views[v], self.width, self.height))
@@ -385,19 +433,6 @@ impl Frame {
         compose(ids, Some(&mask), projection, color, |i| {
             if is_new[i] { Look::Full } else { Look::Dimmed }
         })
-    }
-
-    /// The bricks `drawn` in view `view`, every one in full.
-    fn draw(
-        &self,
-        layout: &Layout,
-        view: u8,
-        drawn: &[usize],
-        color: impl Fn(usize) -> [u8; 3],
-    ) -> Picture {
-        let projection = self.views[view as usize];
-        let ids = draw_ids(layout, drawn, &projection, self.width, self.height);
-        compose(&ids, None, projection, color, |_| Look::Full)
     }
 }
 

@@ -1,6 +1,7 @@
 //! Legolizer turns a triangle mesh or a voxel model into a LEGO sculpture a
-//! person can build: voxelize, preprocess, optimize the brick layout with a
-//! cellular automaton, refine, and write building instructions.
+//! person can build: voxelize, preprocess, paint, optimize the brick layout
+//! with a cellular automaton, refine, connect it into one piece, check that
+//! it stands (and repair it), and write building instructions.
 //!
 //! Each stage is a plain function over plain data; the ECS plugins schedule
 //! them (see `docs/architecture.md`).

@@ -264,7 +264,9 @@ pub fn parse_palette(path: &Path, source: &str) -> Result<LegoPalette, ConfigErr
 }
 
 /// The pipeline config in `text`, without the files it names or the
-/// semantic checks: what an edit of a config file's text must still read as.
+/// semantic checks: what an edit of a config file's text must still read as
+/// (the viewer's config editor).
+#[cfg(feature = "viewer")]
 pub(crate) fn parse_pipeline(text: &str) -> Option<PipelineConfig> {
     implicit_some().from_str(text).ok()
 }

@@ -10,6 +10,7 @@ mod load;
 mod physics;
 mod schema;
 mod validate;
+#[cfg(feature = "viewer")]
 pub(crate) use load::parse_pipeline;
 pub(crate) use validate::resolution_problem;
 

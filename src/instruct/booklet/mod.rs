@@ -193,13 +193,7 @@ pub fn make_booklet(
     let drawn_whole = parallel_map(&subs, |(_, drawn, new)| {
         let is_new = marks(layout.bricks.len(), new);
         let view = frame.best_view(layout, drawn, &is_new);
-        let ids = draw_ids(
-            layout,
-            drawn,
-            &frame.views[view as usize],
-            frame.width,
-            frame.height,
-        );
+        let ids = frame.ids(layout, drawn, view);
         frame.compose_step(layout, view, &ids, new, |i| colors[i], &is_new)
     });
     for ((s, _, _), picture) in subs.into_iter().zip(drawn_whole) {
@@ -363,12 +357,18 @@ impl Frame {
     /// The view that shows the most pixels of the new bricks (the first of
     /// equals).
     fn best_view(&self, layout: &Layout, drawn: &[usize], is_new: &[bool]) -> u8 {
-        best_of(self.views.iter().map(|v| {
-            new_pixels(
-                draw_ids(layout, drawn, v, self.width, self.height).raw(),
-                is_new,
-            )
-        }))
+        best_of((0..4u8).map(|v| new_pixels(self.ids(layout, drawn, v).raw(), is_new)))
+    }
+
+    /// The bricks `drawn` as view `view` shows them.
+    fn ids(&self, layout: &Layout, drawn: &[usize], view: u8) -> IdImage {
+        draw_ids(
+            layout,
+            drawn,
+            &self.views[view as usize],
+            self.width,
+            self.height,
+        )
     }
 
     /// The view the cover shows, its front: the one with the most colour
@@ -378,13 +378,7 @@ impl Frame {
     fn cover_view(&self, layout: &Layout, all: &[usize], colors: &[[u8; 3]]) -> (u8, IdImage) {
         let scored: Vec<((usize, usize), IdImage)> = (0..4u8)
             .map(|v| {
-                let ids = draw_ids(
-                    layout,
-                    all,
-                    &self.views[v as usize],
-                    self.width,
-                    self.height,
-                );
+                let ids = self.ids(layout, all, v);
                 let brick = |id: u32| painter::decode(id).map(|(b, _)| b);
                 let raw = ids.raw();
                 let w = self.width as usize;

@@ -37,7 +37,7 @@ const TOUCHING: f64 = 1e-9;
 const COVERED_WITHIN: f64 = 0.5;
 
 /// Samples along the normal per voxel when measuring thickness.
-const FINE: u32 = 4;
+const STEPS_PER_VOXEL: u32 = 4;
 
 /// How much finer than the grid the inside test is: a part half a voxel
 /// thick holds a fine voxel's centre.
@@ -99,13 +99,15 @@ pub struct FeatureFidelity {
     pub mean_distance_mm: f64,
     /// The largest such distance: the one-sided Hausdorff distance.
     pub hausdorff_mm: f64,
-    /// The thin parts with no brick, largest first.
+    /// The features lost, largest first: parts of the mesh that touch no
+    /// brick, and groups of surface points farther than a voxel from
+    /// every brick.
     pub lost: Vec<LostFeature>,
 }
 
 impl FeatureFidelity {
     /// In a sentence, for the summary: the features lost (the five
-    /// largest), or that every thin part kept its bricks.
+    /// largest), or that none is.
     pub fn summary(&self) -> String {
         let distance = format!(
             "the model's surface lies {:.1} mm from the bricks on average, {:.0} mm at most",
@@ -288,11 +290,11 @@ impl Thickness {
     /// voxels each way, lies inside the mesh, in voxels: a point of a
     /// thick body has two voxels of it on its inner side alone.
     fn along(&self, g: DVec3, normal: DVec3) -> f64 {
-        let steps = (THIN * FINE as f64) as i32;
+        let steps = (THIN * STEPS_PER_VOXEL as f64) as i32;
         let inside = (-steps..=steps)
-            .filter(|&k| self.inside(g + normal * (k as f64 / FINE as f64)))
+            .filter(|&k| self.inside(g + normal * (k as f64 / STEPS_PER_VOXEL as f64)))
             .count();
-        inside as f64 / FINE as f64
+        inside as f64 / STEPS_PER_VOXEL as f64
     }
 }
 

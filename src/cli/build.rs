@@ -160,8 +160,8 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, CliError> {
                     })
             }
             PipelineState::Refine => format!(
-                "refine: {:?}",
-                world.resource::<crate::refine::NextRefinePass>().0
+                "refine: {}",
+                world.resource::<crate::refine::NextRefinePass>().0.name()
             ),
             PipelineState::Connect => format!(
                 "connect: round {}",

@@ -38,6 +38,16 @@ pub enum RefinePass {
 }
 
 impl RefinePass {
+    /// The pass in plain words, for the progress line and the viewer.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Hanging => "splitting hanging bricks",
+            Self::LConflicts => "filling L-shaped gaps",
+            Self::Remerge => "merging again",
+            Self::Quantities => "fitting the bricks you own",
+        }
+    }
+
     fn next(self) -> Option<Self> {
         match self {
             Self::Hanging => Some(Self::LConflicts),

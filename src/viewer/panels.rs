@@ -152,7 +152,7 @@ pub fn stage_line(world: &World) -> String {
                 clock.step
             )
         }
-        PipelineState::Refine => format!("refine: {:?}", world.resource::<NextRefinePass>().0),
+        PipelineState::Refine => format!("refine: {}", world.resource::<NextRefinePass>().0.name()),
         PipelineState::Connect => {
             let r = world.resource::<ConnectReport>();
             format!(
@@ -412,9 +412,13 @@ fn inspector_panel(world: &mut World, ui: &mut egui::Ui) {
     let fails = world.get::<MergeFails>(entity).map_or(0, |f| f.0);
     let settings = world.resource::<PipelineRequest>().settings.clone();
     let label = type_label(&settings.library, brick.dims);
+    let colour = match brick.color {
+        BrickColor::Ldraw(code) => format!("{} ({code})", settings.full_palette.name_of(code)),
+        BrickColor::Wildcard => "any (hidden inside)".to_string(),
+    };
     ui.label(format!(
-        "type {label}, pivot ({}, {}, {}), colour {:?}",
-        brick.pos.x, brick.pos.y, brick.pos.z, brick.color
+        "brick {label} at stud ({}, {}), layer {}; colour {colour}",
+        brick.pos.x, brick.pos.z, brick.pos.y
     ));
     ui.label(format!("failed merges: {fails}"));
     let Some(grid) = world.get_resource::<Occupancy>() else {

@@ -8,7 +8,6 @@ use common::*;
 use glam::{DVec3, IVec3};
 use legolizer::config::{Base, Isolated};
 use legolizer::mesh::{TriangleMesh, shapes, to_obj};
-use legolizer::pipeline::VoxelData;
 use legolizer::voxel::fidelity::feet;
 use std::path::PathBuf;
 use std::process::Command;
@@ -44,27 +43,14 @@ fn legs_half_a_voxel_thick_all_reach_the_ground() {
     // The table is 9 / 1.2 = 7.5 voxels tall.
     let height = |g: &legolizer::voxel::VoxelGrid| g.occupied().map(|c| c.y + 1).max().unwrap_or(0);
     let app = run(path.clone(), s);
-    let clean = &app
-        .world()
-        .resource::<VoxelData>()
-        .preprocessed
-        .as_ref()
-        .unwrap()
-        .clean;
+    let clean = &preprocessed(app.world()).clean;
     assert!(
         height(clean) <= 3,
         "the seed's hybrid loses legs thinner than a voxel: {}",
         height(clean)
     );
     let mut app = run(path, settings(16, 1, &[]));
-    let clean = app
-        .world()
-        .resource::<VoxelData>()
-        .preprocessed
-        .as_ref()
-        .unwrap()
-        .clean
-        .clone();
+    let clean = preprocessed(app.world()).clean.clone();
     assert_eq!(feet(&clean), (4, Some(0)), "four feet on layer 0");
     assert_eq!(height(&clean), 8, "legs all the way down");
     for x in [1u32, 2, 13, 14] {
@@ -134,12 +120,7 @@ fn slanted_legs_half_a_voxel_thick_all_reach_the_ground_and_join() {
     std::fs::write(&path, to_obj(&splayed_table(0.5, 1.5), "a splayed table")).unwrap();
     for seed in 1..=3 {
         let mut app = run(path.clone(), settings(16, seed, &[]));
-        let pre = app
-            .world()
-            .resource::<VoxelData>()
-            .preprocessed
-            .clone()
-            .unwrap();
+        let pre = preprocessed(app.world()).clone();
         assert_eq!(feet(&pre.clean), (4, Some(0)), "four feet on layer 0");
         let layout = layout(&mut app);
         assert_eq!(
@@ -226,12 +207,7 @@ fn blocks_touching_along_an_edge_are_joined_or_removed_as_configured() {
     // the grid is the blocks alone.
     s.config.stability.base = Base::None;
     let mut app = run(input.clone(), s.clone());
-    let pre = app
-        .world()
-        .resource::<VoxelData>()
-        .preprocessed
-        .clone()
-        .unwrap();
+    let pre = preprocessed(app.world()).clone();
     assert_eq!(
         (pre.cleaning.parts_joined, pre.cleaning.voxels_added),
         (1, 1)
@@ -246,12 +222,7 @@ fn blocks_touching_along_an_edge_are_joined_or_removed_as_configured() {
     );
     s.config.preprocess.isolated = Isolated::Remove;
     let app = run(input, s);
-    let pre = app
-        .world()
-        .resource::<VoxelData>()
-        .preprocessed
-        .clone()
-        .unwrap();
+    let pre = preprocessed(app.world()).clone();
     assert_eq!(
         (pre.cleaning.parts_removed, pre.cleaning.voxels_removed),
         (1, 8)

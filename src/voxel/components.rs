@@ -14,6 +14,22 @@ pub const NEIGHBOURS_6: [IVec3; 6] = [
     IVec3::new(0, 0, 1),
 ];
 
+/// Offsets of the 3×3×3 neighbourhood, the voxel itself at 13, x
+/// fastest: bit `b` of a mask over it is offset `b`.
+pub const CUBE_OFFSETS: [IVec3; 27] = {
+    let mut out = [IVec3::ZERO; 27];
+    let mut b = 0;
+    while b < 27 {
+        out[b] = IVec3::new(
+            (b % 3) as i32 - 1,
+            ((b / 3) % 3) as i32 - 1,
+            (b / 9) as i32 - 1,
+        );
+        b += 1;
+    }
+    out
+};
+
 /// The four face neighbours of a voxel within its layer.
 pub const NEIGHBOURS_IN_LAYER: [IVec3; 4] = [IVec3::X, IVec3::NEG_X, IVec3::Z, IVec3::NEG_Z];
 

@@ -93,12 +93,35 @@ pub fn surface_kept(mesh: &TriangleMesh, spec: &GridSpec, solid: &VoxelGrid) -> 
 
 /// Whether a solid voxel's box lies within one voxel (grid units) of `p`.
 fn within_one_voxel(solid: &VoxelGrid, p: DVec3) -> bool {
-    let cell = p.floor().as_ivec3();
-    (0..125).any(|k| {
-        let c = cell + IVec3::new(k % 5 - 2, (k / 5) % 5 - 2, k / 25 - 2);
-        let gap = ((p - (c.as_dvec3() + 0.5)).abs() - 0.5).max(DVec3::ZERO);
-        solid.get_signed(c) && gap.length() <= 1.0
-    })
+    nearest_voxel(solid, p, 2, DVec3::ONE) <= 1.0
+}
+
+/// The least distance from `g` to a voxel box of `cells` within `reach`
+/// cells (ring by ring, stopping once no farther ring can be nearer),
+/// each axis scaled by `scale`.
+pub(crate) fn nearest_voxel(cells: &VoxelGrid, g: DVec3, reach: i32, scale: DVec3) -> f64 {
+    let home = g.floor().as_ivec3();
+    let mut best = f64::INFINITY;
+    for ring in 0..=reach {
+        for z in -ring..=ring {
+            for y in -ring..=ring {
+                for x in -ring..=ring {
+                    let o = IVec3::new(x, y, z);
+                    if o.abs().max_element() != ring || !cells.get_signed(home + o) {
+                        continue;
+                    }
+                    let centre = (home + o).as_dvec3() + 0.5;
+                    let gap = ((g - centre).abs() - 0.5).max(DVec3::ZERO) * scale;
+                    best = best.min(gap.length());
+                }
+            }
+        }
+        // A voxel of the next ring lies at least `ring` whole voxels away.
+        if best <= ring as f64 * scale.min_element() {
+            break;
+        }
+    }
+    best
 }
 
 /// The share of solid voxels outside the mesh by more than one voxel.

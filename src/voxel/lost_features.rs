@@ -11,7 +11,8 @@
 //! mean and the largest, the one-sided Hausdorff distance) in millimetres
 //! of the built model.
 
-use super::fidelity::surface_samples;
+use super::components::CUBE_OFFSETS;
+use super::fidelity::{nearest_voxel, surface_samples};
 use super::grid::{GridSpec, VoxelGrid};
 use super::{box_sat, ray_parity, solidify};
 use crate::ldraw_format::{LDU_PER_HEIGHT, LDU_PER_STUD};
@@ -301,42 +302,14 @@ impl Thickness {
 /// The distance (grid units) from `g` to the nearest voxel of `cells`,
 /// searched `reach` cells around `g`'s own; infinite where none is there.
 fn voxel_distance(cells: &VoxelGrid, g: DVec3, reach: i32) -> f64 {
-    nearest(cells, g, reach, DVec3::ONE)
+    nearest_voxel(cells, g, reach, DVec3::ONE)
 }
 
 /// The distance in millimetres from `g` to the nearest voxel of `cells`,
 /// at most `MAX_SEARCH` voxels.
 fn distance_mm(cells: &VoxelGrid, g: DVec3) -> f64 {
-    let d = nearest(cells, g, MAX_SEARCH, VOXEL_MM);
+    let d = nearest_voxel(cells, g, MAX_SEARCH, VOXEL_MM);
     d.min(MAX_SEARCH as f64 * VOXEL_MM.min_element())
-}
-
-/// The least distance from `g` to a voxel box of `cells` within `reach`
-/// cells (ring by ring, stopping once no farther ring can be nearer),
-/// each axis scaled by `scale`.
-fn nearest(cells: &VoxelGrid, g: DVec3, reach: i32, scale: DVec3) -> f64 {
-    let home = g.floor().as_ivec3();
-    let mut best = f64::INFINITY;
-    for ring in 0..=reach {
-        for z in -ring..=ring {
-            for y in -ring..=ring {
-                for x in -ring..=ring {
-                    let o = IVec3::new(x, y, z);
-                    if o.abs().max_element() != ring || !cells.get_signed(home + o) {
-                        continue;
-                    }
-                    let centre = (home + o).as_dvec3() + 0.5;
-                    let gap = ((g - centre).abs() - 0.5).max(DVec3::ZERO) * scale;
-                    best = best.min(gap.length());
-                }
-            }
-        }
-        // A voxel of the next ring lies at least `ring` whole voxels away.
-        if best <= ring as f64 * scale.min_element() {
-            break;
-        }
-    }
-    best
 }
 
 /// The lost points grouped where their voxels touch (of the 26 around),
@@ -358,8 +331,8 @@ fn group(points: &[DVec3]) -> Vec<LostFeature> {
         let mut members = Vec::new();
         while let Some(c) = stack.pop() {
             members.extend(by_cell[&c].iter().map(|&i| points[i]));
-            for k in 0..27 {
-                let n = c + IVec3::new(k % 3 - 1, (k / 3) % 3 - 1, k / 9 - 1);
+            for o in CUBE_OFFSETS {
+                let n = c + o;
                 if by_cell.contains_key(&n) && seen.insert(n) {
                     stack.push(n);
                 }

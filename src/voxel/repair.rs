@@ -2,7 +2,7 @@
 //! (the seed's Algorithms 3 and 4), and the thin parts the ray result
 //! misses (beyond the seed).
 
-use super::components::NEIGHBOURS_6;
+use super::components::{CUBE_OFFSETS, NEIGHBOURS_6};
 use super::grid::VoxelGrid;
 use glam::IVec3;
 
@@ -104,21 +104,6 @@ pub fn fill_holes(ray: &mut VoxelGrid, reference: &VoxelGrid) -> usize {
 }
 
 const CENTRE: usize = 13;
-
-/// Offsets of the 3×3×3 neighbourhood; bit `b` of a mask is offset `b`.
-const CUBE_OFFSETS: [IVec3; 27] = {
-    let mut out = [IVec3::ZERO; 27];
-    let mut b = 0;
-    while b < 27 {
-        out[b] = IVec3::new(
-            (b % 3) as i32 - 1,
-            ((b / 3) % 3) as i32 - 1,
-            (b / 9) as i32 - 1,
-        );
-        b += 1;
-    }
-    out
-};
 
 /// For each bit, the bits of its 6-neighbours inside the 3×3×3 cube.
 const CUBE_NEIGHBOURS: [u32; 27] = {

@@ -9,6 +9,7 @@ use legolizer::config::{BrickLibrary, Settings};
 use legolizer::pipeline::{
     PipelineRequest, VoxelData, covered_voxels, headless_app, layout_of, run_to_end,
 };
+use legolizer::voxel::Preprocessed;
 use std::collections::HashMap;
 use std::path::PathBuf;
 
@@ -37,12 +38,18 @@ pub fn run(input: PathBuf, settings: Settings) -> App {
     app
 }
 
+/// What preprocessing made of the run's voxels.
+pub fn preprocessed(world: &World) -> &Preprocessed {
+    world
+        .resource::<VoxelData>()
+        .preprocessed
+        .as_ref()
+        .expect("the run preprocessed its voxels")
+}
+
 /// The voxels the optimizer had to cover.
 pub fn target_voxels(world: &World) -> Vec<IVec3> {
-    let data = world.resource::<VoxelData>();
-    data.preprocessed
-        .as_ref()
-        .unwrap()
+    preprocessed(world)
         .hollow
         .occupied()
         .map(|c| c.as_ivec3())

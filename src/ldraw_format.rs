@@ -4,8 +4,7 @@
 
 /// LDraw units per stud along x and z.
 pub const LDU_PER_STUD: i32 = 20;
-/// LDraw units per brick height, and per plate (a third of a brick).
-pub const LDU_PER_HEIGHT: i32 = 24;
+/// LDraw units per plate height (a brick is three plates, 24).
 pub const LDU_PER_PLATE: i32 = 8;
 
 /// Text for one LDraw line: control characters (a newline would start a

@@ -29,6 +29,7 @@ fn library(types: &[(u32, u32, u32)]) -> BrickLibrary {
             .map(|&(width, length, _)| BrickType {
                 width,
                 height: 1,
+                plates: 3,
                 length,
                 split_probability: 0.5,
                 part: format!("{width}x{length}"),

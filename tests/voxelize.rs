@@ -1,7 +1,9 @@
 //! Voxelization and preprocessing on meshes the tests build themselves.
 
 use glam::{DVec3, UVec3};
-use legolizer::config::{Isolated, PreprocessConfig, ShellThickness, VoxelAspect, VoxelMethod};
+use legolizer::config::{
+    Isolated, PreprocessConfig, ShellThickness, Vertical, VoxelAspect, VoxelMethod,
+};
 use legolizer::mesh::{TriangleMesh, shapes};
 use legolizer::voxel::components::components;
 use legolizer::voxel::{self, GridSpec, VoxelGrid, hollow};
@@ -10,7 +12,15 @@ const METHODS: [VoxelMethod; 3] = [VoxelMethod::Ray, VoxelMethod::Box, VoxelMeth
 
 fn spec_for(mesh: &TriangleMesh, resolution: u32) -> GridSpec {
     let (lo, hi) = mesh.bounds().unwrap();
-    GridSpec::fit(lo, hi, resolution, VoxelAspect::Cube, 1 << 26).unwrap()
+    GridSpec::fit(
+        lo,
+        hi,
+        resolution,
+        VoxelAspect::Cube,
+        Vertical::Bricks,
+        1 << 26,
+    )
+    .unwrap()
 }
 
 fn solid(mesh: &TriangleMesh, resolution: u32, method: VoxelMethod) -> VoxelGrid {
@@ -60,7 +70,7 @@ fn grid_aligned_cube_is_exact() {
     // At brick aspect the same cube is 10 wide and 10 / 1.2 → 9 layers tall.
     let mesh = shapes::cuboid(DVec3::ZERO, DVec3::new(12.0, 12.0, 12.0), false);
     let (lo, hi) = mesh.bounds().unwrap();
-    let spec = GridSpec::fit(lo, hi, 12, VoxelAspect::Brick, 1 << 20).unwrap();
+    let spec = GridSpec::fit(lo, hi, 12, VoxelAspect::Brick, Vertical::Bricks, 1 << 20).unwrap();
     assert_eq!(spec.dims, UVec3::new(12, 10, 12));
     let grid = voxel::voxelize_mesh(&mesh, spec, VoxelMethod::Hybrid).solid;
     assert_eq!(grid.count(), 12 * 10 * 12);

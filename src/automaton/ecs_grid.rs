@@ -4,8 +4,9 @@
 
 use crate::brick::{
     ActiveLayer, BestMerge, Brick, BrickBundle, BrickColor, BrickDims, BrickEnergy, BrickGrid,
-    BrickStore, GridPos, MergeFails, Occupancy, VoxelColors,
+    BrickStore, GridPos, MergeFails, Occupancy, VoxelColors, split_pieces,
 };
+use crate::config::BrickLibrary;
 use bevy::ecs::system::SystemParam;
 use bevy::platform::collections::HashMap;
 use bevy::prelude::*;
@@ -184,14 +185,15 @@ impl BrickStore for EcsStore<'_, '_, '_> {
         a
     }
 
-    fn split(&mut self, key: Entity, colors: &VoxelColors) {
+    fn split(&mut self, key: Entity, colors: &VoxelColors, library: &BrickLibrary) {
         let brick = self.brick(key);
-        let unit = |c: IVec3| Brick::unit(c, colors.color_at(c));
+        let pieces = split_pieces(&brick, library, colors);
         // The brick's entity becomes its first piece in the active layer
         // (a tall brick's pieces above and below are not active).
-        let reshaped = match brick.cells().find(|c| c.y == self.layer) {
+        let active = |p: &Brick| p.pos.y <= self.layer && self.layer < p.end().y;
+        let reshaped = match pieces.iter().position(active) {
             Some(k) if !self.fresh.contains_key(&key) => {
-                self.reshape(key, unit(k));
+                self.reshape(key, pieces[k]);
                 Some(k)
             }
             _ => {
@@ -199,8 +201,10 @@ impl BrickStore for EcsStore<'_, '_, '_> {
                 None
             }
         };
-        for c in brick.cells().filter(|&c| Some(c) != reshaped) {
-            self.make(unit(c));
+        for (i, &piece) in pieces.iter().enumerate() {
+            if Some(i) != reshaped {
+                self.make(piece);
+            }
         }
     }
 }

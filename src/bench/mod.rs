@@ -663,7 +663,8 @@ fn fidelity_table(
                     continue;
                 };
                 let f = shape_fidelity(&mesh, &voxelized.spec, &pre.clean);
-                let features = feature_fidelity(&mesh, &voxelized.spec, &pre.clean);
+                let per_layer = s.library.plates_per_layer();
+                let features = feature_fidelity(&mesh, &voxelized.spec, &pre.clean, per_layer);
                 let (n_feet, lowest) = feet(&pre.clean);
                 let _ = writeln!(
                     md,

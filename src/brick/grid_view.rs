@@ -2,6 +2,7 @@
 //! pure functions run over the ECS world and over plain test layouts.
 
 use super::{Brick, VoxelColors};
+use crate::config::BrickLibrary;
 use glam::IVec3;
 use std::hash::Hash;
 
@@ -96,7 +97,8 @@ pub trait BrickStore: BrickGrid {
     fn count_failure(&mut self, key: Self::Key) -> u32;
     /// Replaces `a` and `b` by `merged`, which covers exactly their voxels.
     fn merge(&mut self, a: Self::Key, b: Self::Key, merged: Brick) -> Self::Key;
-    /// Replaces a brick by 1x1x1 bricks (Definition 5), each in the colour
-    /// its voxel must keep: a hidden voxel is the wildcard again.
-    fn split(&mut self, key: Self::Key, colors: &VoxelColors);
+    /// Replaces a brick by 1x1 bricks (Definition 5; `split_pieces`), each
+    /// in the colour its voxels must keep: a hidden voxel is the wildcard
+    /// again.
+    fn split(&mut self, key: Self::Key, colors: &VoxelColors, library: &BrickLibrary);
 }

@@ -4,6 +4,7 @@
 use super::grid_view::{BrickGrid, BrickStore};
 use super::{Brick, VoxelColors};
 use crate::cell_index::{each_row, index_in, voxel_at};
+use crate::config::BrickLibrary;
 use glam::{IVec3, UVec3};
 use serde::Serialize;
 
@@ -161,10 +162,10 @@ impl BrickStore for LayoutIndex {
         self.insert(merged)
     }
 
-    fn split(&mut self, key: u32, colors: &VoxelColors) {
+    fn split(&mut self, key: u32, colors: &VoxelColors, library: &BrickLibrary) {
         let brick = self.remove(key);
-        for c in brick.cells() {
-            self.insert(Brick::unit(c, colors.color_at(c)));
+        for piece in super::split_pieces(&brick, library, colors) {
+            self.insert(piece);
         }
     }
 }

@@ -198,9 +198,10 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, CliError> {
     let default_color = settings.config.instruct.default_color;
     let fidelity = color_fidelity(&plan.layout, &colors, &settings.full_palette, default_color);
     let shape_start = std::time::Instant::now();
-    let shape = world
-        .get_resource::<PaintSource>()
-        .and_then(|source| shape_of(&source.0, &spec, &plan.layout));
+    let shape = world.get_resource::<PaintSource>().and_then(|source| {
+        let per_layer = settings.library.plates_per_layer();
+        shape_of(&source.0, &spec, &plan.layout, per_layer)
+    });
     times.record("shape", shape_start.elapsed());
     let prepared = Prepared {
         voxelized,

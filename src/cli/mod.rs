@@ -15,7 +15,9 @@ mod error;
 mod view;
 mod voxelize;
 
-use crate::config::{Base, ColorSource, Settings, UpAxis, VoxelMethod, resolution_problem};
+use crate::config::{
+    Base, ColorSource, Settings, UpAxis, Vertical, VoxelMethod, resolution_problem,
+};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 pub use error::CliError;
 use std::path::PathBuf;
@@ -120,6 +122,11 @@ pub struct Overrides {
     /// on the largest base; `x`, `-z`, ... force one.
     #[arg(long, value_enum, ignore_case = true, allow_hyphen_values = true)]
     pub up: Option<UpAxis>,
+    /// What the sculpture is built of: `bricks` (a layer a brick high),
+    /// `plates`, or `mixed` (plates where the surface changes within a
+    /// brick's height, bricks where it does not).
+    #[arg(long, value_enum, ignore_case = true)]
+    pub vertical: Option<Vertical>,
     /// A base under the model: `auto`, a plinth only where it would tip;
     /// `none`; `plinth`, always.
     #[arg(long, value_enum, ignore_case = true)]
@@ -177,6 +184,9 @@ impl Overrides {
         }
         if let Some(base) = self.base {
             settings.config.stability.base = base;
+        }
+        if let Some(vertical) = self.vertical {
+            settings.use_vertical(vertical)?;
         }
         if let Some(method) = self.method {
             settings.config.voxelize.method = method;

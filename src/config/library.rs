@@ -14,14 +14,18 @@ pub struct LibraryFile {
     pub name: String,
     /// The brick types a layout may use.
     pub bricks: Vec<LibraryEntry>,
+    /// The plates (a third of a brick high) a layout in plate layers may
+    /// use; a library without them builds only in bricks.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub plates: Vec<LibraryEntry>,
 }
 
 /// One brick type of a library file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LibraryEntry {
-    /// width × height × length in studs and brick heights; 1x2 and 2x1 are
-    /// the same type.
+    /// width × height × length in studs and brick heights (a plate's height
+    /// is 1); 1x2 and 2x1 are the same type.
     pub size: (u32, u32, u32),
     /// How many the user owns, in any colour: what libraries held before
     /// inventories. Read as an inventory, with a warning to move it to one.
@@ -44,8 +48,11 @@ pub type BrickTypeId = u8;
 pub struct BrickType {
     /// The shorter side, in studs.
     pub width: u32,
-    /// Brick heights (voxel layers).
+    /// Voxel layers: brick heights on a brick grid, plates on a plate grid.
     pub height: u32,
+    /// Its height in plates (3 a brick), what the force model and LDraw
+    /// measure it in.
+    pub plates: u32,
     /// The longer side, in studs.
     pub length: u32,
     /// The chance a brick of this type splits once it has failed too many
@@ -58,13 +65,19 @@ pub struct BrickType {
 }
 
 impl BrickType {
-    /// The seed's notation: `1x2`, or `1x2x3` for a brick 3 heights tall.
+    /// The seed's notation: `1x2`, `1x2x3` for a brick 3 heights tall, and
+    /// `1x2 plate` for a plate.
     pub fn label(&self) -> String {
-        if self.height == 1 {
-            format!("{}x{}", self.width, self.length)
-        } else {
-            format!("{}x{}x{}", self.width, self.length, self.height)
+        match self.plates {
+            1 => format!("{}x{} plate", self.width, self.length),
+            3 => format!("{}x{}", self.width, self.length),
+            p => format!("{}x{}x{}", self.width, self.length, p / 3),
         }
+    }
+
+    /// A plate, a third of a brick high.
+    pub fn is_plate(&self) -> bool {
+        self.plates == 1
     }
 
     /// Studs on top: width times length.
@@ -197,6 +210,23 @@ impl BrickLibrary {
         self.extent.y.saturating_sub(1).max(1)
     }
 
+    /// Plates in the height of one voxel layer: 3 on a grid of brick layers,
+    /// 1 on a grid of plate layers (a library with plates).
+    pub fn plates_per_layer(&self) -> u32 {
+        self.types.first().map_or(3, |t| t.plates / t.height)
+    }
+
+    /// Whether two stacked bricks of one footprint can ever merge: some
+    /// height is the sum of two. Plates and bricks on plate layers
+    /// (heights 1 and 3) never do, so the automaton need not look down, and
+    /// no cell counts a failure for a merge no library size allows.
+    pub fn merges_vertically(&self) -> bool {
+        let heights: Vec<u32> = self.types.iter().map(|t| t.height).collect();
+        heights
+            .iter()
+            .any(|a| heights.iter().any(|b| heights.contains(&(a + b))))
+    }
+
     /// The largest footprint area in the library.
     pub fn max_area(&self) -> u32 {
         self.types.iter().map(BrickType::area).max().unwrap_or(1)
@@ -242,6 +272,7 @@ mod tests {
         BrickType {
             width,
             height,
+            plates: 3 * height,
             length,
             split_probability: 0.5,
             part: String::new(),

@@ -5,11 +5,12 @@ use super::error::ConfigError;
 use super::inventory::load_inventory;
 use super::library::{BrickLibrary, LibraryFile, Stock};
 use super::physics::Physics;
-use super::schema::PipelineConfig;
+use super::schema::{PipelineConfig, Vertical};
 use super::validate::{check_library, check_palette, check_pipeline};
 use crate::color::{DEFAULT_PALETTE_NAME, LegoPalette, PaletteFile};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// The name the built-in default config reports as its file.
 pub const DEFAULT_CONFIG_NAME: &str = "config/default.ron";
@@ -34,6 +35,9 @@ pub struct Settings {
     pub config_path: PathBuf,
     /// Where the library was read from.
     pub library_path: PathBuf,
+    /// The library's text, to read it again for another `grid.vertical`.
+    #[serde(skip)]
+    library_source: Arc<str>,
     /// Where the palette was read from, or the built-in one's name.
     pub palette_path: PathBuf,
     /// Where the inventory was read from; `None`: unlimited.
@@ -93,7 +97,7 @@ impl Settings {
             );
             e.at_field(path, source, "bricks")
         })?;
-        let mut library = parse_library(&library_path, &library_source)?;
+        let mut library = parse_library(&library_path, &library_source, config.grid.vertical)?;
         let mut warnings = Vec::new();
         let (palette_path, full_palette) = match &config.color.palette {
             None => (
@@ -118,19 +122,12 @@ impl Settings {
         // An older config's `remove_isolated` becomes the `isolated` it means.
         config.preprocess.isolated = config.preprocess.isolated();
         config.preprocess.remove_isolated = None;
-        if let Stock::Owned { name, items, .. } = &*library.stock {
-            // An old library's quantities: bricks in any colour, and every
-            // colour of the palette may be named in a shortfall.
+        if matches!(&*library.stock, Stock::Owned { .. }) {
             warnings.push(format!(
                 "{}: the library's quantities are read as an inventory of bricks in any colour; move them to an inventory file (see config/inventories/lego-5623x2.ron) and name it with `inventory:` or --inventory",
                 library_path.display()
             ));
-            let stock = Stock::Owned {
-                name: name.clone(),
-                items: items.clone(),
-                colors: full_palette.colors.iter().map(|c| c.code).collect(),
-            };
-            library = library.with_stock(stock);
+            library = with_palette_colors(library, &full_palette);
         }
         let palette = if config.color.use_only.is_empty() {
             full_palette.clone()
@@ -144,6 +141,7 @@ impl Settings {
             full_palette,
             config_path: path.to_path_buf(),
             library_path,
+            library_source: library_source.into(),
             palette_path,
             inventory_path: None,
             warnings,
@@ -156,6 +154,22 @@ impl Settings {
             settings.use_inventory(&at)?;
         }
         Ok(settings)
+    }
+
+    /// Builds in `vertical` (bricks, plates or both) instead: the library
+    /// is read again for the parts it brings, and the inventory again for
+    /// their stock.
+    pub fn use_vertical(&mut self, vertical: Vertical) -> Result<(), ConfigError> {
+        let mut library = parse_library(&self.library_path, &self.library_source, vertical)?;
+        if matches!(&*library.stock, Stock::Owned { .. }) {
+            library = with_palette_colors(library, &self.full_palette);
+        }
+        self.library = library;
+        self.config.grid.vertical = vertical;
+        match self.inventory_path.clone() {
+            Some(path) => self.use_inventory(&path),
+            None => Ok(()),
+        }
     }
 
     /// Limits the layout to the bricks of the inventory at `path`.
@@ -249,12 +263,30 @@ impl Settings {
 }
 
 /// Parses and validates a brick library.
-pub fn parse_library(path: &Path, source: &str) -> Result<BrickLibrary, ConfigError> {
+pub fn parse_library(
+    path: &Path,
+    source: &str,
+    vertical: Vertical,
+) -> Result<BrickLibrary, ConfigError> {
     // Implicit `Some`, so an old library's `quantity: 280` parses.
     let file: LibraryFile = implicit_some()
         .from_str(source)
         .map_err(|e| ConfigError::from_ron(path, &e))?;
-    check_library(file, path, source)
+    check_library(file, path, source, vertical)
+}
+
+/// An old library's quantities as a stock of bricks in any colour, where
+/// every colour of the palette may be named in a shortfall.
+fn with_palette_colors(library: BrickLibrary, palette: &LegoPalette) -> BrickLibrary {
+    let Stock::Owned { name, items, .. } = &*library.stock else {
+        return library;
+    };
+    let stock = Stock::Owned {
+        name: name.clone(),
+        items: items.clone(),
+        colors: palette.colors.iter().map(|c| c.code).collect(),
+    };
+    library.with_stock(stock)
 }
 
 /// Parses and validates a colour palette.

@@ -17,10 +17,13 @@ pub(crate) use validate::resolution_problem;
 pub use error::ConfigError;
 pub use inventory::load_inventory;
 pub use library::{BrickLibrary, BrickType, BrickTypeId, LibraryEntry, LibraryFile, Owned, Stock};
+#[cfg(test)]
+pub(crate) use load::parse_library;
 pub use load::{DEFAULT_CONFIG_NAME, Settings};
 pub use physics::{PartMass, Physics, PlatePart};
 pub use schema::{
     Base, ColorConfig, ColorSource, ConnectConfig, EnergyWeights, GridConfig, InstructConfig,
     Isolated, LConflictFill, OptimizerConfig, PipelineConfig, PreprocessConfig, RefineConfig,
-    ShellThickness, StabilityConfig, Support, UpAxis, VoxelAspect, VoxelMethod, VoxelizeConfig,
+    ShellThickness, StabilityConfig, Support, UpAxis, Vertical, VoxelAspect, VoxelMethod,
+    VoxelizeConfig,
 };

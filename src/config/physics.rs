@@ -90,13 +90,13 @@ impl Physics {
         Ok(physics)
     }
 
-    /// The mass in grams of a brick of LDraw number `part` with `studs` of
-    /// footprint and `layers` bricks high.
-    pub fn grams(&self, part: &str, studs: u32, layers: u32) -> f64 {
-        self.masses.iter().find(|m| m.part == part).map_or(
-            self.fallback_grams_per_stud * (studs * layers) as f64,
-            |m| m.grams,
-        )
+    /// The mass in grams of a part of LDraw number `part` (a brick or a
+    /// plate) with `studs` of footprint and `plates` plates high.
+    pub fn grams(&self, part: &str, studs: u32, plates: u32) -> f64 {
+        let listed = self.masses.iter().find(|m| m.part == part).map(|m| m.grams);
+        listed
+            .or_else(|| self.plates.iter().find(|p| p.part == part).map(|p| p.grams))
+            .unwrap_or(self.fallback_grams_per_stud * (studs * plates) as f64 / 3.0)
     }
 
     /// What one knob holds, as the mass in grams that weighs that much.
@@ -117,14 +117,15 @@ mod tests {
     #[test]
     fn the_shipped_constants_are_stablelegos() {
         let p = Physics::stablelego();
-        assert_eq!(p.grams("3001", 8, 1), 2.16);
-        assert_eq!(p.grams("3004", 2, 1), 0.81);
+        assert_eq!(p.grams("3001", 8, 3), 2.16);
+        assert_eq!(p.grams("3004", 2, 3), 0.81);
+        assert_eq!(p.grams("3024", 1, 1), 0.17);
         // 0.98 N at 9.8 m/s² is 100 g.
         assert!((p.capacity_grams() - 100.0).abs() < 1e-9);
         // 9.6 mm / 3 / 7.8 mm.
         assert!((p.plate_height() - 0.410_256).abs() < 1e-6);
         // Not listed: 0.36 g a stud and brick.
-        assert!((p.grams("9999", 6, 2) - 4.32).abs() < 1e-9);
+        assert!((p.grams("9999", 6, 6) - 4.32).abs() < 1e-9);
     }
 
     #[test]

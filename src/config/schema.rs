@@ -95,8 +95,20 @@ pub struct GridConfig {
     pub up: UpAxis,
     /// The shape of a voxel: a brick's proportions or a cube.
     pub voxel_aspect: VoxelAspect,
+    /// What one voxel layer is: a brick's height, or a plate's (a third)
+    /// with bricks or plates or both on it. Older configs without it build
+    /// in bricks, as they did.
+    #[serde(default)]
+    pub vertical: Vertical,
     /// Refuse grids with more cells than this (memory guard).
     pub max_cells: u64,
+}
+
+impl GridConfig {
+    /// A voxel layer's height over a voxel's width.
+    pub fn layer_height(&self) -> f64 {
+        self.voxel_aspect.height_ratio() * self.vertical.plates_per_layer() as f64 / 3.0
+    }
 }
 
 /// Which way of the input points up.
@@ -184,6 +196,32 @@ impl UpAxis {
             UpAxis::NegZ => DVec3::new(p.x, p.z, -p.y),
             UpAxis::X => DVec3::new(p.y, -p.x, p.z),
             UpAxis::NegX => DVec3::new(-p.y, p.x, p.z),
+        }
+    }
+}
+
+/// What the sculpture is built of, which sets the height of a voxel layer.
+#[derive(
+    Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum,
+)]
+pub enum Vertical {
+    /// Bricks only; a layer is a brick high (the seed's grid).
+    #[default]
+    Bricks,
+    /// Plates only; a layer is a plate high (a third of a brick).
+    Plates,
+    /// Plates where the surface changes within a brick's height, bricks
+    /// where three plate layers would be stacked the same anyway; a layer
+    /// is a plate high.
+    Mixed,
+}
+
+impl Vertical {
+    /// Plates in the height of one voxel layer.
+    pub fn plates_per_layer(self) -> u32 {
+        match self {
+            Vertical::Bricks => 3,
+            Vertical::Plates | Vertical::Mixed => 1,
         }
     }
 }

@@ -3,7 +3,7 @@
 
 use super::error::{ConfigError, locate};
 use super::library::{BrickLibrary, BrickType, BrickTypeId, LibraryFile, Owned, Stock};
-use super::schema::PipelineConfig;
+use super::schema::{PipelineConfig, Vertical};
 use crate::color::{LegoPalette, PaletteFile};
 use std::path::Path;
 
@@ -250,13 +250,18 @@ fn ldraw_part_number(text: &str) -> Option<String> {
     fine.then(|| number.to_string())
 }
 
+/// The library's semantic checks, over the parts `vertical` builds with:
+/// its bricks a layer high (`Bricks`), its plates (`Plates`), or both on
+/// plate layers, a brick three of them (`Mixed`).
 pub fn check_library(
     lib: LibraryFile,
     file: &Path,
     source: &str,
+    vertical: Vertical,
 ) -> Result<BrickLibrary, ConfigError> {
     let at = |key: &str, nth: usize| locate(source, key, nth);
-    if lib.bricks.is_empty() {
+    let wants_bricks = vertical != Vertical::Plates;
+    if wants_bricks && lib.bricks.is_empty() {
         return Err(ConfigError::new(
             file,
             at("bricks", 0),
@@ -264,28 +269,56 @@ pub fn check_library(
             "list at least a 1x1x1 brick",
         ));
     }
-    if lib.bricks.len() > usize::from(u8::MAX) {
+    if vertical != Vertical::Bricks && lib.plates.is_empty() {
+        return Err(ConfigError::new(
+            file,
+            at("bricks", 0),
+            format!("the library lists no plates, which `vertical: {vertical:?}` builds with"),
+            "add a `plates:` list (see config/bricks/basic.ron), or set `vertical: Bricks` in the config's `grid`",
+        ));
+    }
+    // (what, its number in its list, its place among the file's sizes,
+    // the entry, plates per unit of its height)
+    let bricks_in_file = lib.bricks.len();
+    let mut chosen = Vec::new();
+    if wants_bricks {
+        chosen.extend(
+            lib.bricks
+                .into_iter()
+                .enumerate()
+                .map(|(i, e)| ("brick", i, i, e)),
+        );
+    }
+    if vertical != Vertical::Bricks {
+        chosen.extend(
+            lib.plates
+                .into_iter()
+                .enumerate()
+                .map(|(i, e)| ("plate", i, bricks_in_file + i, e)),
+        );
+    }
+    if chosen.len() > usize::from(u8::MAX) {
         return Err(ConfigError::new(
             file,
             at("bricks", 0),
             format!(
                 "the library has {} types; at most 255 are supported",
-                lib.bricks.len()
+                chosen.len()
             ),
             "remove the types you do not own",
         ));
     }
-    let mut types: Vec<BrickType> = Vec::with_capacity(lib.bricks.len());
+    let mut types: Vec<BrickType> = Vec::with_capacity(chosen.len());
     let mut quantities: Option<Vec<Owned>> = None;
-    for (i, entry) in lib.bricks.into_iter().enumerate() {
+    for (n, (what, nth, i, entry)) in chosen.into_iter().enumerate() {
         let (w, h, l) = entry.size;
         if w == 0 || h == 0 || l == 0 {
             return Err(ConfigError::new(
                 file,
                 at("size", i),
                 format!(
-                    "brick {} has size ({w}, {h}, {l}), but no side can be 0",
-                    i + 1
+                    "{what} {} has size ({w}, {h}, {l}), but no side can be 0",
+                    nth + 1
                 ),
                 "give width, height and length of at least 1",
             ));
@@ -295,19 +328,36 @@ pub fn check_library(
                 file,
                 at("size", i),
                 format!(
-                    "brick {} has size ({w}, {h}, {l}); sides over 64 are not supported",
-                    i + 1
+                    "{what} {} has size ({w}, {h}, {l}); sides over 64 are not supported",
+                    nth + 1
                 ),
                 "use real LEGO sizes",
             ));
         }
+        if what == "plate" && h != 1 {
+            return Err(ConfigError::new(
+                file,
+                at("size", i),
+                format!(
+                    "plate {} has size ({w}, {h}, {l}), but a plate is one high",
+                    nth + 1
+                ),
+                "give plates a height of 1, or list a taller part under `bricks:`",
+            ));
+        }
+        // Voxel layers and plates of its height.
+        let (layers, plates) = match (what, vertical) {
+            ("plate", _) => (1, 1),
+            (_, Vertical::Bricks) => (h, 3 * h),
+            _ => (3 * h, 3 * h),
+        };
         if !(0.0..=1.0).contains(&entry.split_probability) {
             return Err(ConfigError::new(
                 file,
                 at("split_probability", i),
                 format!(
-                    "brick {} has split_probability {}, outside [0, 1]",
-                    i + 1,
+                    "{what} {} has split_probability {}, outside [0, 1]",
+                    nth + 1,
                     entry.split_probability
                 ),
                 "use a probability between 0 and 1",
@@ -315,13 +365,13 @@ pub fn check_library(
         }
         // A library from before inventories holds quantities: all of its
         // bricks or none.
-        if entry.quantity.is_some() != quantities.is_some() && i > 0 {
+        if entry.quantity.is_some() != quantities.is_some() && n > 0 {
             return Err(ConfigError::new(
                 file,
                 at("size", i),
                 format!(
-                    "brick {} {} but brick 1 {}",
-                    i + 1,
+                    "{what} {} {} but the first part {}",
+                    nth + 1,
                     if entry.quantity.is_some() {
                         "has a quantity"
                     } else {
@@ -336,12 +386,12 @@ pub fn check_library(
                 "list what you own in an inventory (see config/inventories/lego-5623x2.ron) and remove the quantities from the library",
             ));
         }
-        if i == 0 && entry.quantity.is_some() {
+        if n == 0 && entry.quantity.is_some() {
             quantities = Some(Vec::new());
         }
         if let (Some(q), Some(list)) = (entry.quantity, quantities.as_mut()) {
             list.push(Owned {
-                ty: i as BrickTypeId,
+                ty: n as BrickTypeId,
                 color: None,
                 quantity: q,
             });
@@ -349,14 +399,14 @@ pub fn check_library(
         let (width, length) = (w.min(l), w.max(l));
         if let Some(prev) = types
             .iter()
-            .position(|t| t.width == width && t.length == length && t.height == h)
+            .position(|t| t.width == width && t.length == length && t.height == layers)
         {
             return Err(ConfigError::new(
                 file,
                 at("size", i),
                 format!(
-                    "brick {} ({w}x{h}x{l}) duplicates brick {} (1x2 and 2x1 are the same type)",
-                    i + 1,
+                    "{what} {} ({w}x{h}x{l}) duplicates part {} of the library (1x2 and 2x1 are the same type)",
+                    nth + 1,
                     prev + 1
                 ),
                 "merge the two entries and add their quantities",
@@ -367,8 +417,8 @@ pub fn check_library(
                 file,
                 at("part", i),
                 format!(
-                    "brick {} has the part number {:?}, which is not an LDraw part number",
-                    i + 1,
+                    "{what} {} has the part number {:?}, which is not an LDraw part number",
+                    nth + 1,
                     entry.part
                 ),
                 "write the part's number as LDraw names its file, e.g. \"3001\" (letters, digits, - and _, at most 32)",
@@ -379,8 +429,8 @@ pub fn check_library(
                 file,
                 at("name", i),
                 format!(
-                    "brick {}'s name {:?} holds a control character",
-                    i + 1,
+                    "{what} {}'s name {:?} holds a control character",
+                    nth + 1,
                     entry.name
                 ),
                 "write the name on one line, without tabs or other control characters",
@@ -388,7 +438,8 @@ pub fn check_library(
         }
         types.push(BrickType {
             width,
-            height: h,
+            height: layers,
+            plates,
             length,
             split_probability: entry.split_probability,
             part,
@@ -402,8 +453,12 @@ pub fn check_library(
         return Err(ConfigError::new(
             file,
             at("bricks", 0),
-            "the library has no 1x1x1 brick, so not every voxel can be filled",
-            "add (size: (1, 1, 1), ...) to the library",
+            if vertical == Vertical::Bricks {
+                "the library has no 1x1x1 brick, so not every voxel can be filled"
+            } else {
+                "the library has no 1x1 plate, so not every plate layer can be filled"
+            },
+            "add (size: (1, 1, 1), ...) to the library's bricks and plates",
         ));
     }
     let library = BrickLibrary::from_types(lib.name.clone(), types);

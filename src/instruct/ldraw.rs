@@ -10,7 +10,7 @@
 use super::order::Step;
 use crate::brick::{Brick, BrickColor, Layout};
 use crate::config::BrickLibrary;
-use crate::ldraw_format::{LDU_PER_HEIGHT, LDU_PER_STUD, one_line};
+use crate::ldraw_format::{LDU_PER_PLATE, LDU_PER_STUD, one_line};
 use glam::UVec3;
 use std::fmt::Write;
 
@@ -134,7 +134,7 @@ pub fn part_line(b: &Brick, dims: UVec3, library: &BrickLibrary, default_color: 
     // centre goes to x = z = 0.
     let x = LDU_PER_STUD * (2 * b.pos.x + b.dims.x as i32 - dims.x as i32) / 2;
     let z = -LDU_PER_STUD * (2 * b.pos.z + b.dims.z as i32 - dims.z as i32) / 2;
-    let y = -LDU_PER_HEIGHT * b.end().y;
+    let y = -LDU_PER_PLATE * library.plates_per_layer() as i32 * b.end().y;
     // Parts are modelled along X; one whose long side runs along the grid's
     // z turns a quarter about Y (which maps LDraw X to LDraw Z).
     let rotation = if b.dims.z > b.dims.x {

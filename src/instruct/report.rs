@@ -52,11 +52,12 @@ pub struct ReportInput<'a> {
 
 /// What the finished layout keeps of the mesh it was built from: the
 /// small features it lost and how far its bricks are from the surface.
-/// `None` where the model is voxels.
+/// `None` where the model is voxels. A layer is `plates_per_layer` plates.
 pub fn shape_of(
     source: &SurfaceSource,
     spec: &GridSpec,
     layout: &Layout,
+    plates_per_layer: u32,
 ) -> Option<FeatureFidelity> {
     let SurfaceSource::Mesh(mesh) = source else {
         return None;
@@ -71,6 +72,7 @@ pub fn shape_of(
         mesh,
         spec,
         &VoxelGrid::from_cells(spec.dims, cells),
+        plates_per_layer,
     ))
 }
 

@@ -5,7 +5,7 @@
 use super::{PipelineRequest, PipelineState, RunTimes, StepBudget, VoxelData};
 use crate::automaton::ecs_grid::spawn_brick;
 use crate::automaton::{CaClock, CaConfig, CaStep, LayerTrace, PhaseGate, StepStats};
-use crate::brick::{Brick, GridPos, Occupancy, VoxelColors};
+use crate::brick::{GridPos, Occupancy, VoxelColors, start_cells};
 use crate::run_state::reset;
 use bevy::prelude::*;
 use std::time::{Duration, Instant};
@@ -33,7 +33,9 @@ fn despawn_bricks(mut commands: Commands, bricks: Query<Entity, With<GridPos>>) 
 }
 
 /// The seed's initial state: every occupied voxel a 1x1 cell in its
-/// voxel's colour (the wildcard where it is hidden or uncoloured).
+/// voxel's colour (the wildcard where it is hidden or uncoloured), or on
+/// plate layers with bricks, 1x1 bricks where three layers stack alike
+/// (`start_cells`).
 fn spawn_unit_bricks(
     mut commands: Commands,
     request: Res<PipelineRequest>,
@@ -46,12 +48,9 @@ fn spawn_unit_bricks(
         .expect("preprocessed before optimizing")
         .hollow;
     let mut occupancy = Occupancy::new(hollow.dims());
-    for c in hollow.occupied() {
-        spawn_brick(
-            &mut commands,
-            &mut occupancy,
-            Brick::unit(c.as_ivec3(), colors.color_at(c.as_ivec3())),
-        );
+    let cells: Vec<IVec3> = hollow.occupied().map(|c| c.as_ivec3()).collect();
+    for brick in start_cells(&cells, &request.settings.library, &colors) {
+        spawn_brick(&mut commands, &mut occupancy, brick);
     }
     let mut clock = CaClock {
         layer: -1,

@@ -15,7 +15,7 @@ use glam::{DVec2, UVec2};
 /// The plinth `settings` ask for under `pre`, or `None`.
 pub(crate) fn plinth_for(settings: &Settings, pre: &Preprocessed) -> Option<Plinth> {
     let config = &settings.config.stability;
-    let layer = settings.config.grid.voxel_aspect.height_ratio();
+    let layer = settings.config.grid.layer_height();
     let stance = Stance::of(&pre.hollow, layer);
     let wanted = match config.base {
         Base::None => false,

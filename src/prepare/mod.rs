@@ -10,7 +10,7 @@ use crate::mesh;
 use crate::paint::{PaintReport, SurfaceSource, paint_model};
 use crate::stage_times::StageTimes;
 use crate::voxel::{self, GridError, GridSpec, Preprocessed, Voxelized};
-use glam::DVec3;
+use glam::{DVec3, UVec3};
 use std::path::Path;
 
 mod base;
@@ -98,8 +98,15 @@ pub fn voxelize_input(
             let size = mesh.bounds().map_or(DVec3::ZERO, |(lo, hi)| hi - lo);
             mesh::to_y_up(&mut mesh, up);
             let (lo, hi) = mesh.bounds().ok_or(GridError::NoExtent).map_err(grid_err)?;
-            let spec = GridSpec::fit(lo, hi, grid.resolution, grid.voxel_aspect, grid.max_cells)
-                .map_err(grid_err)?;
+            let spec = GridSpec::fit(
+                lo,
+                hi,
+                grid.resolution,
+                grid.voxel_aspect,
+                grid.vertical,
+                grid.max_cells,
+            )
+            .map_err(grid_err)?;
             // Flatter than a voxel along the up axis, a model is one layer
             // of bricks side by side: never one piece. Refuse it, as a
             // model that gives no voxel at all.
@@ -144,20 +151,37 @@ pub fn voxelize_input(
                     fix: "give a model with at least one voxel",
                 });
             }
+            // In plate layers, each of the model's layers is three of them:
+            // the model keeps its size, and colours keep their cells.
+            let k = 3 / grid.vertical.plates_per_layer();
+            let spec = GridSpec {
+                dims: model.spec.dims * UVec3::new(1, k, 1),
+                origin: model.spec.origin,
+                voxel_size: model.spec.voxel_size / DVec3::new(1.0, k as f64, 1.0),
+            };
+            let cells = model.grid.stretched(k);
             let colors = SurfaceSource::Voxels(model.colors, model.spec);
-            Ok((
-                voxel::repair_voxel_input(model.spec, model.grid),
-                stats,
-                colors,
-            ))
+            Ok((voxel::repair_voxel_input(spec, cells), stats, colors))
         }
     }
 }
 
 /// Cleans and hollows the voxelized model and puts it on the ground.
 pub fn preprocess_grounded(voxelized: &mut Voxelized, settings: &Settings) -> Preprocessed {
-    let mut pre = voxel::preprocess(&voxelized.solid, &settings.config.preprocess);
+    // The shell's top and bottom are counted in brick layers: on plate
+    // layers three of them, so a floor is as thick as in bricks and a
+    // brick fits in it.
+    let per_layer = settings.config.grid.vertical.plates_per_layer() as i32;
+    let mut config = settings.config.preprocess.clone();
+    config.shell.bottom *= 3 / per_layer;
+    config.shell.top *= 3 / per_layer;
+    let mut pre = voxel::preprocess(&voxelized.solid, &config);
     voxel::ground(voxelized, &mut pre);
+    // On plate layers, soles less than a brick above the table reach it,
+    // as they would on brick layers.
+    if per_layer < 3 {
+        voxel::level_feet(voxelized, &mut pre, 3 / per_layer as u32);
+    }
     pre
 }
 

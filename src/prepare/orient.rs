@@ -56,7 +56,7 @@ pub(crate) fn stand_up(
         stats.orientation = Orientation::Given;
         return None;
     }
-    let layer = settings.config.grid.voxel_aspect.height_ratio();
+    let layer = settings.config.grid.layer_height();
     let convention = first_up(input, settings);
     let before = Stance::of(&first.hollow, layer);
     if before.stands() {

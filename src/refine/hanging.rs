@@ -2,12 +2,17 @@
 //! it and its horizontal neighbours back to 1x1 so the re-merge can tie it
 //! in (the seed's first post-optimization procedure).
 
-use crate::brick::{BrickGrid, BrickStore, LayoutIndex, VoxelColors};
+use crate::brick::{BrickGrid, BrickStore, LayoutIndex, VoxelColors, split_pieces};
+use crate::config::BrickLibrary;
 use crate::connectivity::brick_components;
 
 /// Returns how many bricks were split; the pieces take their voxels'
 /// colours.
-pub fn split_hanging(index: &mut LayoutIndex, colors: &VoxelColors) -> usize {
+pub fn split_hanging(
+    index: &mut LayoutIndex,
+    colors: &VoxelColors,
+    library: &BrickLibrary,
+) -> usize {
     let layout = index.layout();
     let components = brick_components(&layout);
     if components.count() <= 1 {
@@ -29,8 +34,9 @@ pub fn split_hanging(index: &mut LayoutIndex, colors: &VoxelColors) -> usize {
     to_split.dedup();
     let mut split = 0;
     for key in to_split {
-        if index.brick(key).volume() > 1 {
-            index.split(key, colors);
+        let brick = index.brick(key);
+        if split_pieces(&brick, library, colors).len() > 1 {
+            index.split(key, colors, library);
             split += 1;
         }
     }

@@ -147,7 +147,9 @@ fn run_pass(
 fn hanging_pass(world: &mut World) {
     run_pass(world, RefinePass::Hanging, |world, index| {
         let colors = world.resource::<VoxelColors>().clone();
-        world.resource_mut::<RefineReport>().hanging_split = split_hanging(index, &colors);
+        let library = world.resource::<PipelineRequest>().settings.library.clone();
+        world.resource_mut::<RefineReport>().hanging_split =
+            split_hanging(index, &colors, &library);
     });
 }
 

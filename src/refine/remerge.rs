@@ -139,7 +139,7 @@ pub fn remerge_keys(
         let brick = index.brick(key);
         // Among lower-risk partners, the merge that leaves the least risk.
         let mut best: Option<(f64, u32, Brick)> = None;
-        for p in probe_voxels(&brick, library.max_height() > 1) {
+        for p in probe_voxels(&brick, library.merges_vertically()) {
             let Some((other, merged)) =
                 merge_with(index, library, counts.as_deref(), &brick, Some(key), p)
             else {

@@ -45,8 +45,11 @@ pub(crate) fn retile_around(
     let mut region = vec![key];
     region.extend(index.horizontal_neighbours(&brick));
     region.extend(index.vertical_neighbours(&brick));
-    // Tall bricks stay: the window is re-tiled in single layers.
-    region.retain(|&r| index.brick(r).dims.y == 1);
+    // The window is re-tiled in single layers: on brick layers tall bricks
+    // stay; on plate layers a brick comes out as plates that can stagger
+    // with the plates beside it.
+    let plates = library.plates_per_layer() == 1;
+    region.retain(|&r| plates || index.brick(r).dims.y == 1);
     if !region.contains(&key) {
         return false;
     }

@@ -6,7 +6,7 @@ use crate::config::BrickLibrary;
 use crate::config::Physics;
 use glam::{DVec3, IVec3};
 
-/// Plates in the height of one brick, and of one layer of a layout.
+/// Plates in the height of one brick.
 pub const PLATES_PER_BRICK: i32 = 3;
 
 /// What a force does to a body: force along x, y and z and torque about
@@ -65,8 +65,10 @@ impl Body {
 }
 
 /// The bodies of a layout, one per brick in its order: a layer is a brick
-/// high, and a brick weighs what its part weighs.
+/// or a plate high (as the library's parts are), and a brick weighs what
+/// its part weighs.
 pub fn bodies_of(layout: &Layout, library: &BrickLibrary, physics: &Physics) -> Vec<Body> {
+    let per_layer = library.plates_per_layer() as i32;
     layout
         .bricks
         .iter()
@@ -76,10 +78,11 @@ pub fn bodies_of(layout: &Layout, library: &BrickLibrary, physics: &Physics) -> 
                 .find(b.dims)
                 .map(|t| library.get(t).part.as_str())
                 .unwrap_or("");
+            let plates = d.y * per_layer;
             Body {
-                min: IVec3::new(b.pos.x, b.pos.y * PLATES_PER_BRICK, b.pos.z),
-                size: IVec3::new(d.x, d.y * PLATES_PER_BRICK, d.z),
-                grams: physics.grams(part, b.dims.x * b.dims.z, b.dims.y),
+                min: IVec3::new(b.pos.x, b.pos.y * per_layer, b.pos.z),
+                size: IVec3::new(d.x, plates, d.z),
+                grams: physics.grams(part, b.dims.x * b.dims.z, plates as u32),
             }
         })
         .collect()

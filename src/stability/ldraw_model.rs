@@ -2,7 +2,7 @@
 //! with submodels) made of basic bricks and plates, and the layout JSON
 //! `build -o OUT.json` writes; and the heat map it writes back as LDraw.
 
-use super::body::{Body, PLATES_PER_BRICK};
+use super::body::Body;
 use super::forces::over_capacity;
 use crate::config::{BrickLibrary, Physics};
 use crate::ldraw_format;
@@ -60,12 +60,8 @@ impl ModelError {
 fn part_size(part: &str, library: &BrickLibrary, physics: &Physics) -> Option<(IVec3, f64)> {
     if let Some(id) = library.by_part(part) {
         let t = library.get(id);
-        let size = IVec3::new(
-            t.length as i32,
-            t.height as i32 * PLATES_PER_BRICK,
-            t.width as i32,
-        );
-        return Some((size, physics.grams(part, t.width * t.length, t.height)));
+        let size = IVec3::new(t.length as i32, t.plates as i32, t.width as i32);
+        return Some((size, physics.grams(part, t.width * t.length, t.plates)));
     }
     physics
         .plates
@@ -483,14 +479,11 @@ fn from_layout_json(
             ))
         })?;
         let part = library.get(ty).part.clone();
+        let per_layer = library.plates_per_layer() as i32;
         model.bodies.push(Body {
-            min: IVec3::new(
-                pos[0] as i32,
-                pos[1] as i32 * PLATES_PER_BRICK,
-                pos[2] as i32,
-            ),
-            size: IVec3::new(d.x as i32, d.y as i32 * PLATES_PER_BRICK, d.z as i32),
-            grams: physics.grams(&part, d.x * d.z, d.y),
+            min: IVec3::new(pos[0] as i32, pos[1] as i32 * per_layer, pos[2] as i32),
+            size: IVec3::new(d.x as i32, d.y as i32 * per_layer, d.z as i32),
+            grams: physics.grams(&part, d.x * d.z, d.y * per_layer as u32),
         });
         model.parts.push(part);
     }

@@ -48,7 +48,10 @@ pub fn export(world: &World, plan: &BuildPlan) -> String {
     let shape = world
         .get_resource::<PaintSource>()
         .zip(world.resource::<VoxelData>().voxelized.as_ref())
-        .and_then(|(source, v)| shape_of(&source.0, &v.spec, &plan.layout));
+        .and_then(|(source, v)| {
+            let per_layer = settings.library.plates_per_layer();
+            shape_of(&source.0, &v.spec, &plan.layout, per_layer)
+        });
     let report = report_json(&ReportInput {
         input: &request.input,
         input_stats: &world.resource::<VoxelData>().stats,

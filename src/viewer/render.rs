@@ -54,9 +54,10 @@ impl BrickAssets {
     }
 }
 
-/// Height of a voxel over its width in the view (the grid's aspect).
+/// Height of a voxel layer over its width in the view (a brick's or a
+/// plate's).
 pub fn aspect(request: &PipelineRequest) -> f32 {
-    request.settings.config.grid.voxel_aspect.height_ratio() as f32
+    request.settings.config.grid.layer_height() as f32
 }
 
 /// World position of a brick's centre; the grid's origin is the world's.

@@ -1,7 +1,7 @@
 //! The dense voxel grid and its placement in model space.
 
 use crate::cell_index;
-use crate::config::VoxelAspect;
+use crate::config::{Vertical, VoxelAspect};
 use glam::{DVec3, IVec3, UVec3};
 use serde::Serialize;
 
@@ -61,12 +61,15 @@ pub enum GridError {
 
 impl GridSpec {
     /// Fits a grid around `lo..hi` with `resolution` voxels along the longest
-    /// axis (counted in voxels), centred on the model.
+    /// axis (counted in studs and brick layers, so a model is as large in
+    /// plates as in bricks), centred on the model; `vertical` cuts each
+    /// brick layer into plate layers.
     pub fn fit(
         lo: DVec3,
         hi: DVec3,
         resolution: u32,
         aspect: VoxelAspect,
+        vertical: Vertical,
         max_cells: u64,
     ) -> Result<Self, GridError> {
         let extent = hi - lo;
@@ -76,7 +79,8 @@ impl GridSpec {
             return Err(GridError::NoExtent);
         }
         let width = longest / resolution as f64;
-        let voxel_size = DVec3::new(width, width * ratio, width);
+        let layer = ratio * vertical.plates_per_layer() as f64 / 3.0;
+        let voxel_size = DVec3::new(width, width * layer, width);
         // Tolerate rounding so an extent of exactly n voxels gives n, not n+1.
         let count = |e: f64, s: f64| ((e / s) - 1e-9).ceil().max(1.0) as u64;
         let (nx, ny, nz) = (
@@ -223,6 +227,21 @@ impl VoxelGrid {
         }
     }
 
+    /// The grid with each layer repeated `k` times: a voxel model's
+    /// layers read as plate layers, three to the voxel.
+    pub fn stretched(&self, k: u32) -> Self {
+        let layer = self.dims.x as usize * self.dims.z as usize;
+        let cells = self
+            .cells
+            .chunks(layer.max(1))
+            .flat_map(|l| std::iter::repeat_n(l, k as usize).flatten().copied())
+            .collect();
+        Self {
+            dims: UVec3::new(self.dims.x, self.dims.y * k, self.dims.z),
+            cells,
+        }
+    }
+
     /// The grid with `k` empty layers put under it.
     pub fn raised(&self, k: u32) -> Self {
         let layer = self.dims.x as usize * self.dims.z as usize;
@@ -265,17 +284,31 @@ mod tests {
             DVec3::new(12.0, 12.0, 6.0),
             12,
             VoxelAspect::Brick,
+            Vertical::Bricks,
             1 << 20,
         )
         .unwrap();
         assert_eq!(spec.dims, UVec3::new(12, 10, 6));
         assert!((spec.voxel_size.y - 1.2).abs() < 1e-12);
+        // The same model in plates: as wide, three layers to a brick's.
+        let plates = GridSpec::fit(
+            DVec3::ZERO,
+            DVec3::new(12.0, 12.0, 6.0),
+            12,
+            VoxelAspect::Brick,
+            Vertical::Mixed,
+            1 << 20,
+        )
+        .unwrap();
+        assert_eq!(plates.dims, UVec3::new(12, 30, 6));
+        assert!((plates.voxel_size.y - 0.4).abs() < 1e-12);
         assert!(spec.origin.abs_diff_eq(DVec3::ZERO, 1e-9));
         let tall = GridSpec::fit(
             DVec3::ZERO,
             DVec3::new(1.0, 12.0, 1.0),
             10,
             VoxelAspect::Cube,
+            Vertical::Bricks,
             1 << 20,
         )
         .unwrap();
@@ -284,7 +317,15 @@ mod tests {
 
     #[test]
     fn fit_refuses_grids_over_budget() {
-        let err = GridSpec::fit(DVec3::ZERO, DVec3::ONE, 100, VoxelAspect::Cube, 1000).unwrap_err();
+        let err = GridSpec::fit(
+            DVec3::ZERO,
+            DVec3::ONE,
+            100,
+            VoxelAspect::Cube,
+            Vertical::Bricks,
+            1000,
+        )
+        .unwrap_err();
         assert!(err.to_string().contains("1000000 cells"), "{err}");
         assert!(err.to_string().contains("--resolution"), "{err}");
     }

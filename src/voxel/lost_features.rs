@@ -15,7 +15,7 @@ use super::components::CUBE_OFFSETS;
 use super::fidelity::{nearest_voxel, surface_samples};
 use super::grid::{GridSpec, VoxelGrid};
 use super::{box_sat, ray_parity, solidify};
-use crate::ldraw_format::{LDU_PER_HEIGHT, LDU_PER_STUD};
+use crate::ldraw_format::{LDU_PER_PLATE, LDU_PER_STUD};
 use crate::mesh::TriangleMesh;
 use crate::union_find::UnionFind;
 use bevy::platform::collections::{HashMap, HashSet};
@@ -57,13 +57,12 @@ const MIN_LOST_SAMPLES: usize = 4;
 /// points count at this distance.
 const MAX_SEARCH: i32 = 24;
 
-/// Millimetres a voxel spans in the built model: a stud wide, a brick
-/// tall (an LDraw unit is 0.4 mm).
-const VOXEL_MM: DVec3 = DVec3::new(
-    LDU_PER_STUD as f64 * 0.4,
-    LDU_PER_HEIGHT as f64 * 0.4,
-    LDU_PER_STUD as f64 * 0.4,
-);
+/// Millimetres a voxel spans in the built model: a stud wide, `plates`
+/// plates tall (an LDraw unit is 0.4 mm).
+fn voxel_mm(plates: u32) -> DVec3 {
+    let stud = LDU_PER_STUD as f64 * 0.4;
+    DVec3::new(stud, (LDU_PER_PLATE as u32 * plates) as f64 * 0.4, stud)
+}
 
 /// A part of the model's surface with no brick.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -143,7 +142,9 @@ pub fn feature_fidelity(
     mesh: &TriangleMesh,
     spec: &GridSpec,
     cells: &VoxelGrid,
+    plates_per_layer: u32,
 ) -> FeatureFidelity {
+    let mm = voxel_mm(plates_per_layer);
     let samples = surface_samples(mesh);
     if samples.is_empty() {
         return FeatureFidelity {
@@ -174,9 +175,9 @@ pub fn feature_fidelity(
     let (mut sum, mut largest) = (0.0, 0.0f64);
     let (mut thin, mut thin_kept) = (0, 0);
     for &(g, _, normal) in &visible {
-        let mm = distance_mm(cells, g);
-        sum += mm;
-        largest = largest.max(mm);
+        let d = distance_mm(cells, g, mm);
+        sum += d;
+        largest = largest.max(d);
         if normal != DVec3::ZERO && thickness.along(g, normal) < THIN {
             thin += 1;
             thin_kept += (voxel_distance(cells, g, 1) <= COVERED_WITHIN) as usize;
@@ -199,7 +200,7 @@ pub fn feature_fidelity(
         if members
             .iter()
             .all(|&i| voxel_distance(cells, visible[i].0, 1) > TOUCHING)
-            && let Some(feature) = feature_of(members.iter().map(|&i| visible[i].0).collect())
+            && let Some(feature) = feature_of(members.iter().map(|&i| visible[i].0).collect(), mm)
         {
             lost.push(feature);
             members.iter().for_each(|&i| in_lost_part[i] = true);
@@ -209,7 +210,7 @@ pub fn feature_fidelity(
         .filter(|&i| !in_lost_part[i] && voxel_distance(cells, visible[i].0, 1) > KEPT_WITHIN)
         .map(|i| visible[i].0)
         .collect();
-    lost.extend(group(&far));
+    lost.extend(group(&far, mm));
     lost.sort_by(|a, b| b.size_mm.total_cmp(&a.size_mm).then(a.at.cmp(&b.at)));
     FeatureFidelity {
         thin_samples: thin,
@@ -307,14 +308,14 @@ fn voxel_distance(cells: &VoxelGrid, g: DVec3, reach: i32) -> f64 {
 
 /// The distance in millimetres from `g` to the nearest voxel of `cells`,
 /// at most `MAX_SEARCH` voxels.
-fn distance_mm(cells: &VoxelGrid, g: DVec3) -> f64 {
-    let d = nearest_voxel(cells, g, MAX_SEARCH, VOXEL_MM);
-    d.min(MAX_SEARCH as f64 * VOXEL_MM.min_element())
+fn distance_mm(cells: &VoxelGrid, g: DVec3, mm: DVec3) -> f64 {
+    let d = nearest_voxel(cells, g, MAX_SEARCH, mm);
+    d.min(MAX_SEARCH as f64 * mm.min_element())
 }
 
 /// The lost points grouped where their voxels touch (of the 26 around),
 /// each group large enough to name.
-fn group(points: &[DVec3]) -> Vec<LostFeature> {
+fn group(points: &[DVec3], mm: DVec3) -> Vec<LostFeature> {
     let mut by_cell: HashMap<IVec3, Vec<usize>> = HashMap::default();
     for (i, p) in points.iter().enumerate() {
         by_cell.entry(p.floor().as_ivec3()).or_default().push(i);
@@ -338,17 +339,17 @@ fn group(points: &[DVec3]) -> Vec<LostFeature> {
                 }
             }
         }
-        lost.extend(feature_of(members));
+        lost.extend(feature_of(members, mm));
     }
     lost
 }
 
 /// The feature `points` (grid units) make, where it is large enough to
 /// name: a stud long and `MIN_LOST_SAMPLES` points.
-fn feature_of(points: Vec<DVec3>) -> Option<LostFeature> {
+fn feature_of(points: Vec<DVec3>, mm: DVec3) -> Option<LostFeature> {
     let lo = points.iter().copied().fold(DVec3::INFINITY, DVec3::min);
     let hi = points.iter().copied().fold(DVec3::NEG_INFINITY, DVec3::max);
-    let size_mm = ((hi - lo) * VOXEL_MM).max_element();
+    let size_mm = ((hi - lo) * mm).max_element();
     (size_mm >= MIN_LOST_MM && points.len() >= MIN_LOST_SAMPLES).then(|| {
         let middle = (points.iter().sum::<DVec3>() / points.len() as f64).max(DVec3::ZERO);
         LostFeature {
@@ -382,7 +383,7 @@ mod tests {
     fn a_smooth_body_has_no_thin_points_and_stays_within_a_voxel() {
         let mesh = shapes::sphere(DVec3::splat(8.0), 6.0, 64);
         let spec = GridSpec::unit(UVec3::splat(16));
-        let f = feature_fidelity(&mesh, &spec, &ray_parity::voxelize(&mesh, &spec));
+        let f = feature_fidelity(&mesh, &spec, &ray_parity::voxelize(&mesh, &spec), 3);
         assert_eq!((f.thin_samples, f.thin_kept, f.lost.len()), (0, 1.0, 0));
         // Every point lies within half a voxel's diagonal of a voxel whose
         // centre is inside: under 8 mm (a stud) everywhere.
@@ -398,7 +399,7 @@ mod tests {
     fn a_horn_no_voxel_centre_lies_in_is_named_lost_until_its_box_voxels_are_kept() {
         let (mesh, spec) = horned();
         let ray = ray_parity::voxelize(&mesh, &spec);
-        let f = feature_fidelity(&mesh, &spec, &ray);
+        let f = feature_fidelity(&mesh, &spec, &ray, 3);
         assert!(f.thin_samples > 200, "{}", f.thin_samples);
         // The horn is a part of its own; it shows from the sphere's top
         // (y 14, where the sphere's voxels end) to 18, and none of that
@@ -433,7 +434,7 @@ mod tests {
         // is lost.
         let mut kept = ray.clone();
         assert!(repair::add_thin_parts(&mut kept, &ray, &box_sat::voxelize(&mesh, &spec)) > 0);
-        let f = feature_fidelity(&mesh, &spec, &kept);
+        let f = feature_fidelity(&mesh, &spec, &kept, 3);
         assert_eq!((f.thin_kept, f.lost.len()), (1.0, 0));
         assert!(f.hausdorff_mm < 8.0, "{}", f.hausdorff_mm);
     }
@@ -452,7 +453,7 @@ mod tests {
         mesh.append(&plate);
         let spec = GridSpec::unit(UVec3::new(16, 20, 16));
         let ray = ray_parity::voxelize(&mesh, &spec);
-        let f = feature_fidelity(&mesh, &spec, &ray);
+        let f = feature_fidelity(&mesh, &spec, &ray, 3);
         assert_eq!(f.lost.len(), 1, "{:?}", f.lost);
         // 4 voxels of 8 mm, its samples short of the corners.
         assert!(
@@ -468,6 +469,6 @@ mod tests {
                 kept.set(UVec3::new(x, 14, z), true);
             }
         }
-        assert!(feature_fidelity(&mesh, &spec, &kept).lost.is_empty());
+        assert!(feature_fidelity(&mesh, &spec, &kept, 3).lost.is_empty());
     }
 }

@@ -23,4 +23,6 @@ mod stages;
 
 pub use grid::{GridError, GridSpec, VoxelGrid};
 pub use plinth::{PLINTH_LAYERS, Plinth, lay_plinth};
-pub use stages::{Preprocessed, Voxelized, ground, preprocess, repair_voxel_input, voxelize_mesh};
+pub use stages::{
+    Preprocessed, Voxelized, ground, level_feet, preprocess, repair_voxel_input, voxelize_mesh,
+};

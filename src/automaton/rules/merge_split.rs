@@ -131,7 +131,7 @@ impl SplitRule<'_> {
             // A draw in [0, 1) is never below 0: a brick that cannot split
             // (a 1x1 by default) draws none, and no other draw depends on it.
             if fails > self.merge_fail_limit && p > 0.0 && roll(brick.pos) < p {
-                store.split(key, self.colors);
+                store.split(key, self.colors, self.library);
                 outcome.splits += 1;
             }
         }

@@ -68,7 +68,7 @@ fn offers<'a, G: BrickGrid>(
     library: &'a BrickLibrary,
     mut energy: impl FnMut(&Brick) -> f64 + 'a,
 ) -> impl Iterator<Item = Candidate> + 'a {
-    let vertical = library.max_height() > 1;
+    let vertical = library.merges_vertically();
     probe_voxels(cell, vertical).map(move |probe| {
         // Every probe lies outside the cell, so the brick there is another.
         let merge = match grid.brick_at(probe) {

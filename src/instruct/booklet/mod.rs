@@ -11,7 +11,7 @@ mod projection;
 
 pub use html::to_html;
 pub use picture::{OUTLINE, Picture};
-pub use projection::{LAYER_HEIGHT, Projection};
+pub use projection::{Projection, layer_height};
 
 use super::BuildPlan;
 use crate::brick::{Brick, BrickColor, Layout};
@@ -133,7 +133,8 @@ pub fn make_booklet(
     };
     let rgb_of = |c: u16| palette.get(c).map_or([160, 165, 169], |c| c.rgb);
     let colors: Vec<[u8; 3]> = layout.bricks.iter().map(|b| rgb_of(code(b))).collect();
-    let frame = Frame::fit(layout);
+    let layer = layer_height(library.plates_per_layer());
+    let frame = Frame::fit(layout, layer);
 
     // The parts, in library order then colour.
     let mut part_keys: BTreeMap<(u8, u16), usize> = BTreeMap::new();
@@ -152,7 +153,7 @@ pub fn make_booklet(
                     part: t.part.clone(),
                     name: t.name.clone(),
                     color_name: palette.name_of(color).to_string(),
-                    picture: part_picture(t.length, t.height, t.width, rgb_of(color)),
+                    picture: part_picture(t.length, t.height, t.width, layer, rgb_of(color)),
                 },
                 count,
             )
@@ -308,7 +309,7 @@ struct Frame {
 }
 
 impl Frame {
-    fn fit(layout: &Layout) -> Frame {
+    fn fit(layout: &Layout, layer: f32) -> Frame {
         let lo = layout
             .bricks
             .iter()
@@ -325,7 +326,7 @@ impl Frame {
             (lo, hi)
         };
         let extents: Vec<(Vec2, Vec2)> = (0..4u8)
-            .map(|v| Projection::extent(v, layout.dims, lo, hi))
+            .map(|v| Projection::extent(v, layout.dims, layer, lo, hi))
             .collect();
         let size = extents
             .iter()
@@ -343,6 +344,7 @@ impl Frame {
             Projection {
                 view: v as u8,
                 dims: layout.dims,
+                layer,
                 scale,
                 origin: Vec2::new(width as f32, height as f32) * 0.5 - centre,
             }
@@ -459,7 +461,7 @@ fn marks(bricks: usize, set: &[usize]) -> Vec<bool> {
 }
 
 /// A part alone, long side across, at the parts' common scale.
-fn part_picture(length: u32, height: u32, width: u32, rgb: [u8; 3]) -> Picture {
+fn part_picture(length: u32, height: u32, width: u32, layer: f32, rgb: [u8; 3]) -> Picture {
     let layout = Layout {
         dims: UVec3::new(length, height + 1, width),
         bricks: vec![Brick::wildcard([0, 0, 0], [length, height, width])],
@@ -467,10 +469,11 @@ fn part_picture(length: u32, height: u32, width: u32, rgb: [u8; 3]) -> Picture {
     let projection = Projection {
         view: 0,
         dims: layout.dims,
+        layer,
         scale: PART_STUD_PX,
         origin: Vec2::ZERO,
     };
-    let (a, b) = Projection::extent(0, layout.dims, IVec3::ZERO, layout.dims.as_ivec3());
+    let (a, b) = Projection::extent(0, layout.dims, layer, IVec3::ZERO, layout.dims.as_ivec3());
     let size = (b - a) * PART_STUD_PX + Vec2::splat(2.0 * MARGIN);
     let projection = Projection {
         origin: Vec2::splat(MARGIN) - a * PART_STUD_PX,

@@ -380,6 +380,7 @@ mod tests {
                 let projection = Projection {
                     view,
                     dims: layout.dims,
+                    layer: 1.2,
                     scale: 12.0,
                     origin: Vec2::new(150.0, 60.0),
                 };
@@ -428,6 +429,7 @@ mod tests {
         let projection = Projection {
             view: 0,
             dims: layout.dims,
+            layer: 1.2,
             scale: 20.0,
             origin: Vec2::new(30.0, 30.0),
         };

@@ -3,14 +3,17 @@
 //! A view turns the model a quarter turn at a time about the vertical
 //! axis, then looks down at it from the (+x, +y, +z) corner: the top, the
 //! +x side and the +z side of each brick face the reader. A stud is one
-//! unit across and a layer (one brick) 1.2 units high, as real bricks are
-//! 8 mm by 9.6 mm.
+//! unit across and a layer 1.2 units high where it is a brick, 0.4 where
+//! it is a plate, as real bricks are 8 mm by 9.6 mm and plates 3.2 mm.
 
 use glam::{IVec3, UVec3, Vec2, Vec3};
 use serde::Serialize;
 
-/// A brick's height over its width (9.6 mm over 8 mm).
-pub const LAYER_HEIGHT: f32 = 1.2;
+/// A layer's height over a stud's width: a plate is 3.2 mm over 8 mm, and
+/// a layer `plates_per_layer` plates.
+pub fn layer_height(plates_per_layer: u32) -> f32 {
+    0.4 * plates_per_layer as f32
+}
 
 /// Where a picture's points come from: the turn, the pixels per stud and
 /// the pixel the turned grid's origin lands on.
@@ -18,7 +21,7 @@ pub const LAYER_HEIGHT: f32 = 1.2;
 /// A point (x, y, z) of the grid (in studs and layers) is first turned:
 /// view 1 takes it to (d.z − z, y, x), view 2 to (d.x − x, y, d.z − z),
 /// view 3 to (z, y, d.x − x), where d is the grid's size. Then, with
-/// Y = 1.2 y, the pixel is
+/// Y = `layer` · y (1.2 for bricks), the pixel is
 /// `origin + scale · ((X − Z) cos 30°, (X + Z) sin 30° − Y · √(2/3))`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Projection {
@@ -26,6 +29,8 @@ pub struct Projection {
     pub view: u8,
     /// The grid's size in studs and layers.
     pub dims: UVec3,
+    /// A layer's height over a stud's width (`layer_height`).
+    pub layer: f32,
     /// Pixels a stud.
     pub scale: f32,
     /// The pixel the turned grid's origin lands on.
@@ -74,7 +79,7 @@ impl Projection {
             + self.scale
                 * Vec2::new(
                     (t.x - t.z) * COS30,
-                    (t.x + t.z) * SIN30 - t.y * LAYER_HEIGHT * RISE,
+                    (t.x + t.z) * SIN30 - t.y * self.layer * RISE,
                 )
     }
 
@@ -83,12 +88,14 @@ impl Projection {
         self.screen(self.turn(p))
     }
 
-    /// The unscaled extent of the grid box `[lo, hi)` in view `view`: its
+    /// The unscaled extent of the grid box `[lo, hi)` in view `view` with
+    /// layers `layer` high: its
     /// least and greatest pixel at scale 1 and origin 0.
-    pub fn extent(view: u8, dims: UVec3, lo: IVec3, hi: IVec3) -> (Vec2, Vec2) {
+    pub fn extent(view: u8, dims: UVec3, layer: f32, lo: IVec3, hi: IVec3) -> (Vec2, Vec2) {
         let unit = Projection {
             view,
             dims,
+            layer,
             scale: 1.0,
             origin: Vec2::ZERO,
         };
@@ -123,6 +130,7 @@ mod tests {
             let proj = Projection {
                 view: 1,
                 dims: d,
+                layer: 1.2,
                 scale: 1.0,
                 origin: Vec2::ZERO,
             };
@@ -134,6 +142,7 @@ mod tests {
         let v1 = Projection {
             view: 1,
             dims,
+            layer: 1.2,
             scale: 1.0,
             origin: Vec2::ZERO,
         };
@@ -148,6 +157,7 @@ mod tests {
         let p = Projection {
             view: 0,
             dims: UVec3::ONE,
+            layer: 1.2,
             scale: 10.0,
             origin: Vec2::ZERO,
         };

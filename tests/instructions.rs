@@ -7,7 +7,7 @@ use glam::{IVec3, UVec3};
 use legolizer::brick::{Brick, BrickColor, Layout};
 use legolizer::config::{BrickLibrary, Settings};
 use legolizer::connectivity::brick_components;
-use legolizer::instruct::booklet::{LAYER_HEIGHT, OUTLINE, Projection, make_booklet, to_html};
+use legolizer::instruct::booklet::{OUTLINE, Projection, make_booklet, to_html};
 use legolizer::instruct::ldraw::{LdrawDoc, to_ldraw, to_mpd};
 use legolizer::instruct::parts::{part_counts, to_bricklink_xml, to_csv};
 use legolizer::instruct::{BuildPlan, TableWeights, build_order, plan, tipping_steps};
@@ -648,8 +648,8 @@ fn screen_corners(b: &Brick, proj: &Projection) -> Vec<(f32, f32)> {
         _ => glam::Vec3::new(p.z, p.y, d.x - p.x),
     };
     let lo = b.pos.as_vec3();
-    // Studs stand 1.7 mm on a 9.6 mm brick.
-    let hi = b.end().as_vec3() + glam::Vec3::new(0.0, 1.7 / 9.6, 0.0);
+    // Studs stand 1.7 mm on 8 mm studs; a layer is `proj.layer` studs.
+    let hi = b.end().as_vec3() + glam::Vec3::new(0.0, 1.7 / 8.0 / proj.layer, 0.0);
     let mut out = Vec::new();
     for k in 0..8 {
         let c = glam::Vec3::new(
@@ -659,7 +659,7 @@ fn screen_corners(b: &Brick, proj: &Projection) -> Vec<(f32, f32)> {
         );
         let t = turn(c);
         let x = (t.x - t.z) * 30f32.to_radians().cos();
-        let y = (t.x + t.z) * 0.5 - t.y * LAYER_HEIGHT * (2.0f32 / 3.0).sqrt();
+        let y = (t.x + t.z) * 0.5 - t.y * proj.layer * (2.0f32 / 3.0).sqrt();
         out.push((
             proj.origin.x + proj.scale * x,
             proj.origin.y + proj.scale * y,

@@ -53,6 +53,11 @@ fn library(types: &[(u32, u32, u32)]) -> BrickLibrary {
     })
 }
 
+/// The shipped library, bricks a layer high.
+fn basic() -> BrickLibrary {
+    Settings::embedded_default().library
+}
+
 #[test]
 fn a_hanging_brick_and_its_neighbours_are_split() {
     // A 1x4 on a 1x4 (connected), and a 1x2 beside the top one hanging free.
@@ -65,7 +70,7 @@ fn a_hanging_brick_and_its_neighbours_are_split() {
         ],
     );
     assert_eq!(
-        split_hanging(&mut idx, &VoxelColors::default()),
+        split_hanging(&mut idx, &VoxelColors::default(), &basic()),
         2,
         "the hanging 1x2 and the 1x4 beside it"
     );
@@ -92,7 +97,10 @@ fn a_hanging_brick_and_its_neighbours_are_split() {
             Brick::wildcard([0, 1, 0], [2, 1, 1]),
         ],
     );
-    assert_eq!(split_hanging(&mut idx, &VoxelColors::default()), 0);
+    assert_eq!(
+        split_hanging(&mut idx, &VoxelColors::default(), &basic()),
+        0
+    );
 }
 
 #[test]

@@ -12,6 +12,7 @@ use crate::layout_stats::{LayoutStats, layout_stats};
 use crate::pipeline::{PipelineRequest, RunTimes, VoxelData, headless_app, run_to_end};
 use crate::refine::RefineReport;
 use crate::stage_times::StageTimes;
+use bevy::prelude::World;
 use glam::UVec3;
 use serde::Serialize;
 use std::collections::HashMap;
@@ -26,6 +27,8 @@ pub struct Run {
     pub grid: [u32; 3],
     pub voxels: u32,
     pub bricks: usize,
+    /// Of the bricks, those that are plates.
+    pub plates: usize,
     pub components_after_optimize: usize,
     pub components_after_refine: usize,
     pub components: usize,
@@ -75,6 +78,17 @@ pub struct Run {
 /// (plus those refinement, bridging and repairs added) exactly with
 /// library sizes.
 pub fn measure(input: &Path, settings: &Settings) -> Result<Run, BenchError> {
+    measure_with(input, settings, |_, _, _| ()).map(|(run, ())| run)
+}
+
+/// [`measure`], and what `extra` reads off the finished world, the
+/// settings the run built with and the layout, for a table that needs more
+/// than a `Run`.
+pub fn measure_with<T>(
+    input: &Path,
+    settings: &Settings,
+    extra: impl FnOnce(&World, &Settings, &Layout) -> T,
+) -> Result<(Run, T), BenchError> {
     memory::reset_peak();
     let start = Instant::now();
     let mut app = headless_app(PipelineRequest {
@@ -88,6 +102,8 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, BenchError> {
     let total = start.elapsed().as_secs_f64();
     let peak = memory::peak_bytes().map(|b| b as f64 / (1 << 20) as f64);
     let world = app.world_mut();
+    // What the run built with: a voxel model in `Mixed` builds in bricks.
+    let settings = &world.resource::<PipelineRequest>().settings.clone();
     let layout = world_layout(world).layout();
     let data = world.resource::<VoxelData>().clone();
     let refine = world.resource::<RefineReport>().clone();
@@ -124,7 +140,18 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, BenchError> {
         .preprocessed
         .as_ref()
         .map_or(UVec3::ZERO, |p| p.hollow.dims());
-    Ok(Run {
+    let plates = layout
+        .bricks
+        .iter()
+        .filter(|b| {
+            let library = &settings.library;
+            library
+                .find(b.dims)
+                .is_some_and(|t| library.get(t).is_plate())
+        })
+        .count();
+    let extra = extra(world, settings, &layout);
+    let run = Run {
         model: input
             .file_stem()
             .map_or("?".into(), |s| s.to_string_lossy().to_string()),
@@ -133,6 +160,7 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, BenchError> {
         grid: d.to_array(),
         voxels: stats.voxels,
         bricks: stats.bricks,
+        plates,
         components_after_optimize: refine.components_before,
         components_after_refine: connect.components_before,
         components: brick_components(&layout).count(),
@@ -161,7 +189,8 @@ pub fn measure(input: &Path, settings: &Settings) -> Result<Run, BenchError> {
             .is_some_and(|p| p.plinth.is_some()),
         stats,
         layout,
-    })
+    };
+    Ok((run, extra))
 }
 
 fn check_cover(

@@ -6,6 +6,7 @@ mod error;
 mod measure;
 mod memory;
 mod plot;
+mod vertical;
 
 pub use error::BenchError;
 pub use measure::{Run, measure};
@@ -246,6 +247,12 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, BenchError> {
         &options.model_dirs,
         options.quick,
     )?;
+    let vertical = vertical::vertical_table(
+        &mut md,
+        &sample_models(),
+        &options.model_dirs,
+        options.quick,
+    )?;
     if !options.quick {
         seed_tables(&mut md, &options.model_dirs)?;
     }
@@ -268,6 +275,7 @@ pub fn run(options: &BenchOptions) -> Result<BenchReport, BenchError> {
         "instructions": instructions,
         "stability": stability,
         "buildability": buildability,
+        "vertical": vertical,
         "scaling": scaling,
     });
     Ok(BenchReport {

@@ -179,6 +179,8 @@ pub(super) fn build(args: &BuildArgs) -> Result<Outcome, CliError> {
     bar.finish_and_clear();
 
     let world = app.world_mut();
+    // What the run built with: a voxel model in `Mixed` builds in bricks.
+    let settings = world.resource::<PipelineRequest>().settings.clone();
     let plan = world
         .remove_resource::<BuildPlan>()
         .expect("a finished run has a plan");

@@ -309,6 +309,8 @@ pub fn check_library(
         ));
     }
     let mut types: Vec<BrickType> = Vec::with_capacity(chosen.len());
+    // What each type was called in the file, and its number in its list.
+    let named: Vec<(&str, usize)> = chosen.iter().map(|&(what, nth, ..)| (what, nth)).collect();
     let mut quantities: Option<Vec<Owned>> = None;
     for (n, (what, nth, i, entry)) in chosen.into_iter().enumerate() {
         let (w, h, l) = entry.size;
@@ -370,13 +372,14 @@ pub fn check_library(
                 file,
                 at("size", i),
                 format!(
-                    "{what} {} {} but the first part {}",
+                    "{what} {} {} but {} 1 {}",
                     nth + 1,
                     if entry.quantity.is_some() {
                         "has a quantity"
                     } else {
                         "has no quantity"
                     },
+                    named[0].0,
                     if quantities.is_some() {
                         "has one"
                     } else {
@@ -405,9 +408,10 @@ pub fn check_library(
                 file,
                 at("size", i),
                 format!(
-                    "{what} {} ({w}x{h}x{l}) duplicates part {} of the library (1x2 and 2x1 are the same type)",
+                    "{what} {} ({w}x{h}x{l}) duplicates {} {} (1x2 and 2x1 are the same type)",
                     nth + 1,
-                    prev + 1
+                    named[prev].0,
+                    named[prev].1 + 1
                 ),
                 "merge the two entries and add their quantities",
             ));

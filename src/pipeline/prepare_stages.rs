@@ -2,6 +2,7 @@
 //! once and moves the state on.
 
 use super::{PipelineFailure, PipelineRequest, PipelineState, RunTimes, VoxelData};
+use crate::config::Vertical;
 use crate::input::{self, ModelInput};
 use crate::paint::PaintSource;
 use crate::prepare::{orient, preprocess_grounded, stand, voxelize_input};
@@ -32,13 +33,25 @@ fn fail(commands: &mut Commands, next: &mut NextState<PipelineState>, error: Sta
 
 fn load(
     mut commands: Commands,
-    request: Res<PipelineRequest>,
+    mut request: ResMut<PipelineRequest>,
     mut times: ResMut<RunTimes>,
     mut next: ResMut<NextState<PipelineState>>,
 ) {
     let start = Instant::now();
     match input::load(&request.input, input::LoadOptions::of(&request.settings)) {
         Ok(input) => {
+            // A voxel model has nothing finer than its voxels: in `Mixed`
+            // each of them is three plate layers that stack alike, which
+            // is a brick, so it builds in bricks (every later stage reads
+            // the request's library).
+            let voxels = matches!(input, ModelInput::Voxels(..));
+            if voxels && request.settings.config.grid.vertical == Vertical::Mixed {
+                let settings = &mut request.settings;
+                if let Err(e) = settings.use_vertical(Vertical::Bricks) {
+                    fail(&mut commands, &mut next, e.into());
+                    return;
+                }
+            }
             commands.insert_resource(Loaded(input));
             next.set(PipelineState::Voxelize);
         }

@@ -4,7 +4,7 @@
 //! per stage.
 
 use crate::brick::VoxelColors;
-use crate::config::{Settings, UpAxis};
+use crate::config::{Settings, UpAxis, Vertical};
 use crate::input::{self, InputError, InputStats, ModelInput};
 use crate::mesh;
 use crate::paint::{PaintReport, SurfaceSource, paint_model};
@@ -172,7 +172,7 @@ pub fn preprocess_grounded(voxelized: &mut Voxelized, settings: &Settings) -> Pr
     // layers three of them, so a floor is as thick as in bricks and a
     // brick fits in it.
     let per_layer = settings.config.grid.vertical.plates_per_layer() as i32;
-    let mut config = settings.config.preprocess.clone();
+    let mut config = settings.config.preprocess;
     config.shell.bottom *= 3 / per_layer;
     config.shell.top *= 3 / per_layer;
     let mut pre = voxel::preprocess(&voxelized.solid, &config);
@@ -181,6 +181,11 @@ pub fn preprocess_grounded(voxelized: &mut Voxelized, settings: &Settings) -> Pr
     // as they would on brick layers.
     if per_layer < 3 {
         voxel::level_feet(voxelized, &mut pre, 3 / per_layer as u32);
+    }
+    // With bricks among the plates, a hollow's hidden inside takes whole
+    // bricks' heights.
+    if settings.config.grid.vertical == Vertical::Mixed {
+        voxel::fill_hidden_triples(&mut pre);
     }
     pre
 }

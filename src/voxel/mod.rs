@@ -15,6 +15,7 @@ pub mod hollow;
 pub mod io;
 pub mod isolated;
 pub mod lost_features;
+mod plate_layers;
 mod plinth;
 pub mod ray_parity;
 pub mod repair;
@@ -22,7 +23,6 @@ pub mod solidify;
 mod stages;
 
 pub use grid::{GridError, GridSpec, VoxelGrid};
+pub use plate_layers::{fill_hidden_triples, level_feet};
 pub use plinth::{PLINTH_LAYERS, Plinth, lay_plinth};
-pub use stages::{
-    Preprocessed, Voxelized, ground, level_feet, preprocess, repair_voxel_input, voxelize_mesh,
-};
+pub use stages::{Preprocessed, Voxelized, ground, preprocess, repair_voxel_input, voxelize_mesh};

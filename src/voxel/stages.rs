@@ -9,7 +9,6 @@ use super::plinth::Plinth;
 use super::{box_sat, hollow, ray_parity, repair, solidify};
 use crate::config::{Isolated, PreprocessConfig, VoxelMethod};
 use crate::mesh::TriangleMesh;
-use glam::UVec3;
 
 /// The result of voxelizing: the method's raw grid, the solid grid that
 /// preprocessing starts from, and the intermediate grids of each method.
@@ -192,30 +191,4 @@ pub fn ground(voxelized: &mut Voxelized, pre: &mut Preprocessed) -> u32 {
     v.spec.dims.y -= k;
     v.spec.origin.y += k as f64 * v.spec.voxel_size.y;
     k
-}
-
-/// On plate layers a foot whose sole ends a plate or two above the table
-/// stands on nothing there, where on brick layers it would round onto the
-/// table with the others: every column of the cleaned model whose lowest
-/// voxel is under `reach` layers up is filled down to layer 0, in the
-/// solid, clean and hollow grids. Returns the voxels added.
-pub fn level_feet(voxelized: &mut Voxelized, pre: &mut Preprocessed, reach: u32) -> usize {
-    let d = pre.clean.dims();
-    let mut added = 0;
-    for z in 0..d.z {
-        for x in 0..d.x {
-            let lowest = (0..reach.min(d.y)).find(|&y| pre.clean.get(UVec3::new(x, y, z)));
-            let Some(top) = lowest.filter(|&y| y > 0) else {
-                continue;
-            };
-            for y in 0..top {
-                let c = UVec3::new(x, y, z);
-                for grid in [&mut voxelized.solid, &mut pre.clean, &mut pre.hollow] {
-                    grid.set(c, true);
-                }
-                added += 1;
-            }
-        }
-    }
-    added
 }

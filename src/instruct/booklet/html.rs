@@ -83,9 +83,12 @@ pub fn to_html(booklet: &Booklet) -> String {
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{title} — building instructions</title>\n<style>{STYLE}</style>\n</head>\n<body>\n"
     );
     let bricks: usize = booklet.parts.iter().map(|(_, n)| n).sum();
+    // "bricks" where they are all bricks; "parts" where plates are among them.
+    let plates = booklet.parts.iter().any(|(p, _)| p.plate);
+    let noun = if plates { "parts" } else { "bricks" };
     let _ = writeln!(
         out,
-        "<section class=\"page cover\">\n<h1>{title}</h1>\n{}\n{}\n<h2>Parts: {bricks} bricks, {} steps</h2>\n<div class=\"parts\">",
+        "<section class=\"page cover\">\n<h1>{title}</h1>\n{}\n{}\n<h2>Parts: {bricks} {noun}, {} steps</h2>\n<div class=\"parts\">",
         img(
             &booklet.cover,
             "model",

@@ -58,6 +58,8 @@ pub struct PartPicture {
     pub name: String,
     /// Its colour's name.
     pub color_name: String,
+    /// A plate, not a brick.
+    pub plate: bool,
     /// One brick of it, drawn alone.
     pub picture: Picture,
 }
@@ -153,6 +155,7 @@ pub fn make_booklet(
                     part: t.part.clone(),
                     name: t.name.clone(),
                     color_name: palette.name_of(color).to_string(),
+                    plate: t.is_plate(),
                     picture: part_picture(t.length, t.height, t.width, layer, rgb_of(color)),
                 },
                 count,

@@ -36,10 +36,10 @@ const SURFACES: [Surface; 5] = [
 /// Ids fit the 24 bits of a pixel's colour, 8 surfaces a brick, 0 for none.
 pub(crate) const MAX_BRICKS: usize = (1 << 21) - 1;
 
-/// A stud's radius, in studs (4.8 mm across on an 8 mm pitch), and its
-/// height in layers (1.7 mm of 9.6 mm).
+/// A stud's radius and height, in studs (4.8 mm across and 1.7 mm high on
+/// an 8 mm pitch).
 const STUD_RADIUS: f32 = 0.3;
-const STUD_HEIGHT: f32 = 1.7 / 9.6;
+const STUD_HEIGHT: f32 = 1.7 / 8.0;
 
 /// What each pixel shows: a brick of the layout and its surface.
 pub(crate) struct IdImage {
@@ -308,7 +308,7 @@ fn stud_paths(c: Vec3, projection: &Projection) -> Vec<(Path, Surface)> {
     let r = STUD_RADIUS * projection.scale * std::f32::consts::SQRT_2;
     let (rx, ry) = (r * 0.866_025_4, r * 0.5);
     let foot = projection.screen(c + Vec3::new(0.5, 1.0, 0.5));
-    let top = projection.screen(c + Vec3::new(0.5, 1.0 + STUD_HEIGHT, 0.5));
+    let top = projection.screen(c + Vec3::new(0.5, 1.0 + STUD_HEIGHT / projection.layer, 0.5));
     [
         (
             Rect::from_ltrb(foot.x - rx, foot.y - ry, foot.x + rx, foot.y + ry)

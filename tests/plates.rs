@@ -186,3 +186,54 @@ fn a_library_without_plates_is_refused_for_plates_naming_the_fix() {
     assert!(err.contains("lists no plates"), "{err}");
     assert!(err.contains("vertical: Bricks"), "{err}");
 }
+
+#[test]
+fn the_layout_json_of_a_plates_model_reads_back_as_plates() {
+    let dir = scratch("json");
+    let out = dir.join("sphere.json");
+    let legolizer = |args: &[&std::ffi::OsStr]| {
+        Command::new(env!("CARGO_BIN_EXE_legolizer"))
+            .args(args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .unwrap()
+    };
+    let build = legolizer(&[
+        "build".as_ref(),
+        "assets/models/sphere.obj".as_ref(),
+        "-r".as_ref(),
+        "12".as_ref(),
+        "--vertical".as_ref(),
+        "plates".as_ref(),
+        "-o".as_ref(),
+        out.as_os_str(),
+    ]);
+    assert!(
+        build.status.success(),
+        "{}",
+        String::from_utf8_lossy(&build.stderr)
+    );
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(doc["plates_per_layer"], 1);
+    let parts = doc["bricks"].as_array().unwrap().len();
+    // Read with the default config (bricks a layer high): the file's own
+    // layers and parts decide, so it is read as plates.
+    let analyze = legolizer(&["analyze".as_ref(), out.as_os_str()]);
+    let report = String::from_utf8_lossy(&analyze.stdout).to_string();
+    assert!(analyze.status.success(), "{report}");
+    assert!(
+        report.contains(&format!("{parts} parts in 1 piece")),
+        "{report}"
+    );
+    // The same layout read as bricks a layer high would stand three times
+    // as tall; a plate where the file says a brick is refused.
+    let text = std::fs::read_to_string(&out)
+        .unwrap()
+        .replacen("\"3024\"", "\"3005\"", 1);
+    std::fs::write(&out, text).unwrap();
+    let wrong = legolizer(&["analyze".as_ref(), out.as_os_str()]);
+    let said = String::from_utf8_lossy(&wrong.stderr).to_string();
+    assert_eq!(wrong.status.code(), Some(1), "{said}");
+    assert!(said.contains("is not the size of part 3005"), "{said}");
+}

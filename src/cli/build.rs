@@ -437,6 +437,7 @@ fn layout_json(
     let doc = serde_json::json!({
         "grid": { "dims": spec.dims.to_array(), "origin": spec.origin.to_array(), "voxel_size": spec.voxel_size.to_array() },
         "library": settings.library.name,
+        "plates_per_layer": settings.library.plates_per_layer(),
         "seed": settings.config.optimizer.seed,
         "components": stats.components.count(),
         "energy": stats.energy,

@@ -2,7 +2,7 @@
 //! with submodels) made of basic bricks and plates, and the layout JSON
 //! `build -o OUT.json` writes; and the heat map it writes back as LDraw.
 
-use super::body::Body;
+use super::body::{Body, PLATES_PER_BRICK};
 use super::forces::over_capacity;
 use crate::config::{BrickLibrary, Physics};
 use crate::ldraw_format;
@@ -451,6 +451,20 @@ fn from_layout_json(
             .then(|| Some([a[0].as_i64()?, a[1].as_i64()?, a[2].as_i64()?]))
             .flatten()
     };
+    // Plates in a layer of the file's grid: 3 where its layers are bricks
+    // (files from before plates say nothing).
+    let per_layer = match doc.get("plates_per_layer").and_then(|p| p.as_i64()) {
+        None => PLATES_PER_BRICK,
+        Some(p @ (1 | 3)) => p as i32,
+        Some(p) => {
+            return Err(ModelError::new(
+                path,
+                None,
+                format!("`plates_per_layer` is {p}, neither 1 nor 3"),
+                "give the .json that build -o writes",
+            ));
+        }
+    };
     let mut model = Model {
         bodies: Vec::new(),
         parts: Vec::new(),
@@ -472,18 +486,39 @@ fn from_layout_json(
             return Err(bad("`pos` is too far out"));
         }
         let d = glam::UVec3::new(dims[0] as u32, dims[1] as u32, dims[2] as u32);
-        let ty = library.find(d).ok_or_else(|| {
+        // The part the file names; a file without one, by its size in
+        // this library.
+        let part = match b.get("part").and_then(|p| p.as_str()) {
+            Some(p) => p.to_string(),
+            None => library
+                .find(d)
+                .filter(|_| per_layer == library.plates_per_layer() as i32)
+                .map(|t| library.get(t).part.clone())
+                .ok_or_else(|| {
+                    bad(&format!(
+                        "no brick of the library is {}x{}x{}",
+                        d.x, d.z, d.y
+                    ))
+                })?,
+        };
+        let (size, grams) = part_size(&part, library, physics).ok_or_else(|| {
             bad(&format!(
-                "no brick of the library is {}x{}x{}",
-                d.x, d.z, d.y
+                "part {part} is neither a brick of the library nor a plate"
             ))
         })?;
-        let part = library.get(ty).part.clone();
-        let per_layer = library.plates_per_layer() as i32;
+        let footprint = [d.x as i32, d.z as i32];
+        let fits = size.y == d.y as i32 * per_layer
+            && ([size.x, size.z] == footprint || [size.z, size.x] == footprint);
+        if !fits {
+            return Err(bad(&format!(
+                "`dims` {}x{}x{} is not the size of part {part}",
+                d.x, d.z, d.y
+            )));
+        }
         model.bodies.push(Body {
             min: IVec3::new(pos[0] as i32, pos[1] as i32 * per_layer, pos[2] as i32),
             size: IVec3::new(d.x as i32, d.y as i32 * per_layer, d.z as i32),
-            grams: physics.grams(&part, d.x * d.z, d.y * per_layer as u32),
+            grams,
         });
         model.parts.push(part);
     }

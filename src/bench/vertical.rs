@@ -11,6 +11,7 @@ use crate::paint::{PaintSource, SurfaceSource};
 use crate::pipeline::VoxelData;
 use crate::voxel::VoxelGrid;
 use crate::voxel::fidelity::shape_fidelity;
+use crate::voxel::solidify::solidify;
 use glam::IVec3;
 use serde_json::json;
 use std::fmt::Write;
@@ -35,7 +36,7 @@ pub(super) fn vertical_table(
     };
     let _ = writeln!(
         md,
-        "\n## Bricks and plates (`grid.vertical`), default config, seed 1\n\nParts and the share that are plates; IoU of the sculpture's voxels against the mesh's solid (4 × 4 × 4 samples a voxel) and the mean distance in mm from the mesh's visible surface to the bricks; one piece that stands; the whole build's time. A voxel model in `Mixed` builds in bricks (its voxels are three plate layers that stack alike).\n"
+        "\n## Bricks and plates (`grid.vertical`), default config, seed 1\n\nParts and the share that are plates; IoU of the sculpture (its shell filled) against the mesh's solid (4 × 4 × 4 samples a voxel) and the mean distance in mm from the mesh's visible surface to the bricks; one piece that stands; the whole build's time. A voxel model in `Mixed` builds in bricks (its voxels are three plate layers that stack alike).\n"
     );
     let _ = writeln!(
         md,
@@ -71,7 +72,8 @@ pub(super) fn vertical_table(
                             c.cmpge(IVec3::ZERO).all() && c.as_uvec3().cmplt(spec.dims).all()
                         })
                         .map(|c| c.as_uvec3());
-                    let solid = VoxelGrid::from_cells(spec.dims, cells);
+                    // The sculpture as a solid: a hollow shell's inside counts.
+                    let solid = solidify(&VoxelGrid::from_cells(spec.dims, cells));
                     let iou = shape_fidelity(mesh, &spec, &solid).iou;
                     let per_layer = settings.library.plates_per_layer();
                     let surface = shape_of(&source.0, &spec, layout, per_layer)?;

@@ -3,10 +3,11 @@
 //!
 //! On a grid of brick layers every cell is one voxel. On plate layers with
 //! bricks (`vertical: Mixed`) a brick is three plate cells of one footprint
-//! stacked: the start stacks every column that three aligned plate layers
-//! fill alike into a 1x1 brick, and a brick that splits leaves 1x1 bricks,
-//! not nine plates a brick, so the automaton tiles bricks where the shape
-//! allows and plates where it changes within a brick's height.
+//! stacked: the start stacks every column that three plate layers (from
+//! the table up, as brick layers lie) fill alike into a 1x1 brick, and a
+//! brick that splits leaves 1x1 bricks, not nine plates a brick, so the
+//! automaton tiles bricks where the shape allows and plates where it
+//! changes within a brick's height.
 
 use super::{Brick, VoxelColors};
 use crate::config::BrickLibrary;
@@ -43,12 +44,12 @@ pub fn split_pieces(brick: &Brick, library: &BrickLibrary, colors: &VoxelColors)
 
 /// The automaton's start over the occupied voxels `cells` (sorted by
 /// layer, then z, then x): one 1x1 per voxel, or, where the library has a
-/// 1x1 three layers high on plate layers, that brick in every column three
-/// aligned layers fill with one colour, unless a column beside it fills
-/// those layers only in part with plates that hold on to nothing above or
-/// below them: those need plates beside them to stagger with (a plate slab
-/// between bricks touches them only side by side, and nothing joins it). The alignment (the
-/// layer the triples start at, 0 to 2) is the one that stacks the most.
+/// 1x1 three layers high on plate layers, that brick in every column that
+/// three layers from the table up (3k to 3k + 2, as a brick layer would
+/// lie) fill with one colour, unless a column beside it fills those layers
+/// only in part with plates that hold on to nothing above or below them:
+/// those need plates beside them to stagger with (a plate slab between
+/// bricks touches them only side by side, and nothing joins it).
 pub fn start_cells(cells: &[IVec3], library: &BrickLibrary, colors: &VoxelColors) -> Vec<Brick> {
     let column = UVec3::new(1, 3, 1);
     let units = || cells.iter().map(|&c| Brick::unit(c, colors.color_at(c)));
@@ -83,16 +84,11 @@ pub fn start_cells(cells: &[IVec3], library: &BrickLibrary, colors: &VoxelColors
             .flatten()
             .map(|color| Brick { color, ..brick })
     };
-    let starts = |phase: i32| {
-        cells
-            .iter()
-            .filter(move |c| c.y >= phase && (c.y - phase) % 3 == 0)
-            .filter_map(move |&c| stack(c))
-    };
-    let phase = (0..3)
-        .max_by_key(|&p| (starts(p).count(), std::cmp::Reverse(p)))
-        .unwrap_or(0);
-    let mut out: Vec<Brick> = starts(phase).collect();
+    let mut out: Vec<Brick> = cells
+        .iter()
+        .filter(|c| c.y.rem_euclid(3) == 0)
+        .filter_map(|&c| stack(c))
+        .collect();
     let stacked: HashSet<IVec3> = out.iter().flat_map(|b| b.cells()).collect();
     out.extend(units().filter(|b| !stacked.contains(&b.pos)));
     out.sort_unstable_by_key(|b| (b.pos.y, b.pos.z, b.pos.x));
@@ -124,9 +120,8 @@ mod tests {
     #[test]
     fn three_plate_layers_filled_alike_start_as_bricks_and_the_rest_as_plates() {
         let colors = VoxelColors::default();
-        // Seven plate layers of a 2x2 column: the best alignment stacks
-        // two bricks (layers 0-2 and 3-5, or 1-3 and 4-6: the lowest wins)
-        // and leaves one plate layer.
+        // Seven plate layers of a 2x2 column: two bricks from the table up
+        // (layers 0-2 and 3-5) and one plate layer on top.
         let start = start_cells(&block(2, 7, 2), &library(Vertical::Mixed), &colors);
         let bricks = start.iter().filter(|b| b.dims.y == 3).count();
         let plates = start.iter().filter(|b| b.dims.y == 1).count();

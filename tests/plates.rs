@@ -237,3 +237,29 @@ fn the_layout_json_of_a_plates_model_reads_back_as_plates() {
     assert_eq!(wrong.status.code(), Some(1), "{said}");
     assert!(said.contains("is not the size of part 3005"), "{said}");
 }
+
+#[test]
+fn a_plinth_on_plate_layers_is_two_bricks_high_and_built_of_bricks() {
+    let mut s = in_vertical(24, Vertical::Mixed);
+    s.config.stability.base = legolizer::config::Base::Plinth;
+    let mut app = run(common::asset("stick-figure.obj"), s);
+    let plinth = common::preprocessed(app.world())
+        .plinth
+        .clone()
+        .expect("a plinth was asked for");
+    assert_eq!(plinth.layers, 6, "two bricks of three plate layers");
+    // The slab's voxels stack alike three by three: its lowest layer is
+    // bricks, and the model stands on layer 6, a brick layer's place.
+    let l = layout(&mut app);
+    let inside = |b: &legolizer::brick::Brick| {
+        let (lo, hi) = (plinth.min.as_ivec2(), plinth.max.as_ivec2());
+        (lo.x..hi.x).contains(&b.pos.x) && (lo.y..hi.y).contains(&b.pos.z)
+    };
+    let slab: Vec<_> = l
+        .bricks
+        .iter()
+        .filter(|b| b.pos.y == 0 && inside(b))
+        .collect();
+    assert!(!slab.is_empty());
+    assert!(slab.iter().all(|b| b.dims.y == 3), "{slab:?}");
+}

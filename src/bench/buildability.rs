@@ -5,7 +5,7 @@
 //! loose part, with the orientation and the base used.
 
 use super::measure::{Run, measure};
-use super::{BenchError, MESH_FILES, files_in, with_stability};
+use super::{BenchError, suite_models, with_stability};
 use crate::input::Orientation;
 use serde_json::json;
 use std::fmt::Write;
@@ -43,10 +43,6 @@ impl Verdict {
     }
 }
 
-/// The voxel formats, by extension; with `MESH_FILES`, what `input`
-/// reads.
-const VOXEL_FILES: [&str; 2] = ["vox", "binvox"];
-
 /// The table: a row per model and resolution (voxel models have their own
 /// grid, so one row), the runs of each verdict over the seeds.
 pub(super) fn buildability_table(
@@ -69,8 +65,7 @@ pub(super) fn buildability_table(
         "| model | res | runs | builds | tips | tears | proven | loose | up | base |"
     );
     let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---:|---:|---|---:|");
-    let mut models = samples.to_vec();
-    models.extend(files_in(dirs, &[&MESH_FILES[..], &VOXEL_FILES].concat()));
+    let models = suite_models(samples, dirs);
     let (mut all, mut built) = (0u32, 0u32);
     let mut out = Vec::new();
     for model in &models {

@@ -57,6 +57,18 @@ fn meshes_in(dirs: &[PathBuf]) -> Vec<PathBuf> {
 /// The mesh formats, by extension.
 const MESH_FILES: [&str; 5] = ["obj", "stl", "ply", "gltf", "glb"];
 
+/// The voxel formats, by extension; with `MESH_FILES`, what `input`
+/// reads.
+const VOXEL_FILES: [&str; 2] = ["vox", "binvox"];
+
+/// What the tables of what a user gets build: the samples, then every
+/// mesh and voxel model of `dirs`.
+fn suite_models(samples: &[PathBuf], dirs: &[PathBuf]) -> Vec<PathBuf> {
+    let mut models = samples.to_vec();
+    models.extend(files_in(dirs, &[&MESH_FILES[..], &VOXEL_FILES].concat()));
+    models
+}
+
 /// The files in `dirs` whose extension is one of `extensions` (any case),
 /// sorted.
 fn files_in(dirs: &[PathBuf], extensions: &[&str]) -> Vec<PathBuf> {

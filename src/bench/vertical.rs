@@ -4,7 +4,7 @@
 //! distance from its surface to the bricks) and whether it builds.
 
 use super::measure::measure_with;
-use super::{BenchError, MESH_FILES, files_in, with_stability};
+use super::{BenchError, suite_models, with_stability};
 use crate::config::Vertical;
 use crate::instruct::report::shape_of;
 use crate::paint::{PaintSource, SurfaceSource};
@@ -43,11 +43,7 @@ pub(super) fn vertical_table(
         "| model | res | vertical | parts | plates | IoU | surface (mm) | builds | time (s) |"
     );
     let _ = writeln!(md, "|---|---:|---|---:|---:|---:|---:|---|---:|");
-    let mut models = samples.to_vec();
-    models.extend(files_in(
-        dirs,
-        &[&MESH_FILES[..], &["vox", "binvox"]].concat(),
-    ));
+    let models = suite_models(samples, dirs);
     let mut out = Vec::new();
     for model in &models {
         let voxels = crate::voxel::io::VoxelFormat::from_path(model).is_some();

@@ -85,10 +85,10 @@ pub fn summary(input: &Path, p: &Prepared) -> String {
     };
     let source = match &p.preprocessed.plinth {
         Some(plinth) => format!(
-            "{source}; a base under it: a plinth {}x{} studs, {} layers high{}",
+            "{source}; a base under it: a plinth {}x{} studs, {} bricks high{}",
             plinth.size().x,
             plinth.size().y,
-            crate::voxel::PLINTH_LAYERS,
+            crate::voxel::PLINTH_BRICKS,
             match plinth.posts.len() {
                 0 => String::new(),
                 n => format!(", with posts under {n} columns of feet that end above it"),

@@ -277,8 +277,8 @@ pub fn check_library(
             "add a `plates:` list (see config/bricks/basic.ron), or set `vertical: Bricks` in the config's `grid`",
         ));
     }
-    // (what, its number in its list, its place among the file's sizes,
-    // the entry, plates per unit of its height)
+    // The parts `vertical` builds with: (what the file calls it, its
+    // number in its list, its place among the file's entries, the entry).
     let bricks_in_file = lib.bricks.len();
     let mut chosen = Vec::new();
     if wants_bricks {

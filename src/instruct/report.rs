@@ -113,7 +113,7 @@ pub fn report_json(r: &ReportInput) -> Value {
         "orientation": r.input_stats.up.map(|u| r.input_stats.orientation.describe(u)),
         "model_size": r.input_stats.size,
         "base": r.plinth.map(|p| {
-            let layers = crate::voxel::PLINTH_LAYERS;
+            let layers = p.layers;
             // Its slab and its posts: the bricks every voxel of which it holds.
             let bricks = r
                 .plan

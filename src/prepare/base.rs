@@ -9,7 +9,7 @@
 
 use super::stance::{MARGIN, Stance};
 use crate::config::{Base, Settings, Support};
-use crate::voxel::{Plinth, Preprocessed, VoxelGrid};
+use crate::voxel::{PLINTH_BRICKS, Plinth, Preprocessed, VoxelGrid};
 use glam::{DVec2, UVec2};
 
 /// The plinth `settings` ask for under `pre`, or `None`.
@@ -22,7 +22,8 @@ pub(crate) fn plinth_for(settings: &Settings, pre: &Preprocessed) -> Option<Plin
         Base::Plinth => true,
         Base::Auto => config.support == Support::Table && !stance.stands(),
     };
-    wanted.then(|| rectangle(pre, stance.centre, posts(&pre.clean)))
+    let layers = PLINTH_BRICKS * 3 / settings.config.grid.vertical.plates_per_layer();
+    wanted.then(|| rectangle(pre, stance.centre, posts(&pre.clean), layers))
 }
 
 /// How high a foot may end above the table, as a share of the model's
@@ -88,7 +89,7 @@ fn posts(clean: &VoxelGrid) -> Vec<(UVec2, u32)> {
 /// The smallest rectangle of columns of the grid that holds the feet on
 /// layer 0, the posts and the centre with a stud and the margin around
 /// it, at least two studs each way.
-fn rectangle(pre: &Preprocessed, centre: DVec2, posts: Vec<(UVec2, u32)>) -> Plinth {
+fn rectangle(pre: &Preprocessed, centre: DVec2, posts: Vec<(UVec2, u32)>, layers: u32) -> Plinth {
     let dims = pre.hollow.dims();
     let columns = DVec2::new(dims.x as f64, dims.z as f64);
     let reach = 1.0 + MARGIN;
@@ -115,7 +116,12 @@ fn rectangle(pre: &Preprocessed, centre: DVec2, posts: Vec<(UVec2, u32)>) -> Pli
             }
         }
     }
-    Plinth { min, max, posts }
+    Plinth {
+        min,
+        max,
+        posts,
+        layers,
+    }
 }
 
 #[cfg(test)]
@@ -143,7 +149,7 @@ mod tests {
             posts(&pre.clean).is_empty(),
             "the bar is higher than its foot"
         );
-        let plinth = rectangle(&pre, stance.centre, Vec::new());
+        let plinth = rectangle(&pre, stance.centre, Vec::new(), 2);
         // x from floor(4.28 − 1.25) = 3 to the foot's 7; z from
         // floor(2.5 − 1.25) = 1 to ceil(3.75) = 4.
         assert_eq!(
@@ -152,6 +158,7 @@ mod tests {
                 min: UVec2::new(3, 1),
                 max: UVec2::new(7, 4),
                 posts: Vec::new(),
+                layers: 2,
             }
         );
     }

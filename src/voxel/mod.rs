@@ -24,5 +24,5 @@ mod stages;
 
 pub use grid::{GridError, GridSpec, VoxelGrid};
 pub use plate_layers::{fill_hidden_triples, level_feet};
-pub use plinth::{PLINTH_LAYERS, Plinth, lay_plinth};
+pub use plinth::{PLINTH_BRICKS, Plinth, lay_plinth};
 pub use stages::{Preprocessed, Voxelized, ground, preprocess, repair_voxel_input, voxelize_mesh};

@@ -1,17 +1,19 @@
-//! A base under a model that would tip: two layers of voxels under a
-//! rectangle of its footprint, laid before the automaton so that it is
-//! tiled, joined and weighed like the rest. Two layers, because one layer
-//! of bricks side by side is no piece: the upper layer's bricks tie the
-//! lower's together across their seams.
+//! A base under a model that would tip: two bricks' height of voxels
+//! under a rectangle of its footprint (two layers, or six plate layers),
+//! laid before the automaton so that it is tiled, joined and weighed like
+//! the rest. Two bricks, because one layer of bricks side by side is no
+//! piece: the upper layer's bricks tie the lower's together across their
+//! seams; and whole bricks' heights, so that the model on it keeps its
+//! layers' places among the plates.
 
 use super::grid::VoxelGrid;
 use super::stages::{Preprocessed, Voxelized};
 use glam::{UVec2, UVec3};
 
-/// Layers of the base.
-pub const PLINTH_LAYERS: u32 = 2;
+/// Brick heights of the base.
+pub const PLINTH_BRICKS: u32 = 2;
 
-/// A base laid under the model: layers `0..PLINTH_LAYERS` over the
+/// A base laid under the model: layers `0..layers` over the
 /// rectangle `min..max` (x, z; `max` exclusive), with the model on top,
 /// and posts from it up to feet that end above the table.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -24,6 +26,8 @@ pub struct Plinth {
     /// the model's layer its foot starts at: the post fills the layers
     /// below it.
     pub posts: Vec<(UVec2, u32)>,
+    /// Its slab's voxel layers: `PLINTH_BRICKS` brick heights.
+    pub layers: u32,
 }
 
 impl Plinth {
@@ -35,34 +39,35 @@ impl Plinth {
     /// Whether the voxel `cell` (of the raised grid) is part of it.
     pub fn contains(&self, cell: UVec3) -> bool {
         let column = UVec2::new(cell.x, cell.z);
-        (cell.y < PLINTH_LAYERS
+        (cell.y < self.layers
             && (self.min.x..self.max.x).contains(&cell.x)
             && (self.min.y..self.max.y).contains(&cell.z))
             || self
                 .posts
                 .iter()
-                .any(|&(c, foot)| c == column && cell.y < PLINTH_LAYERS + foot)
+                .any(|&(c, foot)| c == column && cell.y < self.layers + foot)
     }
 
     /// Its voxels, in the raised grid.
     pub fn cells(&self) -> impl Iterator<Item = UVec3> + '_ {
-        let slab = (0..PLINTH_LAYERS).flat_map(move |y| {
+        let slab = (0..self.layers).flat_map(move |y| {
             (self.min.y..self.max.y)
                 .flat_map(move |z| (self.min.x..self.max.x).map(move |x| UVec3::new(x, y, z)))
         });
         let posts = self.posts.iter().flat_map(|&(c, foot)| {
-            (PLINTH_LAYERS..PLINTH_LAYERS + foot).map(move |y| UVec3::new(c.x, y, c.y))
+            (self.layers..self.layers + foot).map(move |y| UVec3::new(c.x, y, c.y))
         });
         slab.chain(posts)
     }
 }
 
-/// Raises the model `PLINTH_LAYERS` layers, grids and placement alike,
+/// Raises the model the plinth's layers, grids and placement alike,
 /// and fills `plinth` below it in the solid, clean and hollow grids. The
 /// rectangle must lie within the grid's columns.
 pub fn lay_plinth(voxelized: &mut Voxelized, pre: &mut Preprocessed, plinth: Plinth) {
     let v = voxelized;
-    let raise = |grid: &mut VoxelGrid| *grid = grid.raised(PLINTH_LAYERS);
+    let layers = plinth.layers;
+    let raise = |grid: &mut VoxelGrid| *grid = grid.raised(layers);
     for grid in [&mut v.raw, &mut v.solid, &mut pre.clean, &mut pre.hollow]
         .into_iter()
         .chain(v.ray.as_mut())
@@ -71,8 +76,8 @@ pub fn lay_plinth(voxelized: &mut Voxelized, pre: &mut Preprocessed, plinth: Pli
     {
         raise(grid);
     }
-    v.spec.dims.y += PLINTH_LAYERS;
-    v.spec.origin.y -= PLINTH_LAYERS as f64 * v.spec.voxel_size.y;
+    v.spec.dims.y += layers;
+    v.spec.origin.y -= layers as f64 * v.spec.voxel_size.y;
     for cell in plinth.cells() {
         for grid in [&mut v.solid, &mut pre.clean, &mut pre.hollow] {
             grid.set(cell, true);
@@ -100,6 +105,7 @@ mod tests {
             min: UVec2::new(0, 1),
             max: UVec2::new(3, 3),
             posts: Vec::new(),
+            layers: 2,
         };
         lay_plinth(&mut v, &mut pre, plinth.clone());
         assert_eq!(v.spec.dims, UVec3::new(3, 5, 3));

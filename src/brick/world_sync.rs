@@ -1,5 +1,6 @@
-//! Moving a layout between the world and plain data, for the passes that
-//! work on the whole sculpture at once (refinement).
+//! Moving a layout between the world and plain data, for the stages that
+//! work on the whole sculpture at once (refinement, connect, stability, the
+//! build order) and for whoever reads the finished layout.
 
 use super::{Brick, BrickBundle, BrickColor, BrickDims, GridPos, Layout, LayoutIndex, Occupancy};
 use bevy::platform::collections::HashMap;

@@ -134,6 +134,10 @@ pub struct BrickLibrary {
     lookup: Vec<Option<BrickTypeId>>,
     #[serde(skip)]
     extent: UVec3,
+    /// Whether some height is the sum of two (`merges_vertically`), worked
+    /// out once: the probe asks for every cell of every time step.
+    #[serde(skip)]
+    vertical_merges: bool,
 }
 
 impl BrickLibrary {
@@ -151,12 +155,17 @@ impl BrickLibrary {
                 lookup[idx] = Some(id as BrickTypeId);
             }
         }
+        let heights: Vec<u32> = types.iter().map(|t| t.height).collect();
+        let vertical_merges = heights
+            .iter()
+            .any(|a| heights.iter().any(|b| heights.contains(&(a + b))));
         Self {
             name,
             types,
             stock: Arc::new(Stock::Unlimited),
             lookup,
             extent,
+            vertical_merges,
         }
     }
 
@@ -221,10 +230,7 @@ impl BrickLibrary {
     /// (heights 1 and 3) never do, so the automaton need not look down, and
     /// no cell counts a failure for a merge no library size allows.
     pub fn merges_vertically(&self) -> bool {
-        let heights: Vec<u32> = self.types.iter().map(|t| t.height).collect();
-        heights
-            .iter()
-            .any(|a| heights.iter().any(|b| heights.contains(&(a + b))))
+        self.vertical_merges
     }
 
     /// The largest footprint area in the library.

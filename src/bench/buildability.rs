@@ -5,7 +5,7 @@
 //! loose part, with the orientation and the base used.
 
 use super::measure::{Run, measure};
-use super::{BenchError, suite_models, with_stability};
+use super::{BenchError, suite_runs, with_stability};
 use crate::input::Orientation;
 use serde_json::json;
 use std::fmt::Write;
@@ -65,44 +65,34 @@ pub(super) fn buildability_table(
         "| model | res | runs | builds | tips | tears | proven | loose | up | base |"
     );
     let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---:|---:|---|---:|");
-    let models = suite_models(samples, dirs);
     let (mut all, mut built) = (0u32, 0u32);
     let mut out = Vec::new();
-    for model in &models {
-        let voxels = crate::voxel::io::VoxelFormat::from_path(model).is_some();
-        for &r in resolutions {
-            if voxels && r != resolutions[0] {
-                continue;
-            }
-            let mut counts = [0u32; 5];
-            let (mut name, mut up, mut plinths) = (String::new(), String::new(), 0);
-            for seed in 1..=seeds {
-                let run = measure(model, &with_stability(r, seed))?;
-                counts[Verdict::of(&run) as usize] += 1;
-                plinths += run.plinth as u32;
-                up = run.up.map_or("—".into(), |u| match run.orientation {
-                    Orientation::Turned { .. } => format!("{} (turned)", u.name()),
-                    _ => u.name().to_string(),
-                });
-                name = run.model;
-            }
-            all += seeds as u32;
-            built += counts[0];
-            let res = if voxels {
-                "—".to_string()
-            } else {
-                r.to_string()
-            };
-            let [b, t, te, p, l] = counts;
-            let _ = writeln!(
-                md,
-                "| {name} | {res} | {seeds} | {b} | {t} | {te} | {p} | {l} | {up} | {plinths} |"
-            );
-            out.push(json!({
-                "model": name, "resolution": r, "runs": seeds, "builds": b, "tips": t,
-                "tears": te, "proven": p, "loose": l, "up": up, "plinths": plinths,
-            }));
+    for row in suite_runs(samples, dirs, resolutions) {
+        let (model, r) = (&row.model, row.resolution);
+        let mut counts = [0u32; 5];
+        let (mut name, mut up, mut plinths) = (String::new(), String::new(), 0);
+        for seed in 1..=seeds {
+            let run = measure(model, &with_stability(r, seed))?;
+            counts[Verdict::of(&run) as usize] += 1;
+            plinths += run.plinth as u32;
+            up = run.up.map_or("—".into(), |u| match run.orientation {
+                Orientation::Turned { .. } => format!("{} (turned)", u.name()),
+                _ => u.name().to_string(),
+            });
+            name = run.model;
         }
+        all += seeds as u32;
+        built += counts[0];
+        let res = row.res();
+        let [b, t, te, p, l] = counts;
+        let _ = writeln!(
+            md,
+            "| {name} | {res} | {seeds} | {b} | {t} | {te} | {p} | {l} | {up} | {plinths} |"
+        );
+        out.push(json!({
+            "model": name, "resolution": r, "runs": seeds, "builds": b, "tips": t,
+            "tears": te, "proven": p, "loose": l, "up": up, "plinths": plinths,
+        }));
     }
     let _ = writeln!(
         md,

@@ -61,12 +61,48 @@ const MESH_FILES: [&str; 5] = ["obj", "stl", "ply", "gltf", "glb"];
 /// reads.
 const VOXEL_FILES: [&str; 2] = ["vox", "binvox"];
 
+/// One row of a table of what a user gets: a model at a resolution.
+struct SuiteRun {
+    model: PathBuf,
+    resolution: u32,
+    /// A voxel model, whose grid is its own: one row, at the first
+    /// resolution.
+    voxels: bool,
+}
+
+impl SuiteRun {
+    /// The resolution column: a dash for a voxel model.
+    fn res(&self) -> String {
+        if self.voxels {
+            "—".to_string()
+        } else {
+            self.resolution.to_string()
+        }
+    }
+}
+
 /// What the tables of what a user gets build: the samples, then every
-/// mesh and voxel model of `dirs`.
-fn suite_models(samples: &[PathBuf], dirs: &[PathBuf]) -> Vec<PathBuf> {
+/// mesh and voxel model of `dirs`, each mesh at every one of `resolutions`.
+fn suite_runs(samples: &[PathBuf], dirs: &[PathBuf], resolutions: &[u32]) -> Vec<SuiteRun> {
     let mut models = samples.to_vec();
     models.extend(files_in(dirs, &[&MESH_FILES[..], &VOXEL_FILES].concat()));
-    models
+    let mut runs = Vec::new();
+    for model in models {
+        let voxels = crate::voxel::io::VoxelFormat::from_path(&model).is_some();
+        let sizes = if voxels {
+            &resolutions[..1]
+        } else {
+            resolutions
+        };
+        for &resolution in sizes {
+            runs.push(SuiteRun {
+                model: model.clone(),
+                resolution,
+                voxels,
+            });
+        }
+    }
+    runs
 }
 
 /// The files in `dirs` whose extension is one of `extensions` (any case),

@@ -4,15 +4,13 @@
 //! distance from its surface to the bricks) and whether it builds.
 
 use super::measure::measure_with;
-use super::{BenchError, suite_models, with_stability};
+use super::{BenchError, suite_runs, with_stability};
 use crate::config::Vertical;
-use crate::instruct::report::shape_of;
+use crate::instruct::report::{covered_grid, shape_of};
 use crate::paint::{PaintSource, SurfaceSource};
 use crate::pipeline::VoxelData;
-use crate::voxel::VoxelGrid;
 use crate::voxel::fidelity::shape_fidelity;
 use crate::voxel::solidify::solidify;
-use glam::IVec3;
 use serde_json::json;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -43,64 +41,46 @@ pub(super) fn vertical_table(
         "| model | res | vertical | parts | plates | IoU | surface (mm) | builds | time (s) |"
     );
     let _ = writeln!(md, "|---|---:|---|---:|---:|---:|---:|---|---:|");
-    let models = suite_models(samples, dirs);
     let mut out = Vec::new();
-    for model in &models {
-        let voxels = crate::voxel::io::VoxelFormat::from_path(model).is_some();
-        for &r in resolutions {
-            if voxels && r != resolutions[0] {
-                continue;
-            }
-            for mode in MODES {
-                let mut s = with_stability(r, 1);
-                s.use_vertical(mode)?;
-                let (run, shape) = measure_with(model, &s, |world, settings, layout| {
-                    let source = world.get_resource::<PaintSource>()?;
-                    let SurfaceSource::Mesh(mesh) = &source.0 else {
-                        return None;
-                    };
-                    let spec = world.resource::<VoxelData>().voxelized.as_ref()?.spec;
-                    let cells = layout
-                        .bricks
-                        .iter()
-                        .flat_map(|b| b.cells())
-                        .filter(|c| {
-                            c.cmpge(IVec3::ZERO).all() && c.as_uvec3().cmplt(spec.dims).all()
-                        })
-                        .map(|c| c.as_uvec3());
-                    // The sculpture as a solid: a hollow shell's inside counts.
-                    let solid = solidify(&VoxelGrid::from_cells(spec.dims, cells));
-                    let iou = shape_fidelity(mesh, &spec, &solid).iou;
-                    let per_layer = settings.library.plates_per_layer();
-                    let surface = shape_of(&source.0, &spec, layout, per_layer)?;
-                    Some((iou, surface.mean_distance_mm))
-                })?;
-                let builds = run.components == 1 && run.stands != Some(false);
-                let share = run.plates as f64 / run.bricks.max(1) as f64;
-                let (iou, surface) = shape.map_or(("—".into(), "—".into()), |(i, d)| {
-                    (format!("{i:.3}"), format!("{d:.2}"))
-                });
-                let res = if voxels {
-                    "—".to_string()
-                } else {
-                    r.to_string()
+    for row in suite_runs(samples, dirs, resolutions) {
+        let (model, r) = (&row.model, row.resolution);
+        for mode in MODES {
+            let mut s = with_stability(r, 1);
+            s.use_vertical(mode)?;
+            let (run, shape) = measure_with(model, &s, |world, settings, layout| {
+                let source = world.get_resource::<PaintSource>()?;
+                let SurfaceSource::Mesh(mesh) = &source.0 else {
+                    return None;
                 };
-                let _ = writeln!(
-                    md,
-                    "| {} | {res} | {mode:?} | {} | {:.0}% | {iou} | {surface} | {} | {:.2} |",
-                    run.model,
-                    run.bricks,
-                    share * 100.0,
-                    if builds { "yes" } else { "no" },
-                    run.total_seconds
-                );
-                out.push(json!({
-                    "model": run.model, "resolution": r, "vertical": format!("{mode:?}"),
-                    "parts": run.bricks, "plates": run.plates, "iou": shape.map(|s| s.0),
-                    "surface_mm": shape.map(|s| s.1), "builds": builds,
-                    "seconds": run.total_seconds,
-                }));
-            }
+                let spec = world.resource::<VoxelData>().voxelized.as_ref()?.spec;
+                // The sculpture as a solid: a hollow shell's inside counts.
+                let solid = solidify(&covered_grid(layout, &spec));
+                let iou = shape_fidelity(mesh, &spec, &solid).iou;
+                let per_layer = settings.library.plates_per_layer();
+                let surface = shape_of(&source.0, &spec, layout, per_layer)?;
+                Some((iou, surface.mean_distance_mm))
+            })?;
+            let builds = run.components == 1 && run.stands != Some(false);
+            let share = run.plates as f64 / run.bricks.max(1) as f64;
+            let (iou, surface) = shape.map_or(("—".into(), "—".into()), |(i, d)| {
+                (format!("{i:.3}"), format!("{d:.2}"))
+            });
+            let res = row.res();
+            let _ = writeln!(
+                md,
+                "| {} | {res} | {mode:?} | {} | {:.0}% | {iou} | {surface} | {} | {:.2} |",
+                run.model,
+                run.bricks,
+                share * 100.0,
+                if builds { "yes" } else { "no" },
+                run.total_seconds
+            );
+            out.push(json!({
+                "model": run.model, "resolution": r, "vertical": format!("{mode:?}"),
+                "parts": run.bricks, "plates": run.plates, "iou": shape.map(|s| s.0),
+                "surface_mm": shape.map(|s| s.1), "builds": builds,
+                "seconds": run.total_seconds,
+            }));
         }
     }
     Ok(json!(out))

@@ -20,19 +20,18 @@ use glam::{IVec3, UVec3};
 pub fn split_pieces(brick: &Brick, library: &BrickLibrary, colors: &VoxelColors) -> Vec<Brick> {
     let column = UVec3::new(1, brick.dims.y, 1);
     if brick.dims.y > 1 && library.find(column).is_some() {
-        let column_of = |c: IVec3| Brick {
-            pos: c,
-            dims: column,
-            color: brick.color,
-        };
         return brick
             .footprint_at(brick.pos.y)
-            .map(|c| {
-                let mut piece = column_of(c);
+            .map(|pos| {
+                let piece = Brick {
+                    pos,
+                    dims: column,
+                    color: brick.color,
+                };
                 // The voxels agree (they were one brick); the merge keeps a
                 // visible colour over the wildcard.
-                piece.color = colors.merged(piece.cells()).unwrap_or(brick.color);
-                piece
+                let color = colors.merged(piece.cells()).unwrap_or(brick.color);
+                Brick { color, ..piece }
             })
             .collect();
     }

@@ -62,18 +62,23 @@ pub fn shape_of(
     let SurfaceSource::Mesh(mesh) = source else {
         return None;
     };
+    Some(feature_fidelity(
+        mesh,
+        spec,
+        &covered_grid(layout, spec),
+        plates_per_layer,
+    ))
+}
+
+/// The voxels of `spec`'s grid that `layout`'s bricks cover.
+pub fn covered_grid(layout: &Layout, spec: &GridSpec) -> VoxelGrid {
     let cells = layout
         .bricks
         .iter()
         .flat_map(|b| b.cells())
         .filter(|c| c.cmpge(IVec3::ZERO).all() && c.as_uvec3().cmplt(spec.dims).all())
         .map(|c| c.as_uvec3());
-    Some(feature_fidelity(
-        mesh,
-        spec,
-        &VoxelGrid::from_cells(spec.dims, cells),
-        plates_per_layer,
-    ))
+    VoxelGrid::from_cells(spec.dims, cells)
 }
 
 /// The report as JSON, as `build --report` writes it.
